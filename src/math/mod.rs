@@ -1,0 +1,22 @@
+//! Maths (lectures 1–2): fixed-point scalars, vectors, matrices, transforms,
+//! viewing, projections and window normalisation.
+//!
+//! Conventions, stated once for the crate: column vectors, `M * v`,
+//! column-major storage; angles in radians; matrices compose right to left
+//! (`T * S` scales first).
+
+pub mod camera;
+pub mod fixed_point;
+pub mod mat4;
+pub mod projection;
+pub mod reciprocal;
+pub mod transform;
+pub mod trig;
+pub mod vec;
+pub mod window;
+
+pub use fixed_point::{fx, fx_bits, fx_int, try_fx, Fx, SubPixel};
+pub use mat4::Mat4;
+pub use reciprocal::Reciprocal;
+pub use vec::{Vec2, Vec3, Vec4};
+pub use window::{Normalisation, Window};

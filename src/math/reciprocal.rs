@@ -1,0 +1,174 @@
+//! A normalised integer reciprocal: one division, reused by many products.
+//!
+//! The perspective divide (one per vertex), triangle setup (one per
+//! triangle) and perspective-correct interpolation (one per pixel) all need
+//! `y / x` for several `y` and one `x`. [`Reciprocal`] computes `1 / x` once
+//! as a 32-bit mantissa with an exponent, like a tiny float made of
+//! integers, so each quotient becomes one widening multiply and a shift.
+//!
+//! For `x` with `s` leading zeros, `x` is normalised to `d`, its top 32
+//! significant bits (`2^31 <= d < 2^32`), and
+//!
+//! ```text
+//! m = floor(2^63 / d),  1/x ≈ m / 2^(95 - s),   2^31 < m <= 2^32
+//! ```
+//!
+//! The relative error is below 2^-30 (truncating `x` to 32 bits and the floor
+//! each contribute at most 2^-31); powers of two are exact. The result is a
+//! pure function of `x`, the same on every target.
+
+/// `1 / x` as `mantissa / 2^shift`; see the [module docs](self).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Reciprocal {
+    mantissa: u64,
+    shift: u32,
+}
+
+impl Reciprocal {
+    /// The reciprocal of 1.
+    pub const ONE: Self = Self { mantissa: 1 << 32, shift: 32 };
+
+    /// The reciprocal of a positive integer; `None` for zero.
+    #[inline]
+    #[must_use]
+    pub fn of(x: u64) -> Option<Self> {
+        if x == 0 {
+            return None;
+        }
+        let s = x.leading_zeros();
+        let d = ((x << s) >> 32) as u32;
+        Some(Self { mantissa: (1u64 << 63) / d as u64, shift: 95 - s })
+    }
+
+    /// The mantissa `m`, in (2^31, 2^32].
+    #[inline]
+    #[must_use]
+    pub const fn mantissa(self) -> u64 {
+        self.mantissa
+    }
+
+    /// The exponent: `1/x ≈ mantissa / 2^shift`, with `shift` in [32, 95].
+    #[inline]
+    #[must_use]
+    pub const fn shift(self) -> u32 {
+        self.shift
+    }
+
+    /// `y / x` scaled by `2^extra`, rounded towards negative infinity.
+    ///
+    /// Saturates to the `i64` range.
+    #[inline]
+    #[must_use]
+    pub fn mul_floor(self, y: i64, extra: u32) -> i64 {
+        let p = y as i128 * self.mantissa as i128;
+        shift_saturate(p, self.shift as i32 - extra as i32, false)
+    }
+
+    /// `y / x` scaled by `2^extra`, rounded to nearest (ties towards +inf).
+    ///
+    /// Saturates to the `i64` range.
+    #[inline]
+    #[must_use]
+    pub fn mul_round(self, y: i64, extra: u32) -> i64 {
+        let p = y as i128 * self.mantissa as i128;
+        shift_saturate(p, self.shift as i32 - extra as i32, true)
+    }
+
+    /// `y / x` scaled by `2^extra` for an `i128` numerator, rounded to
+    /// nearest with ties to even; saturates to the `i64` range.
+    #[inline]
+    #[must_use]
+    pub(crate) fn mul_half_even_i128(self, y: i128, extra: u32) -> i64 {
+        // |y| < 2^90 keeps the product inside i128.
+        let y = y.clamp(-(1i128 << 90), 1i128 << 90);
+        let p = y * self.mantissa as i128;
+        let s = self.shift as i32 - extra as i32;
+        let v = if s > 0 {
+            super::fixed_point::round_shift_half_even_i128(p, s as u32)
+        } else {
+            p.checked_shl((-s) as u32).unwrap_or(p)
+        };
+        v.clamp(i64::MIN as i128, i64::MAX as i128) as i64
+    }
+}
+
+fn shift_saturate(p: i128, s: i32, round: bool) -> i64 {
+    let v = if s > 0 {
+        let s = s as u32;
+        if round {
+            super::fixed_point::round_shift_i128(p, s)
+        } else {
+            p >> s
+        }
+    } else if s > -64 {
+        let s = (-s) as u32;
+        if p.unsigned_abs() >> (126 - s) != 0 {
+            if p < 0 {
+                i128::MIN
+            } else {
+                i128::MAX
+            }
+        } else {
+            p << s
+        }
+    } else if p == 0 {
+        0
+    } else if p < 0 {
+        i128::MIN
+    } else {
+        i128::MAX
+    };
+    v.clamp(i64::MIN as i128, i64::MAX as i128) as i64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn check(x: u64) {
+        let r = Reciprocal::of(x).unwrap();
+        let approx = r.mantissa as f64 / 2f64.powi(r.shift as i32);
+        let exact = 1.0 / x as f64;
+        assert!(((approx - exact) / exact).abs() < 2f64.powi(-30), "x = {x}: {approx} vs {exact}");
+    }
+
+    #[test]
+    fn relative_error_below_2_pow_minus_30() {
+        for x in 1..20_000u64 {
+            check(x);
+        }
+        let mut s = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..20_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            check((s >> (s % 60)).max(1));
+        }
+        check(u64::MAX);
+    }
+
+    #[test]
+    fn powers_of_two_are_exact() {
+        for k in 0..63 {
+            let r = Reciprocal::of(1 << k).unwrap();
+            assert_eq!(r.mul_floor(1 << 62, 0), 1 << (62 - k));
+            assert_eq!(r.mul_floor(-(1 << 40), 0), -(1i64 << 40) >> k);
+        }
+        assert_eq!(Reciprocal::of(1).unwrap(), Reciprocal::ONE);
+        assert_eq!(Reciprocal::of(0), None);
+    }
+
+    #[test]
+    fn quotients() {
+        let r = Reciprocal::of(3).unwrap();
+        assert_eq!(r.mul_round(300, 0), 100);
+        assert_eq!(r.mul_round(-300, 0), -100);
+        assert_eq!(r.mul_floor(10, 0), 3);
+        assert_eq!(r.mul_floor(-10, 0), -4);
+        assert_eq!(r.mul_round(1, 16), 21845);
+        assert_eq!(r.mul_half_even_i128(3 * 7, 0), 7);
+        // Saturation instead of overflow.
+        assert_eq!(Reciprocal::ONE.mul_floor(i64::MAX, 10), i64::MAX);
+        assert_eq!(Reciprocal::ONE.mul_floor(i64::MIN, 10), i64::MIN);
+    }
+}

@@ -1,0 +1,140 @@
+//! Sine, cosine and tangent in fixed point.
+//!
+//! fixel builds rotation and projection matrices from angles without any
+//! floating point, so the same angle gives the same matrix bits on a
+//! Cortex-M0 (no FPU), a Cortex-M4 and a desktop. `micromath`'s `f32`
+//! approximations are off by up to about 1e-3 — far more than the 1.5e-5
+//! step of [`Fx`] — and soft-float is slow on an M0, so none is used here.
+//!
+//! Method: the angle (radians, [`Fx`]) is multiplied by `2/pi` in 64.61 bits
+//! to get the quadrant and a 0.30 fraction of a quarter turn; `sin` and `cos`
+//! of the remaining angle `r` in [0, pi/2) come from their Taylor series to
+//! `r^13` and `r^14` (truncation error below 6e-8) evaluated by Horner's rule
+//! in 2.30 fixed point. Results are within one [`Fx`] step of the exact value.
+
+use super::fixed_point::{saturate_i32, Fx};
+
+/// `2/pi` in 0.61 fixed point.
+const TWO_OVER_PI_Q61: i128 = 1_467_945_251_641_000_613; // round(2/pi * 2^61)
+/// `pi/2` in 2.30 fixed point.
+const HALF_PI_Q30: i64 = 1_686_629_713; // round(pi/2 * 2^30)
+const Q: u32 = 30;
+
+/// pi in [`Fx`].
+pub const PI: Fx = Fx::from_bits(205_887); // round(pi * 2^16)
+/// pi / 2 in [`Fx`].
+pub const FRAC_PI_2: Fx = Fx::from_bits(102_944);
+/// pi / 4 in [`Fx`].
+pub const FRAC_PI_4: Fx = Fx::from_bits(51_472);
+/// 2 pi in [`Fx`].
+pub const TAU: Fx = Fx::from_bits(411_775);
+
+#[inline]
+fn mul_q30(a: i64, b: i64) -> i64 {
+    (a * b + (1 << (Q - 1))) >> Q
+}
+
+/// `(sin r, cos r)` in 2.30 for `r` in [0, pi/2] given in 2.30.
+fn sin_cos_q30(r: i64) -> (i64, i64) {
+    let one = 1i64 << Q;
+    let r2 = mul_q30(r, r);
+    // sin r = r (1 - r^2/(2*3) (1 - r^2/(4*5) (1 - ... )))
+    let mut s = one;
+    for k in [12i64, 10, 8, 6, 4, 2] {
+        s = one - mul_q30(r2, s) / ((k) * (k + 1));
+    }
+    let sin = mul_q30(r, s);
+    // cos r = 1 - r^2/(1*2) (1 - r^2/(3*4) (1 - ... ))
+    let mut c = one;
+    for k in [13i64, 11, 9, 7, 5, 3, 1] {
+        c = one - mul_q30(r2, c) / (k * (k + 1));
+    }
+    (sin, c)
+}
+
+/// `(sin a, cos a)` for an angle `a` in radians; within one step of exact.
+#[must_use]
+pub fn sin_cos(angle: Fx) -> (Fx, Fx) {
+    // Quarter turns in 64.77 fixed point (16 + 61 fractional bits).
+    let turns = angle.to_bits() as i128 * TWO_OVER_PI_Q61;
+    let quadrant = ((turns >> 77) & 3) as u8;
+    let frac = ((turns >> (77 - Q)) & ((1 << Q) - 1)) as i64; // 0.30 of a quarter turn
+    let r = (frac * HALF_PI_Q30) >> Q;
+    let (s, c) = sin_cos_q30(r);
+    let (s, c) = match quadrant {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    };
+    let to_fx = |v: i64| Fx::from_bits(saturate_i32((v + (1 << 13)) >> 14));
+    (to_fx(s), to_fx(c))
+}
+
+/// `sin a` for an angle in radians.
+#[must_use]
+pub fn sin(angle: Fx) -> Fx {
+    sin_cos(angle).0
+}
+
+/// `cos a` for an angle in radians.
+#[must_use]
+pub fn cos(angle: Fx) -> Fx {
+    sin_cos(angle).1
+}
+
+/// `tan a`, saturating near odd multiples of pi/2.
+#[must_use]
+pub fn tan(angle: Fx) -> Fx {
+    let (s, c) = sin_cos(angle);
+    super::fixed_point::checked_div(s, c).unwrap_or(if s >= Fx::ZERO { Fx::MAX } else { Fx::MIN })
+}
+
+/// Degrees to radians: `deg * pi / 180`, rounded.
+#[must_use]
+pub fn to_radians(degrees: Fx) -> Fx {
+    // pi/180 in 0.40 fixed point.
+    const PI_OVER_180_Q40: i128 = 19_190_098_069; // round(pi/180 * 2^40)
+    let v = (degrees.to_bits() as i128 * PI_OVER_180_Q40 + (1 << 39)) >> 40;
+    Fx::from_bits(v as i32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constants_match_f64() {
+        for (c, v) in [
+            (PI, core::f64::consts::PI),
+            (FRAC_PI_2, core::f64::consts::FRAC_PI_2),
+            (FRAC_PI_4, core::f64::consts::FRAC_PI_4),
+            (TAU, core::f64::consts::TAU),
+        ] {
+            assert_eq!(c, Fx::from_num(v));
+        }
+        let two_over_pi = TWO_OVER_PI_Q61 as f64 / 2f64.powi(61);
+        assert!((two_over_pi - 2.0 / core::f64::consts::PI).abs() < 1e-16);
+    }
+
+    #[test]
+    fn within_one_step_of_f64() {
+        let step = 1.0 / 65536.0;
+        for raw in (-2_000_000i32..2_000_000).step_by(97).chain([0, 1, -1, i32::MAX, i32::MIN]) {
+            let a = Fx::from_bits(raw);
+            let (s, c) = sin_cos(a);
+            let x = a.to_num::<f64>();
+            assert!((s.to_num::<f64>() - x.sin()).abs() <= step, "sin {x}");
+            assert!((c.to_num::<f64>() - x.cos()).abs() <= step, "cos {x}");
+        }
+    }
+
+    #[test]
+    fn exact_at_quadrant_points() {
+        assert_eq!(sin_cos(Fx::ZERO), (Fx::ZERO, Fx::ONE));
+        let (s, c) = sin_cos(FRAC_PI_2);
+        assert_eq!((s, c.abs() <= Fx::DELTA), (Fx::ONE, true));
+        assert_eq!(to_radians(Fx::from_num(180)), PI);
+        assert!((tan(FRAC_PI_4) - Fx::ONE).abs() <= Fx::DELTA);
+    }
+}
