@@ -7,10 +7,13 @@
 //!   it and pairs with the `_lh` projections.
 //! - **OpenGL (right-handed)**: eye space looks along `-z` with `y` up;
 //!   [`Mat4::try_look_at_rh`] builds it and pairs with the `_rh` projections.
+//!
+//! The bases are built in [`Fx64`] so the rotation keeps 30 significant bits.
 
-use super::fixed_point::{from_wide, saturate_i32, Fx};
+use super::fixed_point::round_shift_i128;
 use super::mat4::Mat4;
 use super::vec::Vec3;
+use super::wide::{saturate_i64, DVec3, DVec4, Fx64, FX64_FRAC_BITS};
 
 impl Mat4 {
     /// The viewing transform of lecture 2 for a viewpoint `c` and a view
@@ -27,13 +30,14 @@ impl Mat4 {
     /// undefined, as in the notes).
     #[must_use]
     pub fn try_view_from_direction(c: Vec3, d: Vec3) -> Option<Self> {
-        let w = d.try_normalize()?;
-        let u = Vec3::new(w.z, Fx::ZERO, -w.x).try_normalize()?;
-        // q scaled by v^2: (-dx dy, dx^2 + dz^2, -dz dy), in 32.32.
-        let (dx, dy, dz) = (w.x.to_bits() as i64, w.y.to_bits() as i64, w.z.to_bits() as i64);
-        let q = Vec3::new(from_wide(-dx * dy), from_wide(dx * dx + dz * dz), from_wide(-dz * dy));
+        let w = DVec3::from_vec3(d).try_normalize()?;
+        let u = DVec3::new(w.z, Fx64::ZERO, -w.x).try_normalize()?;
+        // q scaled by v^2: (-dx dy, dx^2 + dz^2, -dz dy).
+        let m = |a: Fx64, b: Fx64| a.to_bits() as i128 * b.to_bits() as i128;
+        let n = |v: i128| Fx64::from_bits(saturate_i64(round_shift_i128(v, FX64_FRAC_BITS)));
+        let q = DVec3::new(n(-m(w.x, w.y)), n(m(w.x, w.x) + m(w.z, w.z)), n(-m(w.z, w.y)));
         let v = q.try_normalize()?;
-        Some(Self::from_basis_rows(u, v, w, c))
+        Some(Self::from_basis_rows(u, v, w, DVec3::from_vec3(c)))
     }
 
     /// OpenGL's `gluLookAt`: right-handed, the result looks along `-z` with
@@ -44,36 +48,46 @@ impl Mat4 {
     /// `eye = target` or `up` is parallel to the view direction.
     #[must_use]
     pub fn try_look_at_rh(eye: Vec3, target: Vec3, up: Vec3) -> Option<Self> {
-        let f = (target - eye).try_normalize()?;
-        let s = f.cross(up).try_normalize()?;
+        let e = DVec3::from_vec3(eye);
+        let f = (DVec3::from_vec3(target) - e).try_normalize()?;
+        let s = f.cross(DVec3::from_vec3(up)).try_normalize()?;
         let u = s.cross(f);
-        Some(Self::from_basis_rows(s, u, -f, eye))
+        Some(Self::from_basis_rows(s, u, -f, e))
     }
 
     /// The change of axes of lecture 2: rows `(u, -C.u)`, `(v, -C.v)`,
     /// `(w, -C.w)`, `(0, 0, 0, 1)` for an orthonormal basis `u, v, w` and a
     /// new origin `c`.
     #[must_use]
-    pub fn from_basis_rows(u: Vec3, v: Vec3, w: Vec3, c: Vec3) -> Self {
-        let t = |a: Vec3| Fx::from_bits(saturate_i32(-(super::fixed_point::round_shift(a.dot_wide(c), 16))));
-        Self::from_rows([
+    pub fn from_basis_rows(u: DVec3, v: DVec3, w: DVec3, c: DVec3) -> Self {
+        let t = |a: DVec3| -a.dot(c);
+        Self::from_rows_wide([
             [u.x, u.y, u.z, t(u)],
             [v.x, v.y, v.z, t(v)],
             [w.x, w.y, w.z, t(w)],
-            [Fx::ZERO, Fx::ZERO, Fx::ZERO, Fx::ONE],
+            DVec4::new(Fx64::ZERO, Fx64::ZERO, Fx64::ZERO, Fx64::ONE).to_array(),
         ])
+    }
+}
+
+impl DVec4 {
+    /// The components as an array.
+    #[must_use]
+    pub const fn to_array(self) -> [Fx64; 4] {
+        [self.x, self.y, self.z, self.w]
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Fx;
 
     fn v3(x: f32, y: f32, z: f32) -> Vec3 {
         Vec3::from_f32(x, y, z)
     }
     fn close(a: Vec3, b: Vec3) -> bool {
-        (a - b).length() <= Fx::from_bits(8)
+        (a - b).length() <= Fx::from_bits(2)
     }
 
     #[test]
@@ -81,17 +95,13 @@ mod tests {
         let c = v3(1.0, 2.0, 3.0);
         let d = v3(-2.0, -1.0, 2.0);
         let m = Mat4::try_view_from_direction(c, d).unwrap();
-        // The viewpoint goes to the origin, the view direction to +z.
-        assert!(close(m.transform_point(c).truncate(), Vec3::ZERO));
-        let ahead = m.transform_point(c + d).truncate();
+        assert!(close(m.transform_point3(c), Vec3::ZERO));
+        let ahead = m.transform_point3(c + d);
         assert!(close(ahead, v3(0.0, 0.0, 3.0)), "{ahead:?}");
-        // The vertical stays up: world +y maps to a vector with positive y
-        // and no horizontal (x) component.
+        // The vertical stays up: world +y has positive y and no x component.
         let up = m.transform_vector(Vec3::Y);
-        assert!(up.y > Fx::ZERO && up.x.abs() <= Fx::from_bits(2), "{up:?}");
-        // Looking along +z from the origin is the identity.
-        let i = Mat4::try_view_from_direction(Vec3::ZERO, Vec3::Z).unwrap();
-        assert_eq!(i, Mat4::IDENTITY);
+        assert!(up.y > Fx::ZERO && up.x.abs() <= Fx::from_bits(1), "{up:?}");
+        assert_eq!(Mat4::try_view_from_direction(Vec3::ZERO, Vec3::Z).unwrap(), Mat4::IDENTITY);
         assert_eq!(Mat4::try_view_from_direction(c, Vec3::Y), None);
     }
 
@@ -100,7 +110,7 @@ mod tests {
         let m = Mat4::try_look_at_rh(v3(0.0, 0.0, 5.0), Vec3::ZERO, Vec3::Y).unwrap();
         assert_eq!(m, Mat4::from_translation(v3(0.0, 0.0, -5.0)));
         let m = Mat4::try_look_at_rh(v3(3.0, 4.0, 5.0), v3(1.0, 1.0, 1.0), Vec3::Y).unwrap();
-        let t = m.transform_point(v3(1.0, 1.0, 1.0)).truncate();
+        let t = m.transform_point3(v3(1.0, 1.0, 1.0));
         let dist = v3(2.0, 3.0, 4.0).length();
         assert!(close(t, Vec3::new(Fx::ZERO, Fx::ZERO, -dist)), "{t:?}");
         assert_eq!(Mat4::try_look_at_rh(Vec3::ZERO, Vec3::ZERO, Vec3::Y), None);

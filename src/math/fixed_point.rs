@@ -147,7 +147,7 @@ pub const fn round_shift_half_even_i128(v: i128, shift: u32) -> i128 {
 /// The product of two [`Fx`] values, rounded and saturated.
 #[inline]
 #[must_use]
-pub fn mul(a: Fx, b: Fx) -> Fx {
+pub const fn mul(a: Fx, b: Fx) -> Fx {
     let p = a.to_bits() as i64 * b.to_bits() as i64;
     Fx::from_bits(saturate_i32(round_shift(p, FX_FRAC_BITS)))
 }

@@ -2,21 +2,24 @@
 //!
 //! Stored column-major (`cols[j]` is column `j`), multiplied as `M * v` with
 //! `v` a column vector, exactly as the matrices are written in the course
-//! notes. The constructors for transforms, views and projections live in
-//! [`transform`](super::transform), [`camera`](super::camera) and
-//! [`projection`](super::projection).
+//! notes. Entries are [`Fx64`] (32.32): a composed model-view-projection
+//! matrix keeps about 30 significant bits, which the sub-pixel precision of
+//! the rasterizer needs. The constructors for transforms, views and
+//! projections live in [`transform`](super::transform),
+//! [`camera`](super::camera) and [`projection`](super::projection).
 
-use super::fixed_point::{saturate_i32, Fx, FX_FRAC_BITS};
+use super::fixed_point::{round_shift_i128, Fx, FX_FRAC_BITS};
 use super::vec::{Vec3, Vec4};
+use super::wide::{div_shift_round, narrow, saturate_i64, widen, DVec4, Fx64, FX64_FRAC_BITS};
 use core::ops::Mul;
 
-/// A 4x4 matrix of [`Fx`], column-major, for column vectors (`M * v`).
+/// A 4x4 matrix of [`Fx64`], column-major, for column vectors (`M * v`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Mat4 {
     /// The four columns: the images of the x, y, z axes and of the origin
     /// (lecture 2: "the columns are the original axis system after
     /// transforming").
-    pub cols: [Vec4; 4],
+    pub cols: [DVec4; 4],
 }
 
 impl Default for Mat4 {
@@ -25,53 +28,69 @@ impl Default for Mat4 {
     }
 }
 
-const O: Fx = Fx::ZERO;
-const I: Fx = Fx::ONE;
+const O: Fx64 = Fx64::ZERO;
+const I: Fx64 = Fx64::ONE;
 
 impl Mat4 {
     /// The identity matrix.
-    pub const IDENTITY: Self =
-        Self::from_cols(Vec4::new(I, O, O, O), Vec4::new(O, I, O, O), Vec4::new(O, O, I, O), Vec4::new(O, O, O, I));
+    pub const IDENTITY: Self = Self::from_cols(
+        DVec4::new(I, O, O, O),
+        DVec4::new(O, I, O, O),
+        DVec4::new(O, O, I, O),
+        DVec4::new(O, O, O, I),
+    );
 
     /// The zero matrix.
-    pub const ZERO: Self = Self::from_cols(Vec4::ZERO, Vec4::ZERO, Vec4::ZERO, Vec4::ZERO);
+    pub const ZERO: Self = Self::from_cols(DVec4::ZERO, DVec4::ZERO, DVec4::ZERO, DVec4::ZERO);
 
     /// Builds a matrix from its four columns.
     #[inline]
     #[must_use]
-    pub const fn from_cols(c0: Vec4, c1: Vec4, c2: Vec4, c3: Vec4) -> Self {
+    pub const fn from_cols(c0: DVec4, c1: DVec4, c2: DVec4, c3: DVec4) -> Self {
         Self { cols: [c0, c1, c2, c3] }
     }
 
-    /// Builds a matrix from rows, the way matrices are printed in the notes.
+    /// Builds a matrix from rows of [`Fx64`], the way matrices are printed in
+    /// the notes.
     #[must_use]
-    pub const fn from_rows(r: [[Fx; 4]; 4]) -> Self {
+    pub const fn from_rows_wide(r: [[Fx64; 4]; 4]) -> Self {
         Self::from_cols(
-            Vec4::new(r[0][0], r[1][0], r[2][0], r[3][0]),
-            Vec4::new(r[0][1], r[1][1], r[2][1], r[3][1]),
-            Vec4::new(r[0][2], r[1][2], r[2][2], r[3][2]),
-            Vec4::new(r[0][3], r[1][3], r[2][3], r[3][3]),
+            DVec4::new(r[0][0], r[1][0], r[2][0], r[3][0]),
+            DVec4::new(r[0][1], r[1][1], r[2][1], r[3][1]),
+            DVec4::new(r[0][2], r[1][2], r[2][2], r[3][2]),
+            DVec4::new(r[0][3], r[1][3], r[2][3], r[3][3]),
         )
     }
 
-    /// Builds a matrix from rows of `f32` at the API edge (saturating, NaN
-    /// becomes zero; see [`fx`](super::fx)).
+    /// Builds a matrix from rows of [`Fx`] (widened exactly).
     #[must_use]
-    pub fn from_rows_f32(r: [[f32; 4]; 4]) -> Self {
-        let mut m = [[Fx::ZERO; 4]; 4];
-        for (row, src) in m.iter_mut().zip(r.iter()) {
-            for (e, s) in row.iter_mut().zip(src.iter()) {
-                *e = super::fx(*s);
-            }
+    pub const fn from_rows(r: [[Fx; 4]; 4]) -> Self {
+        let mut w = [[Fx64::ZERO; 4]; 4];
+        let mut i = 0;
+        while i < 16 {
+            w[i / 4][i % 4] = widen(r[i / 4][i % 4]);
+            i += 1;
         }
-        Self::from_rows(m)
+        Self::from_rows_wide(w)
     }
 
-    /// The entry in row `row` and column `col` (both 0..4; other values
-    /// are taken modulo 4).
+    /// Builds a matrix from rows of `f32` at the API edge (saturating, NaN
+    /// becomes zero).
+    #[must_use]
+    pub fn from_rows_f32(r: [[f32; 4]; 4]) -> Self {
+        let mut m = [[Fx64::ZERO; 4]; 4];
+        for (row, src) in m.iter_mut().zip(r.iter()) {
+            for (e, s) in row.iter_mut().zip(src.iter()) {
+                *e = if s.is_nan() { Fx64::ZERO } else { Fx64::saturating_from_num(*s) };
+            }
+        }
+        Self::from_rows_wide(m)
+    }
+
+    /// The entry in row `row` and column `col` (indices taken modulo 4).
     #[inline]
     #[must_use]
-    pub const fn get(&self, row: usize, col: usize) -> Fx {
+    pub const fn get(&self, row: usize, col: usize) -> Fx64 {
         let c = &self.cols[col & 3];
         match row & 3 {
             0 => c.x,
@@ -81,20 +100,20 @@ impl Mat4 {
         }
     }
 
-    /// Row `i` (taken modulo 4) as a vector.
+    /// Row `i` (taken modulo 4).
     #[inline]
     #[must_use]
-    pub const fn row(&self, i: usize) -> Vec4 {
-        Vec4::new(self.get(i, 0), self.get(i, 1), self.get(i, 2), self.get(i, 3))
+    pub const fn row(&self, i: usize) -> DVec4 {
+        DVec4::new(self.get(i, 0), self.get(i, 1), self.get(i, 2), self.get(i, 3))
     }
 
     /// The rows as arrays.
     #[must_use]
-    pub const fn to_rows(&self) -> [[Fx; 4]; 4] {
-        let mut out = [[Fx::ZERO; 4]; 4];
+    pub const fn to_rows(&self) -> [[Fx64; 4]; 4] {
+        let mut out = [[Fx64::ZERO; 4]; 4];
         let mut i = 0;
-        while i < 4 {
-            out[i] = self.row(i).to_array();
+        while i < 16 {
+            out[i / 4][i % 4] = self.get(i / 4, i % 4);
             i += 1;
         }
         out
@@ -106,21 +125,18 @@ impl Mat4 {
         Self::from_cols(self.row(0), self.row(1), self.row(2), self.row(3))
     }
 
-    /// `M * v`: each component is a sum of four products accumulated in
-    /// 32.32 and rounded once.
+    /// `M * v` for a [`Vec4`]: each component is a sum of four exact products
+    /// (48 fractional bits) rounded once to 32.32.
     #[inline]
     #[must_use]
-    pub fn mul_vec4(&self, v: Vec4) -> Vec4 {
+    pub fn mul_vec4(&self, v: Vec4) -> DVec4 {
         let [c0, c1, c2, c3] = self.cols;
-        let (x, y, z, w) = (v.x.to_bits() as i64, v.y.to_bits() as i64, v.z.to_bits() as i64, v.w.to_bits() as i64);
-        let row = |a: Fx, b: Fx, c: Fx, d: Fx| {
-            let acc = (a.to_bits() as i64 * x)
-                .saturating_add(b.to_bits() as i64 * y)
-                .saturating_add(c.to_bits() as i64 * z)
-                .saturating_add(d.to_bits() as i64 * w);
-            super::fixed_point::from_wide(acc)
+        let (x, y, z, w) = (v.x.to_bits() as i128, v.y.to_bits() as i128, v.z.to_bits() as i128, v.w.to_bits() as i128);
+        let row = |a: Fx64, b: Fx64, c: Fx64, d: Fx64| {
+            let acc = a.to_bits() as i128 * x + b.to_bits() as i128 * y + c.to_bits() as i128 * z + d.to_bits() as i128 * w;
+            Fx64::from_bits(saturate_i64(round_shift_i128(acc, FX_FRAC_BITS)))
         };
-        Vec4::new(
+        DVec4::new(
             row(c0.x, c1.x, c2.x, c3.x),
             row(c0.y, c1.y, c2.y, c3.y),
             row(c0.z, c1.z, c2.z, c3.z),
@@ -128,62 +144,97 @@ impl Mat4 {
         )
     }
 
-    /// Transforms a point `(x, y, z, 1)`; returns the homogeneous result.
+    /// `M * v` for a [`DVec4`], 64 fractional bits rounded once (saturating).
+    #[must_use]
+    pub fn mul_dvec4(&self, v: DVec4) -> DVec4 {
+        let r = |i: usize| Fx64::from_bits(saturate_i64(round_shift_i128(self.row(i).dot_wide(v), FX64_FRAC_BITS)));
+        DVec4::new(r(0), r(1), r(2), r(3))
+    }
+
+    /// Transforms the point `(x, y, z, 1)`.
     #[inline]
     #[must_use]
-    pub fn transform_point(&self, p: Vec3) -> Vec4 {
+    pub fn transform_point(&self, p: Vec3) -> DVec4 {
         self.mul_vec4(p.to_point())
     }
 
-    /// Transforms a direction `(x, y, z, 0)`: translation does not apply.
+    /// Transforms a point and narrows `x, y, z` to a [`Vec3`] (for affine
+    /// matrices, whose `w` stays 1).
+    #[inline]
+    #[must_use]
+    pub fn transform_point3(&self, p: Vec3) -> Vec3 {
+        self.transform_point(p).truncate()
+    }
+
+    /// Transforms a direction `(x, y, z, 0)` (translation does not apply),
+    /// narrowed to a [`Vec3`].
     #[inline]
     #[must_use]
     pub fn transform_vector(&self, v: Vec3) -> Vec3 {
         self.mul_vec4(v.to_direction()).truncate()
     }
 
-    /// Transforms a point and divides by `w` (projection to Cartesian);
-    /// `None` when the transformed `w` is zero.
+    /// Transforms a point and divides by `w`; `None` when `w` is zero.
     #[must_use]
     pub fn project_point(&self, p: Vec3) -> Option<Vec3> {
         self.transform_point(p).try_to_cartesian()
     }
 
-    /// The determinant, exact up to the final rounding, saturated to [`Fx`].
+    /// The matrix with every entry narrowed to [`Fx`] and widened back
+    /// (what a 16.16 matrix would hold); used to compare precision.
     #[must_use]
-    pub fn determinant(&self) -> Fx {
-        let (_, det) = self.cofactors();
-        // det has 48 fractional bits.
-        let v = super::fixed_point::round_shift_i128(det, 32);
-        Fx::from_bits(saturate_i32(v.clamp(i64::MIN as i128, i64::MAX as i128) as i64))
+    pub fn rounded_to_fx(&self) -> Self {
+        let mut r = self.to_rows();
+        for row in r.iter_mut() {
+            for e in row.iter_mut() {
+                *e = widen(narrow(*e));
+            }
+        }
+        Self::from_rows_wide(r)
     }
 
-    /// The inverse, or `None` if the matrix is singular (or so close to
-    /// singular that the inverse leaves the [`Fx`] range).
+    /// The determinant, saturated to [`Fx64`].
+    #[must_use]
+    pub fn determinant(&self) -> Fx64 {
+        let (_, det, shifts) = self.cofactors();
+        // det(E) = det' 2^40 2^(sum s_i); the raw Fx64 value is that times 2^-96.
+        let e: i32 = shifts.iter().sum::<i32>() - 56;
+        let v = if e >= 0 { det.checked_shl(e as u32).unwrap_or(if det < 0 { i128::MIN } else { i128::MAX }) } else { round_shift_i128(det, (-e).min(127) as u32) };
+        Fx64::from_bits(saturate_i64(v))
+    }
+
+    /// The inverse, or `None` if the matrix is singular (or its inverse leaves
+    /// the [`Fx64`] range).
     ///
-    /// Computed from exact `i128` cofactors and one rounded division per
-    /// entry, so for well-conditioned matrices `M * M^-1` is the identity to
-    /// within a few steps.
+    /// Each row is first scaled by a power of two so its largest entry has 40
+    /// significant bits (exact, and undone afterwards), then the cofactors are
+    /// formed exactly in `i128` and each entry takes one rounded division:
+    /// for well-conditioned matrices `M * M^-1` is the identity to within a
+    /// few 2^-32.
     #[must_use]
     pub fn try_inverse(&self) -> Option<Self> {
-        let (cof, det) = self.cofactors();
+        let (cof, det, shifts) = self.cofactors();
         if det == 0 {
             return None;
         }
-        let mut out = [[Fx::ZERO; 4]; 4];
+        let mut out = [[Fx64::ZERO; 4]; 4];
         for (i, row) in out.iter_mut().enumerate() {
             for (j, e) in row.iter_mut().enumerate() {
-                // inverse[i][j] = cofactor[j][i] / det. cof has 32 fractional
-                // bits, det 48; shift the numerator by 32 for a 16-bit result.
-                let n = cof[j][i].checked_shl(32)?;
-                let q = div_round_i128(n, det);
-                if q > i32::MAX as i128 || q < i32::MIN as i128 {
+                // E^-1 = A^-1 D with A = D E, D = diag(2^-s): entry (i, j) is
+                // adj(A)[i][j] / det(A) * 2^-s_j, and raw Fx64 adds 2^64.
+                let k = 64 - shifts[j];
+                let q = if k >= 0 {
+                    div_shift_round(cof[j][i], det, k as u32)?
+                } else {
+                    round_shift_i128(div_shift_round(cof[j][i], det, 0)?, (-k) as u32)
+                };
+                if q > i64::MAX as i128 || q < i64::MIN as i128 {
                     return None;
                 }
-                *e = Fx::from_bits(q as i32);
+                *e = Fx64::from_bits(q as i64);
             }
         }
-        Some(Self::from_rows(out))
+        Some(Self::from_rows_wide(out))
     }
 
     /// The inverse, or the zero matrix if it has none.
@@ -192,30 +243,43 @@ impl Mat4 {
         self.try_inverse().unwrap_or(Self::ZERO)
     }
 
-    /// Cofactor matrix (32 fractional bits) and determinant (48 bits).
-    fn cofactors(&self) -> ([[i128; 4]; 4], i128) {
+    /// For `A = D E` (each row of the raw entries `E` scaled by `2^-s_i` so
+    /// its largest entry has 40 bits): the cofactors of `A` divided by 2^40
+    /// (so `cof[r][c]` is the cofactor of entry `(r, c)`), `det(A) / 2^40`,
+    /// and the shifts `s_i`.
+    fn cofactors(&self) -> ([[i128; 4]; 4], i128, [i32; 4]) {
         let m = self.to_rows();
-        let a = |r: usize, c: usize| m[r][c].to_bits() as i128;
+        let mut a = [[0i128; 4]; 4];
+        let mut shifts = [0i32; 4];
+        for r in 0..4 {
+            let max = m[r].iter().map(|e| e.to_bits().unsigned_abs()).max().unwrap_or(0);
+            let s = if max == 0 { 0 } else { (64 - max.leading_zeros()) as i32 - 40 };
+            shifts[r] = s;
+            for c in 0..4 {
+                let v = m[r][c].to_bits() as i128;
+                a[r][c] = if s >= 0 { round_shift_i128(v, s as u32) } else { v << (-s) as u32 };
+            }
+        }
         let mut cof = [[0i128; 4]; 4];
         for (r, row) in cof.iter_mut().enumerate() {
             for (c, e) in row.iter_mut().enumerate() {
-                let rs = rows_except(r);
-                let cs = rows_except(c);
-                // 3x3 minor: 48 fractional bits, |minor| < 2^96.
-                let minor = a(rs[0], cs[0]) * (a(rs[1], cs[1]) * a(rs[2], cs[2]) - a(rs[1], cs[2]) * a(rs[2], cs[1]))
-                    - a(rs[0], cs[1]) * (a(rs[1], cs[0]) * a(rs[2], cs[2]) - a(rs[1], cs[2]) * a(rs[2], cs[0]))
-                    + a(rs[0], cs[2]) * (a(rs[1], cs[0]) * a(rs[2], cs[1]) - a(rs[1], cs[1]) * a(rs[2], cs[0]));
-                let minor = super::fixed_point::round_shift_i128(minor, FX_FRAC_BITS);
+                let rs = others(r);
+                let cs = others(c);
+                let g = |i: usize, j: usize| a[rs[i]][cs[j]];
+                // |minor| < 6 * 2^120.
+                let minor = g(0, 0) * (g(1, 1) * g(2, 2) - g(1, 2) * g(2, 1)) - g(0, 1) * (g(1, 0) * g(2, 2) - g(1, 2) * g(2, 0))
+                    + g(0, 2) * (g(1, 0) * g(2, 1) - g(1, 1) * g(2, 0));
+                let minor = round_shift_i128(minor, 40);
                 *e = if (r + c) % 2 == 0 { minor } else { -minor };
             }
         }
-        // |det| < 4 * 2^31 * 2^80 = 2^113.
-        let det = (0..4).map(|c| a(0, c) * cof[0][c]).sum();
-        (cof, det)
+        // |det| < 4 * 2^40 * 2^83.
+        let det = (0..4).map(|c| a[0][c] * cof[0][c]).sum();
+        (cof, det, shifts)
     }
 }
 
-const fn rows_except(i: usize) -> [usize; 3] {
+const fn others(i: usize) -> [usize; 3] {
     match i {
         0 => [1, 2, 3],
         1 => [0, 2, 3],
@@ -224,36 +288,33 @@ const fn rows_except(i: usize) -> [usize; 3] {
     }
 }
 
-fn div_round_i128(n: i128, d: i128) -> i128 {
-    let neg = (n < 0) != (d < 0);
-    let (n, d) = (n.unsigned_abs(), d.unsigned_abs());
-    let q = ((n + d / 2) / d) as i128;
-    if neg {
-        -q
-    } else {
-        q
-    }
-}
-
 impl Mul for Mat4 {
     type Output = Self;
-    /// The product `self * rhs` (apply `rhs` first). Each entry is a row-column
-    /// dot product accumulated in 32.32 and rounded once.
+    /// The product `self * rhs` (apply `rhs` first); each entry is exact
+    /// before one rounding to 32.32.
     fn mul(self, rhs: Self) -> Self {
         Self::from_cols(
-            self.mul_vec4(rhs.cols[0]),
-            self.mul_vec4(rhs.cols[1]),
-            self.mul_vec4(rhs.cols[2]),
-            self.mul_vec4(rhs.cols[3]),
+            self.mul_dvec4(rhs.cols[0]),
+            self.mul_dvec4(rhs.cols[1]),
+            self.mul_dvec4(rhs.cols[2]),
+            self.mul_dvec4(rhs.cols[3]),
         )
     }
 }
 
 impl Mul<Vec4> for Mat4 {
-    type Output = Vec4;
+    type Output = DVec4;
     #[inline]
-    fn mul(self, v: Vec4) -> Vec4 {
+    fn mul(self, v: Vec4) -> DVec4 {
         self.mul_vec4(v)
+    }
+}
+
+impl Mul<DVec4> for Mat4 {
+    type Output = DVec4;
+    #[inline]
+    fn mul(self, v: DVec4) -> DVec4 {
+        self.mul_dvec4(v)
     }
 }
 
@@ -261,13 +322,13 @@ impl Mul<Vec4> for Mat4 {
 pub(crate) mod tests {
     use super::*;
 
-    /// Largest entry-wise difference, in steps of 2^-16.
-    pub(crate) fn max_diff_steps(a: &Mat4, b: &Mat4) -> i64 {
+    /// Largest entry-wise difference, in units of 2^-32.
+    pub(crate) fn max_diff(a: &Mat4, b: &Mat4) -> i64 {
         let (a, b) = (a.to_rows(), b.to_rows());
-        let mut d = 0;
+        let mut d = 0i64;
         for r in 0..4 {
             for c in 0..4 {
-                d = d.max((a[r][c].to_bits() as i64 - b[r][c].to_bits() as i64).abs());
+                d = d.max((a[r][c].to_bits().saturating_sub(b[r][c].to_bits())).saturating_abs());
             }
         }
         d
@@ -275,50 +336,40 @@ pub(crate) mod tests {
 
     #[test]
     fn rows_and_columns() {
-        let m = Mat4::from_rows_f32([
-            [1.0, 2.0, 3.0, 4.0],
-            [5.0, 6.0, 7.0, 8.0],
-            [9.0, 10.0, 11.0, 12.0],
-            [13.0, 14.0, 15.0, 16.0],
-        ]);
-        assert_eq!(m.get(0, 3), Fx::from_num(4));
-        assert_eq!(m.cols[3], Vec4::from_f32(4.0, 8.0, 12.0, 16.0));
-        assert_eq!(m.transpose().get(0, 3), Fx::from_num(13));
-        assert_eq!(m * Vec4::from_f32(1.0, 0.0, 0.0, 1.0), Vec4::from_f32(5.0, 13.0, 21.0, 29.0));
-        assert_eq!(m.determinant(), Fx::ZERO);
+        let m = Mat4::from_rows_f32([[1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0], [9.0, 10.0, 11.0, 12.0], [13.0, 14.0, 15.0, 16.0]]);
+        assert_eq!(m.get(0, 3), Fx64::from_num(4));
+        assert_eq!(m.transpose().get(0, 3), Fx64::from_num(13));
+        assert_eq!(m * Vec4::from_f32(1.0, 0.0, 0.0, 1.0), DVec4::from_vec4(Vec4::from_f32(5.0, 13.0, 21.0, 29.0)));
+        assert_eq!(m.determinant(), Fx64::ZERO);
         assert_eq!(m.try_inverse(), None);
         assert_eq!(m.inverse_or_zero(), Mat4::ZERO);
     }
 
     #[test]
     fn general_inverse() {
-        let m = Mat4::from_rows_f32([
-            [2.0, 0.0, 1.0, 3.0],
-            [1.0, 3.0, 0.0, -1.0],
-            [0.0, 1.0, 4.0, 2.0],
-            [0.0, 0.0, 0.0, 1.0],
-        ]);
+        let m = Mat4::from_rows_f32([[2.0, 0.0, 1.0, 3.0], [1.0, 3.0, 0.0, -1.0], [0.0, 1.0, 4.0, 2.0], [0.0, 0.0, 0.0, 1.0]]);
         let inv = m.try_inverse().unwrap();
-        assert!(max_diff_steps(&(m * inv), &Mat4::IDENTITY) <= 2);
-        assert!(max_diff_steps(&(inv * m), &Mat4::IDENTITY) <= 2);
-        assert_eq!(m.determinant(), Fx::from_num(25));
+        assert!(max_diff(&(m * inv), &Mat4::IDENTITY) <= 4);
+        assert!(max_diff(&(inv * m), &Mat4::IDENTITY) <= 4);
+        assert_eq!(m.determinant(), Fx64::from_num(25));
+        // Large entries: scaled before the cofactors.
+        let big = Mat4::from_rows_f32([[20000.0, 0.0, 0.0, 1.0], [0.0, 0.001, 0.0, 0.0], [0.0, 0.0, 3.0, 0.0], [0.0, 0.0, 0.0, 1.0]]);
+        let inv = big.try_inverse().unwrap();
+        assert!((inv.get(0, 0).to_num::<f64>() - 1.0 / 20000.0).abs() < 1e-9);
+        assert!((inv.get(1, 1).to_num::<f64>() - 1.0 / big.get(1, 1).to_num::<f64>()).abs() < 1e-6);
     }
 
     #[test]
     fn extreme_entries_do_not_overflow() {
-        let m = Mat4::from_rows([
-            [Fx::MAX; 4],
-            [Fx::MIN; 4],
-            [Fx::MAX, Fx::MIN, Fx::MAX, Fx::MIN],
-            [Fx::MIN, Fx::MAX, Fx::MIN, Fx::MAX],
-        ]);
+        let mx = Fx64::MAX;
+        let mn = Fx64::MIN;
+        let m = Mat4::from_rows_wide([[mx; 4], [mn; 4], [mx, mn, mx, mn], [mn, mx, mn, mx]]);
         let _ = m.try_inverse();
         let _ = m.determinant();
         let _ = m * m;
-        let d = Mat4::from_rows([[Fx::MAX, O, O, O], [O, Fx::MAX, O, O], [O, O, Fx::MAX, O], [O, O, O, Fx::MAX]]);
-        let inv = d.try_inverse().unwrap();
-        assert_eq!(inv.get(0, 0), Fx::from_bits(2));
-        let tiny = Mat4::from_rows([[Fx::DELTA, O, O, O], [O, I, O, O], [O, O, I, O], [O, O, O, I]]);
-        assert_eq!(tiny.try_inverse(), None); // 65536 is outside the Fx range
+        let _ = m * Vec4::new(Fx::MAX, Fx::MIN, Fx::MAX, Fx::MIN);
+        let tiny = Mat4::from_rows_wide([[Fx64::DELTA, O, O, O], [O, I, O, O], [O, O, I, O], [O, O, O, I]]);
+        assert_eq!(tiny.try_inverse(), None); // 2^32 is outside the Fx64 range
+        let _ = narrow(Fx64::ZERO);
     }
 }

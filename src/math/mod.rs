@@ -5,6 +5,7 @@
 //! column-major storage; angles in radians; matrices compose right to left
 //! (`T * S` scales first).
 
+pub mod angle;
 pub mod camera;
 pub mod fixed_point;
 pub mod mat4;
@@ -13,10 +14,14 @@ pub mod reciprocal;
 pub mod transform;
 pub mod trig;
 pub mod vec;
+pub mod wide;
 pub mod window;
 
+pub use angle::Angle;
 pub use fixed_point::{fx, fx_bits, fx_int, try_fx, Fx, SubPixel};
 pub use mat4::Mat4;
+pub use projection::aspect_ratio;
 pub use reciprocal::Reciprocal;
 pub use vec::{Vec2, Vec3, Vec4};
+pub use wide::{DVec3, DVec4, Fx64};
 pub use window::{Normalisation, Window};

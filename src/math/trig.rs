@@ -30,56 +30,83 @@ pub const FRAC_PI_4: Fx = Fx::from_bits(51_472);
 pub const TAU: Fx = Fx::from_bits(411_775);
 
 #[inline]
-fn mul_q30(a: i64, b: i64) -> i64 {
+const fn mul_q30(a: i64, b: i64) -> i64 {
     (a * b + (1 << (Q - 1))) >> Q
 }
 
 /// `(sin r, cos r)` in 2.30 for `r` in [0, pi/2] given in 2.30.
-fn sin_cos_q30(r: i64) -> (i64, i64) {
+const fn sin_cos_q30(r: i64) -> (i64, i64) {
     let one = 1i64 << Q;
     let r2 = mul_q30(r, r);
     // sin r = r (1 - r^2/(2*3) (1 - r^2/(4*5) (1 - ... )))
     let mut s = one;
-    for k in [12i64, 10, 8, 6, 4, 2] {
-        s = one - mul_q30(r2, s) / ((k) * (k + 1));
+    let mut k = 12i64;
+    while k >= 2 {
+        s = one - mul_q30(r2, s) / (k * (k + 1));
+        k -= 2;
     }
     let sin = mul_q30(r, s);
     // cos r = 1 - r^2/(1*2) (1 - r^2/(3*4) (1 - ... ))
     let mut c = one;
-    for k in [13i64, 11, 9, 7, 5, 3, 1] {
+    let mut k = 13i64;
+    while k >= 1 {
         c = one - mul_q30(r2, c) / (k * (k + 1));
+        k -= 2;
     }
     (sin, c)
 }
 
 /// `(sin a, cos a)` for an angle `a` in radians; within one step of exact.
+///
+/// A `const fn`, so tables of vertices can be built at compile time.
 #[must_use]
-pub fn sin_cos(angle: Fx) -> (Fx, Fx) {
-    // Quarter turns in 64.77 fixed point (16 + 61 fractional bits).
-    let turns = angle.to_bits() as i128 * TWO_OVER_PI_Q61;
-    let quadrant = ((turns >> 77) & 3) as u8;
-    let frac = ((turns >> (77 - Q)) & ((1 << Q) - 1)) as i64; // 0.30 of a quarter turn
+pub const fn sin_cos(angle: Fx) -> (Fx, Fx) {
+    let (s, c) = quadrant_sin_cos_q30(super::wide::widen(angle).to_bits());
+    (Fx::from_bits(saturate_i32((s + (1 << 13)) >> 14)), Fx::from_bits(saturate_i32((c + (1 << 13)) >> 14)))
+}
+
+/// `(sin a, cos a)` as [`Fx64`](super::wide::Fx64), accurate to about
+/// 2^-30, for building matrices.
+#[must_use]
+pub const fn sin_cos_wide(angle: Fx) -> (super::wide::Fx64, super::wide::Fx64) {
+    sin_cos_of_wide(super::wide::widen(angle))
+}
+
+/// `(sin a, cos a)` of an [`Fx64`](super::wide::Fx64) angle in radians, as
+/// [`Fx64`](super::wide::Fx64), accurate to about 2^-30.
+#[must_use]
+pub const fn sin_cos_of_wide(angle: super::wide::Fx64) -> (super::wide::Fx64, super::wide::Fx64) {
+    let (s, c) = quadrant_sin_cos_q30(angle.to_bits());
+    (super::wide::Fx64::from_bits(s << 2), super::wide::Fx64::from_bits(c << 2))
+}
+
+/// `(sin a, cos a)` in 2.30 with the quadrant applied, for an angle in raw
+/// 32.32 radians.
+const fn quadrant_sin_cos_q30(angle: i64) -> (i64, i64) {
+    // Quarter turns in 64.93 fixed point (32 + 61 fractional bits);
+    // |angle| < 2^63 and 2/pi < 2^61 keep the product inside i128.
+    let turns = angle as i128 * TWO_OVER_PI_Q61;
+    let quadrant = ((turns >> 93) & 3) as u8;
+    let frac = ((turns >> (93 - Q)) & ((1 << Q) - 1)) as i64; // 0.30 of a quarter turn
     let r = (frac * HALF_PI_Q30) >> Q;
     let (s, c) = sin_cos_q30(r);
-    let (s, c) = match quadrant {
+    match quadrant {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
         _ => (-c, s),
-    };
-    let to_fx = |v: i64| Fx::from_bits(saturate_i32((v + (1 << 13)) >> 14));
-    (to_fx(s), to_fx(c))
+    }
 }
 
 /// `sin a` for an angle in radians.
 #[must_use]
-pub fn sin(angle: Fx) -> Fx {
+pub const fn sin(angle: Fx) -> Fx {
     sin_cos(angle).0
 }
 
 /// `cos a` for an angle in radians.
 #[must_use]
-pub fn cos(angle: Fx) -> Fx {
+pub const fn cos(angle: Fx) -> Fx {
     sin_cos(angle).1
 }
 

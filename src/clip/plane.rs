@@ -1,0 +1,167 @@
+//! Homogeneous clip planes and the clip volume.
+
+use crate::math::{DVec4, Fx, Vec4};
+use crate::setup::ClipSpace;
+use crate::Error;
+
+/// Guard-band factor: x and y are clipped against `|x|, |y| <= 2 w`, twice
+/// the viewport's half-size around its centre.
+///
+/// With viewports of at most 4096 pixels this keeps window coordinates
+/// within +-[`MAX_WINDOW_COORD`](crate::math::fixed_point::MAX_WINDOW_COORD).
+pub const GUARD_BAND: i32 = 2;
+
+/// Smallest `w` that reaches the divide: 1/4096 (16 steps of [`Fx`]).
+pub const W_MIN: Fx = Fx::from_bits(16);
+
+/// Maximum number of user clip planes.
+pub const MAX_USER_PLANES: usize = 6;
+
+/// Number of built-in planes (w, near, far, left, right, bottom, top).
+const BUILTIN_PLANES: usize = 7;
+
+/// A plane `H = (a, b, c, d)` in homogeneous clip space; the point
+/// `p = (x, y, z, w)` is inside when `H . p = a x + b y + c z + d w >= 0`
+/// (lecture 3: the sign tells the side, no normalisation needed).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ClipPlane {
+    /// The plane's coefficients.
+    pub h: Vec4,
+}
+
+impl ClipPlane {
+    /// A plane from its coefficients.
+    #[must_use]
+    pub const fn new(h: Vec4) -> Self {
+        Self { h }
+    }
+
+    /// The signed distance `H . p`, exact (48 fractional bits; not
+    /// normalised: only its sign and ratios are used).
+    #[inline]
+    #[must_use]
+    pub fn distance(&self, p: DVec4) -> i128 {
+        let h = self.h;
+        h.x.to_bits() as i128 * p.x.to_bits() as i128
+            + h.y.to_bits() as i128 * p.y.to_bits() as i128
+            + h.z.to_bits() as i128 * p.z.to_bits() as i128
+            + h.w.to_bits() as i128 * p.w.to_bits() as i128
+    }
+}
+
+/// A set of bits, one per plane of a [`ClipVolume`], set where a point is
+/// outside that plane.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Outcode(pub u16);
+
+impl Outcode {
+    /// Inside every plane.
+    pub const INSIDE: Self = Self(0);
+}
+
+/// The planes a primitive is clipped against: seven built-in ones, then the
+/// user's.
+///
+/// Built-in planes, in bit order: `w >= W_MIN`, near (`z >= -w` or
+/// `z >= 0`), far (`z <= w`), and the guard band `-G w <= x <= G w`,
+/// `-G w <= y <= G w` with `G =` [`GUARD_BAND`]. Their distances are simple
+/// sums in 32.32 units; user planes use [`ClipPlane::distance`]. Only ratios
+/// of distances to the same plane are ever formed, so the units may differ.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ClipVolume {
+    space: ClipSpace,
+    user: heapless::Vec<ClipPlane, MAX_USER_PLANES>,
+}
+
+impl ClipVolume {
+    /// The view volume of `space` with the guard band, and no user planes.
+    #[must_use]
+    pub fn new(space: ClipSpace) -> Self {
+        Self { space, user: heapless::Vec::new() }
+    }
+
+    /// Adds a user clip plane (in clip space); [`Error::CapacityExceeded`]
+    /// beyond [`MAX_USER_PLANES`].
+    pub fn add_plane(&mut self, p: ClipPlane) -> Result<(), Error> {
+        self.user.push(p).map_err(|_| Error::CapacityExceeded)
+    }
+
+    /// The user planes.
+    #[must_use]
+    pub fn user_planes(&self) -> &[ClipPlane] {
+        &self.user
+    }
+
+    /// Number of planes (built-in and user).
+    #[must_use]
+    pub fn len(&self) -> usize {
+        BUILTIN_PLANES + self.user.len()
+    }
+
+    /// Always false: the built-in planes are always there.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// Signed distance of `p` to plane `i` (negative outside).
+    #[inline]
+    #[must_use]
+    pub fn distance(&self, i: usize, p: DVec4) -> i128 {
+        let (x, y, z, w) = (p.x.to_bits() as i128, p.y.to_bits() as i128, p.z.to_bits() as i128, p.w.to_bits() as i128);
+        let g = GUARD_BAND as i128 * w;
+        match i {
+            0 => w - ((W_MIN.to_bits() as i128) << 16),
+            1 => match self.space {
+                ClipSpace::NegOneToOne => z + w,
+                ClipSpace::ZeroToOne => z,
+            },
+            2 => w - z,
+            3 => x + g,
+            4 => g - x,
+            5 => y + g,
+            6 => g - y,
+            _ => self.user.get(i - BUILTIN_PLANES).map_or(0, |u| u.distance(p)),
+        }
+    }
+
+    /// Which planes `p` is outside of.
+    #[inline]
+    #[must_use]
+    pub fn outcode(&self, p: DVec4) -> Outcode {
+        let mut code = 0u16;
+        for i in 0..self.len() {
+            if self.distance(i, p) < 0 {
+                code |= 1 << i;
+            }
+        }
+        Outcode(code)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f32, y: f32, z: f32, w: f32) -> DVec4 {
+        DVec4::from_vec4(Vec4::from_f32(x, y, z, w))
+    }
+
+    #[test]
+    fn outcodes() {
+        let v = ClipVolume::new(ClipSpace::NegOneToOne);
+        assert_eq!(v.outcode(p(0.0, 0.0, 0.0, 1.0)), Outcode::INSIDE);
+        assert_eq!(v.outcode(p(1.9, -1.9, 1.0, 1.0)), Outcode::INSIDE);
+        assert_eq!(v.outcode(p(2.5, 0.0, 0.0, 1.0)).0, 1 << 4);
+        assert_eq!(v.outcode(p(0.0, 0.0, -1.5, 1.0)).0, 1 << 1);
+        assert_eq!(v.outcode(p(0.0, 0.0, 0.0, -1.0)).0 & 1, 1);
+        let zo = ClipVolume::new(ClipSpace::ZeroToOne);
+        assert_eq!(zo.outcode(p(0.0, 0.0, -0.5, 1.0)).0, 1 << 1);
+        let mut u = v.clone();
+        for _ in 0..MAX_USER_PLANES {
+            u.add_plane(ClipPlane::new(Vec4::from_f32(1.0, 0.0, 0.0, 0.0))).unwrap();
+        }
+        assert_eq!(u.add_plane(ClipPlane::new(Vec4::ZERO)), Err(Error::CapacityExceeded));
+        assert_eq!(u.outcode(p(-0.5, 0.0, 0.0, 1.0)).0, 0b111111 << 7);
+    }
+}

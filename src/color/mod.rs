@@ -1,0 +1,13 @@
+//! Colour types and conversions.
+//!
+//! fixel stores pixels in embedded-graphics colour types ([`Rgb565`],
+//! [`Rgb888`], [`Gray8`]) so a finished buffer can go to any display driver
+//! unchanged, and adds [`Rgba8888`] for buffers with alpha. Conversions go
+//! through [`FromColor`], which rounds every channel to nearest.
+
+mod convert;
+mod rgba;
+
+pub use convert::{unorm8, FromColor};
+pub use embedded_graphics_core::pixelcolor::{Gray8, GrayColor, Rgb565, Rgb888, RgbColor};
+pub use rgba::Rgba8888;

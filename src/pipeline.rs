@@ -1,0 +1,452 @@
+//! The pipeline (lecture 4), wired together in one place:
+//!
+//! ```text
+//! vertex shader -> primitive assembly -> clip (homogeneous) -> divide + viewport
+//!   -> setup (cull, edges) -> rasterize (spans) -> early depth -> fragment shader -> write
+//! ```
+//!
+//! A [`Pipeline`] holds the two shaders and the fixed-function state; its
+//! `draw*` methods push vertex streams through the stages into a
+//! [`Framebuffer`]. Transformed vertices of indexed draws are kept in a
+//! [`VertexCache`] (post-transform cache) so a vertex shared by several
+//! triangles is shaded, tested against the clip planes and projected once.
+
+use crate::clip::{clip_segment, ClipPolygon, ClipVolume, Outcode};
+use crate::color::FromColor;
+use crate::fragment::FragmentShader;
+use crate::math::Fx;
+use crate::primitive::{Index, LineTopology, Topology};
+use crate::raster::{self, line, ProvokingVertex, RasterState};
+use crate::setup::{ClipSpace, TriangleSetup, Viewport, WindowVertex};
+use crate::target::{DepthFormat, Framebuffer, PixelRect};
+use crate::vertex::{ClipVertex, VertexShader};
+use crate::{Error, MAX_TARGET_SIZE};
+
+/// Counters of one draw call.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DrawStats {
+    /// Primitives assembled from the stream.
+    pub primitives: u32,
+    /// Vertex shader invocations (fewer than vertex uses when cached).
+    pub vertices_shaded: u32,
+    /// Primitives wholly outside one clip plane, dropped before setup.
+    pub rejected: u32,
+    /// Primitives that crossed a clip plane and were cut.
+    pub clipped: u32,
+    /// Triangles handed to the rasterizer (after clipping, before culling).
+    pub triangles_set_up: u32,
+    /// Triangles that produced a setup (not culled, degenerate or off-target).
+    pub triangles_rasterized: u32,
+    /// Fragments written (passed depth, not discarded).
+    pub fragments: u32,
+}
+
+impl DrawStats {
+    /// Adds another draw's counters.
+    pub fn accumulate(&mut self, o: &DrawStats) {
+        self.primitives += o.primitives;
+        self.vertices_shaded += o.vertices_shaded;
+        self.rejected += o.rejected;
+        self.clipped += o.clipped;
+        self.triangles_set_up += o.triangles_set_up;
+        self.triangles_rasterized += o.triangles_rasterized;
+        self.fragments += o.fragments;
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Slot<const N: usize> {
+    index: usize,
+    clip: ClipVertex<N>,
+    outcode: Outcode,
+    window: Option<WindowVertex<N>>,
+}
+
+/// A direct-mapped post-transform vertex cache of `S` entries, in caller
+/// memory: vertex `i` lives in slot `i % S`.
+///
+/// For a mesh drawn in row order (like a UV sphere), `S` a little above the
+/// row length makes almost every shared vertex a hit. Each draw starts with
+/// an empty cache.
+#[derive(Clone, Debug)]
+pub struct VertexCache<const N: usize, const S: usize> {
+    slots: [Slot<N>; S],
+}
+
+impl<const N: usize, const S: usize> Default for VertexCache<N, S> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize, const S: usize> VertexCache<N, S> {
+    const EMPTY: Slot<N> = Slot {
+        index: usize::MAX,
+        clip: ClipVertex { position: crate::math::DVec4::ZERO, varyings: [Fx::ZERO; N] },
+        outcode: Outcode::INSIDE,
+        window: None,
+    };
+
+    /// An empty cache. `S` must be at least 1 (checked at compile time).
+    #[must_use]
+    pub const fn new() -> Self {
+        const { assert!(S > 0, "a VertexCache needs at least one slot") };
+        Self { slots: [Self::EMPTY; S] }
+    }
+
+    fn clear(&mut self) {
+        for s in &mut self.slots {
+            s.index = usize::MAX;
+        }
+    }
+
+    fn slot<VS: VertexShader<N>>(
+        &mut self,
+        i: usize,
+        input: &VS::Input,
+        shader: &VS,
+        volume: &ClipVolume,
+        stats: &mut DrawStats,
+    ) -> &mut Slot<N> {
+        let k = i % S;
+        let s = &mut self.slots[k];
+        if s.index != i {
+            let clip = shader.shade(input);
+            stats.vertices_shaded += 1;
+            *s = Slot { index: i, clip, outcode: volume.outcode(clip.position), window: None };
+        }
+        s
+    }
+}
+
+/// A configured pipeline: vertex shader, fragment shader and fixed-function
+/// state.
+///
+/// # Example
+/// ```
+/// use fixel::prelude::*;
+///
+/// let mut pixels = [Rgb888::BLACK; 16 * 16];
+/// let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut pixels, 16, 16).unwrap());
+/// let vertices = [
+///     ClipVertex::from_vec4(Vec4::from_f32(-1.0, -1.0, 0.0, 1.0), [fx(1.0), fx(0.0), fx(0.0)]),
+///     ClipVertex::from_vec4(Vec4::from_f32(1.0, -1.0, 0.0, 1.0), [fx(0.0), fx(1.0), fx(0.0)]),
+///     ClipVertex::from_vec4(Vec4::from_f32(-1.0, 1.0, 0.0, 1.0), [fx(0.0), fx(0.0), fx(1.0)]),
+/// ];
+/// let pipeline = Pipeline::new(PassThrough, VertexColor::<Rgb888>::new());
+/// let stats = pipeline.draw(&mut fb, &vertices, Topology::TriangleList).unwrap();
+/// // The lower-left half: 0 + 1 + ... + 15 pixels. Centres on the diagonal
+/// // belong to the other half by the top-left rule.
+/// assert_eq!(stats.fragments, 120);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Pipeline<VS, FS> {
+    /// The vertex shader (and its uniforms).
+    pub vertex: VS,
+    /// The fragment shader (and its uniforms).
+    pub fragment: FS,
+    /// Culling, depth, interpolation, provoking vertex, scissor.
+    pub state: RasterState,
+    /// The window rectangle NDC maps to; `None` uses the colour buffer's
+    /// rectangle. Set it to the whole frame when drawing into a band.
+    pub viewport: Option<PixelRect>,
+    clip_space: ClipSpace,
+    volume: ClipVolume,
+}
+
+impl<VS, FS> Pipeline<VS, FS> {
+    /// A pipeline with default state (see [`RasterState::new`]) and OpenGL
+    /// clip space.
+    #[must_use]
+    pub fn new(vertex: VS, fragment: FS) -> Self {
+        Self {
+            vertex,
+            fragment,
+            state: RasterState::new(),
+            viewport: None,
+            clip_space: ClipSpace::NegOneToOne,
+            volume: ClipVolume::new(ClipSpace::NegOneToOne),
+        }
+    }
+
+    /// With the given fixed-function state.
+    #[must_use]
+    pub fn with_state(mut self, state: RasterState) -> Self {
+        self.state = state;
+        self
+    }
+
+    /// With a viewport rectangle.
+    #[must_use]
+    pub fn with_viewport(mut self, viewport: PixelRect) -> Self {
+        self.viewport = Some(viewport);
+        self
+    }
+
+    /// With the given clip-space depth convention (drops user clip planes).
+    #[must_use]
+    pub fn with_clip_space(mut self, space: ClipSpace) -> Self {
+        self.clip_space = space;
+        self.volume = ClipVolume::new(space);
+        self
+    }
+
+    /// Adds a user clip plane `H` in clip space: points with `H . p < 0` are
+    /// removed. At most [`MAX_USER_PLANES`](crate::clip::MAX_USER_PLANES).
+    pub fn add_clip_plane(&mut self, plane: crate::clip::ClipPlane) -> Result<(), Error> {
+        self.volume.add_plane(plane)
+    }
+
+    /// The clip volume (view volume, guard band and user planes).
+    #[must_use]
+    pub fn clip_volume(&self) -> &ClipVolume {
+        &self.volume
+    }
+
+    fn viewport_for<C: Copy, D: DepthFormat>(&self, fb: &Framebuffer<'_, C, D>) -> Result<Viewport, Error> {
+        let rect = self.viewport.unwrap_or_else(|| fb.color.rect());
+        let m = MAX_TARGET_SIZE as i32;
+        if rect.is_empty() || rect.x0().abs() > m || rect.y0().abs() > m {
+            return Err(Error::InvalidRect);
+        }
+        Ok(Viewport { rect, clip_space: self.clip_space })
+    }
+
+    /// Draws a non-indexed vertex stream.
+    pub fn draw<const N: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        topology: Topology,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        let mut cache = VertexCache::<N, 4>::new();
+        self.run(fb, vertices, vertices.len(), |k| k, topology, &mut cache)
+    }
+
+    /// Draws an indexed vertex stream with a small internal vertex cache.
+    pub fn draw_indexed<const N: usize, C, D, I: Index>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        indices: &[I],
+        topology: Topology,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        let mut cache = VertexCache::<N, 16>::new();
+        self.draw_indexed_cached(fb, vertices, indices, topology, &mut cache)
+    }
+
+    /// Draws an indexed vertex stream through a caller-supplied vertex cache
+    /// (choose `S` to fit the mesh's reuse distance and the RAM you have).
+    pub fn draw_indexed_cached<const N: usize, const S: usize, C, D, I: Index>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        indices: &[I],
+        topology: Topology,
+        cache: &mut VertexCache<N, S>,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
+            return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
+        }
+        self.run(fb, vertices, indices.len(), |k| indices[k].to_usize(), topology, cache)
+    }
+
+    fn run<const N: usize, const S: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        stream_len: usize,
+        index_of: impl Fn(usize) -> usize,
+        topology: Topology,
+        cache: &mut VertexCache<N, S>,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        let vp = self.viewport_for(fb)?;
+        let clip = raster::clip_rect(fb, &self.state);
+        cache.clear();
+        let mut stats = DrawStats::default();
+        for n in 0..topology.triangle_count(stream_len) {
+            let idx = topology.triangle(n).map(&index_of);
+            if idx.iter().any(|&i| i >= vertices.len()) {
+                return Err(Error::IndexOutOfBounds { index: idx.iter().copied().max().unwrap_or(0), len: vertices.len() });
+            }
+            stats.primitives += 1;
+            self.triangle(fb, vertices, idx, cache, &vp, &clip, &mut stats);
+        }
+        Ok(stats)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn triangle<const N: usize, const S: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        idx: [usize; 3],
+        cache: &mut VertexCache<N, S>,
+        vp: &Viewport,
+        clip: &PixelRect,
+        stats: &mut DrawStats,
+    ) where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        let mut cv = [cache.slots[0].clip; 3];
+        let mut codes = [0u16; 3];
+        for k in 0..3 {
+            let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
+            cv[k] = s.clip;
+            codes[k] = s.outcode.0;
+        }
+        if codes[0] & codes[1] & codes[2] != 0 {
+            stats.rejected += 1;
+            return;
+        }
+        let flat = match self.state.provoking {
+            ProvokingVertex::First => cv[0].varyings,
+            ProvokingVertex::Last => cv[2].varyings,
+        };
+        let crossing = codes[0] | codes[1] | codes[2];
+        if crossing == 0 {
+            let mut wv = [WindowVertex::new(0, 0, crate::target::Depth::FAR, flat); 3];
+            for k in 0..3 {
+                let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
+                wv[k] = *s.window.get_or_insert_with(|| vp.project(&s.clip));
+            }
+            self.rasterize(fb, wv, flat, clip, stats);
+            return;
+        }
+        stats.clipped += 1;
+        let mut poly = ClipPolygon::triangle(cv[0], cv[1], cv[2]);
+        poly.clip(&self.volume, crossing);
+        let pv = poly.vertices();
+        if pv.len() < 3 {
+            return;
+        }
+        let first = vp.project(&pv[0]);
+        let mut prev = vp.project(&pv[1]);
+        for v in &pv[2..] {
+            let next = vp.project(v);
+            self.rasterize(fb, [first, prev, next], flat, clip, stats);
+            prev = next;
+        }
+    }
+
+    fn rasterize<const N: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        wv: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        clip: &PixelRect,
+        stats: &mut DrawStats,
+    ) where
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        stats.triangles_set_up += 1;
+        if let Some(t) = TriangleSetup::new(wv, flat, self.state.cull, self.state.front_face, clip) {
+            stats.triangles_rasterized += 1;
+            stats.fragments += raster::draw_setup(fb, &t, &self.fragment, &self.state);
+        }
+    }
+
+    /// Draws a line stream (non-indexed). Lines are clipped in homogeneous
+    /// space, depth-tested, and shaded by the fragment shader with varyings
+    /// interpolated linearly along the line.
+    pub fn draw_lines<const N: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        topology: LineTopology,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        self.lines(fb, vertices, vertices.len(), |k| k, topology)
+    }
+
+    /// Draws an indexed line stream (e.g. the edge list of a wireframe).
+    pub fn draw_lines_indexed<const N: usize, C, D, I: Index>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        indices: &[I],
+        topology: LineTopology,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
+            return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
+        }
+        self.lines(fb, vertices, indices.len(), |k| indices[k].to_usize(), topology)
+    }
+
+    fn lines<const N: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        stream_len: usize,
+        index_of: impl Fn(usize) -> usize,
+        topology: LineTopology,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + FromColor<FS::Color>,
+        D: DepthFormat,
+    {
+        let vp = self.viewport_for(fb)?;
+        let clip = raster::clip_rect(fb, &self.state);
+        let mut cache = VertexCache::<N, 4>::new();
+        let mut stats = DrawStats::default();
+        for n in 0..topology.segment_count(stream_len) {
+            let (pos, include_last) = topology.segment(n, stream_len);
+            let idx = pos.map(&index_of);
+            if idx.iter().any(|&i| i >= vertices.len()) {
+                return Err(Error::IndexOutOfBounds { index: idx[0].max(idx[1]), len: vertices.len() });
+            }
+            stats.primitives += 1;
+            let a = cache.slot(idx[0], &vertices[idx[0]], &self.vertex, &self.volume, &mut stats).clip;
+            let b = cache.slot(idx[1], &vertices[idx[1]], &self.vertex, &self.volume, &mut stats).clip;
+            let Some((a, b)) = clip_segment(&self.volume, a, b) else {
+                stats.rejected += 1;
+                continue;
+            };
+            let (wa, wb) = (vp.project(&a), vp.project(&b));
+            stats.fragments += line::draw(fb, &wa, &wb, include_last, &clip, &self.fragment, &self.state);
+        }
+        Ok(stats)
+    }
+}

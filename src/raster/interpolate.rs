@@ -1,0 +1,165 @@
+//! Attribute interpolation across a span: depth always screen-linear,
+//! varyings perspective-correct, screen-linear or flat.
+//!
+//! Every interpolated quantity is a [`LinearPlane`] of the triangle: its
+//! accumulator is evaluated exactly from the barycentrics at the start of
+//! each span and then stepped by one addition per pixel (no per-pixel
+//! multiply or division for linear attributes). Accumulators carry 30
+//! fractional bits below the attribute's own step, so the stepping error
+//! over a 4096-pixel span stays below 2^-17 of a step.
+//!
+//! Perspective-correct interpolation (the default, rasterization rules:
+//! "interpolate a/w and 1/w linearly, divide per pixel") is done in
+//! barycentric form: `b_k = lambda_k q_k` and `q = sum lambda_k q_k` (with
+//! `q_k = 1/w_k`) are linear in screen space; per pixel one reciprocal gives
+//! the perspective-correct barycentrics `lambda'_k = b_k / q`, and each
+//! varying is `a_0 + lambda'_1 (a_1 - a_0) + lambda'_2 (a_2 - a_0)`. This
+//! is the same quotient as `(a/w) / (1/w)`, with every intermediate bounded
+//! by the vertex values.
+
+use crate::math::fixed_point::saturate_i32;
+use crate::math::{Fx, Reciprocal};
+use crate::setup::triangle::{LinearPlane, BARY_BITS};
+use crate::setup::TriangleSetup;
+use crate::target::Depth;
+
+/// How varyings vary across a primitive.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Interpolation {
+    /// Perspective-correct: linear in eye space (the default).
+    #[default]
+    Perspective,
+    /// Linear in screen space (`noperspective`); cheaper, and the notes'
+    /// affine texture distortion.
+    Linear,
+    /// Constant: the varyings of the provoking vertex.
+    Flat,
+}
+
+const HALF: i64 = 1 << (BARY_BITS - 1);
+
+/// Accumulator to raw value, rounded to nearest.
+#[inline(always)]
+fn value(acc: i64) -> i64 {
+    acc.wrapping_add(HALF) >> BARY_BITS
+}
+
+/// The per-triangle part: the planes the mode needs.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Interpolants<const N: usize> {
+    mode: Interpolation,
+    depth: LinearPlane,
+    /// Linear mode: one plane per varying. Perspective: `b1`, `b2`, `q` in
+    /// the first three (other entries unused).
+    planes: [LinearPlane; N],
+    persp: [LinearPlane; 3],
+    a0: [i64; N],
+    d1: [i64; N],
+    d2: [i64; N],
+    flat: [Fx; N],
+}
+
+/// The per-span part: accumulators at the current pixel.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Cursor<const N: usize> {
+    z: i64,
+    acc: [i64; N],
+    persp: [i64; 3],
+}
+
+impl<const N: usize> Interpolants<N> {
+    pub fn new(t: &TriangleSetup<N>, mode: Interpolation) -> Self {
+        let v = t.vertices();
+        let depth = t.plane(v.map(|p| p.depth.0 as i64));
+        let zero = t.plane([0; 3]);
+        let raw = |k: usize, i: usize| v[k].varyings[i].to_bits() as i64;
+        let mut planes = [zero; N];
+        let mut persp = [zero; 3];
+        let (mut a0, mut d1, mut d2) = ([0; N], [0; N], [0; N]);
+        match mode {
+            Interpolation::Linear => {
+                for (i, p) in planes.iter_mut().enumerate() {
+                    *p = t.plane([raw(0, i), raw(1, i), raw(2, i)]);
+                }
+            }
+            Interpolation::Perspective if N > 0 => {
+                let q = t.inv_w_normalised();
+                persp = [t.plane([0, q[1], 0]), t.plane([0, 0, q[2]]), t.plane(q)];
+                for i in 0..N {
+                    a0[i] = raw(0, i);
+                    d1[i] = raw(1, i) - a0[i];
+                    d2[i] = raw(2, i) - a0[i];
+                }
+            }
+            _ => {}
+        }
+        Self { mode, depth, planes, persp, a0, d1, d2, flat: *t.flat_varyings() }
+    }
+
+    /// The accumulators at barycentrics `l` (the start of a span).
+    #[inline]
+    pub fn start(&self, l: (i64, i64)) -> Cursor<N> {
+        let mut c = Cursor { z: self.depth.at(l), acc: [0; N], persp: [0; 3] };
+        match self.mode {
+            Interpolation::Linear => {
+                for (a, p) in c.acc.iter_mut().zip(self.planes.iter()) {
+                    *a = p.at(l);
+                }
+            }
+            Interpolation::Perspective if N > 0 => {
+                for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
+                    *a = p.at(l);
+                }
+            }
+            _ => {}
+        }
+        c
+    }
+
+    /// Advances the cursor by one pixel in x.
+    #[inline(always)]
+    pub fn step(&self, c: &mut Cursor<N>) {
+        c.z = c.z.wrapping_add(self.depth.dx);
+        match self.mode {
+            Interpolation::Linear => {
+                for (a, p) in c.acc.iter_mut().zip(self.planes.iter()) {
+                    *a = a.wrapping_add(p.dx);
+                }
+            }
+            Interpolation::Perspective if N > 0 => {
+                for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
+                    *a = a.wrapping_add(p.dx);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// The window depth at the cursor.
+    #[inline(always)]
+    pub fn depth(&self, c: &Cursor<N>) -> Depth {
+        Depth(value(c.z).clamp(0, u32::MAX as i64) as u32)
+    }
+
+    /// The varyings at the cursor.
+    #[inline(always)]
+    pub fn varyings(&self, c: &Cursor<N>) -> [Fx; N] {
+        match self.mode {
+            Interpolation::Flat => self.flat,
+            Interpolation::Linear => c.acc.map(|a| Fx::from_bits(saturate_i32(value(a)))),
+            Interpolation::Perspective => {
+                let q = (c.persp[2] >> BARY_BITS).max(1);
+                let r = Reciprocal::of(q as u64).unwrap_or(Reciprocal::ONE);
+                let one = 1i64 << BARY_BITS;
+                let l1 = r.mul_floor(c.persp[0] >> BARY_BITS, BARY_BITS).clamp(0, one);
+                let l2 = r.mul_floor(c.persp[1] >> BARY_BITS, BARY_BITS).clamp(0, one);
+                let mut out = [Fx::ZERO; N];
+                for (i, o) in out.iter_mut().enumerate() {
+                    let off = l1.wrapping_mul(self.d1[i]).wrapping_add(l2.wrapping_mul(self.d2[i]));
+                    *o = Fx::from_bits(saturate_i32(self.a0[i] + value(off)));
+                }
+                out
+            }
+        }
+    }
+}

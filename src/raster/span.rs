@@ -1,0 +1,199 @@
+//! Span traversal: the covered pixels of a triangle, row by row, found by
+//! walking each edge exactly — no pixel outside the triangle is visited.
+//!
+//! For pixel centre `X = 256 i + 128` on row `Y = 256 j + 128` an edge covers
+//! the centre when `E + bias = 256 A i + K(j) >= 0`, with
+//! `K(j) = 128 A + B Y + C + bias`. Solving for `i`:
+//!
+//! - a left edge (`A > 0`) bounds the row from the left:
+//!   `i >= ceil(-K / 256A) = -floor(K / 256|A|)`;
+//! - a right edge (`A < 0`) from the right: `i <= floor(K / 256|A|)`;
+//! - a horizontal edge (`A = 0`) keeps or removes the whole row.
+//!
+//! From one row to the next `K` grows by `256 B`, so `floor(K / 256|A|)` is
+//! advanced like a Bresenham DDA with an integer quotient and remainder: two
+//! divisions per edge at setup, only additions per row, and the result is
+//! exactly the edge-function test of [`TriangleSetup::covers`] (proven by
+//! the tests against it).
+
+use crate::math::fixed_point::{SUBPIXEL_BITS, SUBPIXEL_HALF};
+use crate::setup::{EdgeFunction, TriangleSetup};
+
+/// A run of covered pixels `x0..x1` on row `y` (frame coordinates).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Span {
+    /// The row.
+    pub y: i32,
+    /// First covered column.
+    pub x0: i32,
+    /// One past the last covered column.
+    pub x1: i32,
+}
+
+/// `floor(K(j) / den)` for successive rows, by quotient and remainder.
+#[derive(Clone, Copy, Debug)]
+struct EdgeWalker {
+    q: i64,
+    r: i64,
+    den: i64,
+    dq: i64,
+    dr: i64,
+    left: bool,
+}
+
+impl EdgeWalker {
+    fn new(e: &EdgeFunction, k: i64) -> Self {
+        let den = e.a.abs() << SUBPIXEL_BITS;
+        let step = e.b << SUBPIXEL_BITS;
+        Self {
+            q: k.div_euclid(den),
+            r: k.rem_euclid(den),
+            den,
+            dq: step.div_euclid(den),
+            dr: step.rem_euclid(den),
+            left: e.a > 0,
+        }
+    }
+
+    #[inline]
+    fn step(&mut self) {
+        self.q += self.dq;
+        self.r += self.dr;
+        if self.r >= self.den {
+            self.r -= self.den;
+            self.q += 1;
+        }
+    }
+}
+
+/// The spans of a triangle, top to bottom, clipped to its bounding box.
+#[derive(Clone, Debug)]
+pub struct Spans {
+    walkers: heapless::Vec<EdgeWalker, 3>,
+    horizontal: Option<EdgeFunction>,
+    j: i32,
+    j1: i32,
+    x0: i64,
+    x1: i64,
+}
+
+impl Spans {
+    /// The spans of `t`.
+    #[must_use]
+    pub fn new<const N: usize>(t: &TriangleSetup<N>) -> Self {
+        let b = t.bbox();
+        let y = ((b.y0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        let mut walkers = heapless::Vec::new();
+        let mut horizontal = None;
+        for e in t.edges() {
+            if e.a == 0 {
+                horizontal = Some(*e);
+            } else {
+                let k = e.a * SUBPIXEL_HALF as i64 + e.b * y + e.c + e.bias;
+                let _ = walkers.push(EdgeWalker::new(e, k)); // at most 3 edges
+            }
+        }
+        Self { walkers, horizontal, j: b.y0(), j1: b.y1(), x0: b.x0() as i64, x1: b.x1() as i64 - 1 }
+    }
+}
+
+impl Iterator for Spans {
+    type Item = Span;
+
+    fn next(&mut self) -> Option<Span> {
+        while self.j < self.j1 {
+            let j = self.j;
+            let (mut lo, mut hi) = (self.x0, self.x1);
+            for w in &mut self.walkers {
+                if w.left {
+                    lo = lo.max(-w.q);
+                } else {
+                    hi = hi.min(w.q);
+                }
+                w.step();
+            }
+            self.j += 1;
+            if let Some(h) = &self.horizontal {
+                let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+                if h.b * y + h.c + h.bias < 0 {
+                    continue;
+                }
+            }
+            if lo <= hi {
+                // lo and hi lie within the bounding box, which fits i32.
+                return Some(Span { y: j, x0: lo as i32, x1: hi as i32 + 1 });
+            }
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::setup::{CullMode, FrontFace, WindowVertex};
+    use crate::target::{Depth, PixelRect};
+
+    fn setup(p: [(i32, i32); 3], clip: PixelRect) -> Option<TriangleSetup<0>> {
+        let v = p.map(|(x, y)| WindowVertex::new(x, y, Depth::NEAR, []));
+        TriangleSetup::new(v, [], CullMode::None, FrontFace::Ccw, &clip)
+    }
+
+    /// Spans must equal the brute-force edge-function test on every pixel.
+    pub(crate) fn check_against_reference(t: &TriangleSetup<0>) {
+        let b = t.bbox();
+        let mut covered = std::vec![false; (b.width() * b.height()) as usize];
+        for s in Spans::new(t) {
+            assert!(s.x0 < s.x1 && s.x0 >= b.x0() && s.x1 <= b.x1());
+            for x in s.x0..s.x1 {
+                let k = ((s.y - b.y0()) as u32 * b.width() + (x - b.x0()) as u32) as usize;
+                assert!(!covered[k], "pixel ({x}, {}) in two spans", s.y);
+                covered[k] = true;
+            }
+        }
+        for j in b.y0()..b.y1() {
+            for i in b.x0()..b.x1() {
+                let k = ((j - b.y0()) as u32 * b.width() + (i - b.x0()) as u32) as usize;
+                assert_eq!(covered[k], t.covers(i, j), "pixel ({i}, {j}) of {:?}", t.vertices().map(|v| (v.x, v.y)));
+            }
+        }
+    }
+
+    #[test]
+    fn spans_match_edge_functions() {
+        let clip = PixelRect::new(-64, -64, 64, 64).unwrap();
+        let mut s = 0x1234_5678u32;
+        let mut rnd = |m: i32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            (s % (2 * m as u32)) as i32 - m
+        };
+        for _ in 0..3000 {
+            let scale = [256, 2048, 16384][(rnd(3) + 3) as usize % 3];
+            let p = [(rnd(scale), rnd(scale)), (rnd(scale), rnd(scale)), (rnd(scale), rnd(scale))];
+            if let Some(t) = setup(p, clip) {
+                check_against_reference(&t);
+            }
+        }
+        // Axis-aligned and on-centre cases, where the fill rule decides.
+        let c = |i: i32| i * 256 + 128;
+        for p in [
+            [(c(0), c(0)), (c(4), c(0)), (c(0), c(4))],
+            [(c(4), c(0)), (c(4), c(4)), (c(0), c(4))],
+            [(c(0), c(0)), (c(4), c(4)), (c(0), c(8))],
+            [(0, 0), (2560, 1), (1, 2560)],
+        ] {
+            check_against_reference(&setup(p, clip).unwrap());
+        }
+    }
+
+    #[test]
+    fn a_large_thin_triangle_visits_few_pixels() {
+        let clip = PixelRect::new(0, 0, 4096, 4096).unwrap();
+        let t = setup([(0, 0), (4000 * 256, 4000 * 256 + 300), (4000 * 256, 4000 * 256 + 900)], clip).unwrap();
+        let visited: u32 = Spans::new(&t).map(|s| (s.x1 - s.x0) as u32).sum();
+        assert!(visited < 10_000, "{visited}"); // the bounding box has 16 million pixels
+        check_against_reference(&setup([(0, 0), (40 * 256, 40 * 256 + 300), (40 * 256, 40 * 256 + 900)], clip).unwrap());
+    }
+}

@@ -1,0 +1,87 @@
+//! [`RasterState`]: the fixed-function settings of rasterization and
+//! fragment merging.
+
+use super::Interpolation;
+use crate::setup::{CullMode, FrontFace};
+use crate::target::{DepthState, PixelRect};
+
+/// Which vertex of a triangle gives the varyings of flat shading.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ProvokingVertex {
+    /// The first vertex (Direct3D, or OpenGL's first-vertex convention).
+    First,
+    /// The last vertex (OpenGL's default).
+    #[default]
+    Last,
+}
+
+/// Settings shared by the pipeline and the direct rasterizer entry points.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub struct RasterState {
+    /// Back-face culling.
+    pub cull: CullMode,
+    /// Which winding faces the viewer.
+    pub front_face: FrontFace,
+    /// The depth test and depth writes (ignored without a depth buffer).
+    pub depth: DepthState,
+    /// How varyings are interpolated.
+    pub interpolation: Interpolation,
+    /// The vertex flat shading takes its varyings from.
+    pub provoking: ProvokingVertex,
+    /// Only pixels inside this rectangle (frame coordinates) are written;
+    /// `None` writes the whole target.
+    pub scissor: Option<PixelRect>,
+}
+
+impl RasterState {
+    /// The defaults: no culling, counter-clockwise front faces, `LESS` with
+    /// writes, perspective-correct varyings, last provoking vertex, no
+    /// scissor.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// With the given culling.
+    #[must_use]
+    pub const fn with_cull(mut self, cull: CullMode) -> Self {
+        self.cull = cull;
+        self
+    }
+
+    /// With the given front-face winding.
+    #[must_use]
+    pub const fn with_front_face(mut self, f: FrontFace) -> Self {
+        self.front_face = f;
+        self
+    }
+
+    /// With the given depth state.
+    #[must_use]
+    pub const fn with_depth(mut self, depth: DepthState) -> Self {
+        self.depth = depth;
+        self
+    }
+
+    /// With the given interpolation mode.
+    #[must_use]
+    pub const fn with_interpolation(mut self, i: Interpolation) -> Self {
+        self.interpolation = i;
+        self
+    }
+
+    /// With the given provoking vertex.
+    #[must_use]
+    pub const fn with_provoking(mut self, p: ProvokingVertex) -> Self {
+        self.provoking = p;
+        self
+    }
+
+    /// With a scissor rectangle.
+    #[must_use]
+    pub const fn with_scissor(mut self, s: Option<PixelRect>) -> Self {
+        self.scissor = s;
+        self
+    }
+}

@@ -1,0 +1,73 @@
+//! Filling a set-up triangle: spans, early depth test, fragment shader,
+//! colour and depth writes.
+
+use super::interpolate::{Cursor, Interpolants};
+use super::span::Spans;
+use super::RasterState;
+use crate::color::FromColor;
+use crate::fragment::{Fragment, FragmentShader};
+use crate::setup::TriangleSetup;
+use crate::target::{DepthFormat, Framebuffer};
+
+/// Rasterizes `t` into `fb`; returns the number of fragments written.
+///
+/// The triangle's bounding box must lie inside `fb`'s colour buffer (the
+/// callers clip it there); rows or columns outside are skipped, never
+/// written out of bounds.
+pub(crate) fn fill<const N: usize, C, D, FS>(t: &TriangleSetup<N>, fb: &mut Framebuffer<'_, C, D>, shader: &FS, state: &RasterState) -> u32
+where
+    C: Copy + FromColor<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+{
+    let interp = Interpolants::new(t, state.interpolation);
+    let (color, depth) = fb.split();
+    let ox = color.rect().x0();
+    let mut written = 0u32;
+    let front_facing = t.front_facing();
+    let bary = t.barycentrics();
+    let ds = state.depth;
+    let mut depth = depth;
+    for span in Spans::new(t) {
+        let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
+        let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { continue };
+        let mut cur = interp.start(bary.at(span.x0, span.y));
+        let mut frag = Fragment { x: span.x0, y: span.y, depth: crate::target::Depth::FAR, front_facing, varyings: [crate::math::Fx::ZERO; N] };
+        let shade = |cur: &Cursor<N>, frag: &mut Fragment<N>| -> Option<C> {
+            frag.varyings = interp.varyings(cur);
+            shader.shade(frag).map(C::from_color)
+        };
+        match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
+            Some(drow) => {
+                for (c, d) in crow.iter_mut().zip(drow.iter_mut()) {
+                    let z = interp.depth(&cur);
+                    let zs = D::from_depth(z);
+                    if ds.func.passes(zs, *d) {
+                        frag.depth = z;
+                        if let Some(col) = shade(&cur, &mut frag) {
+                            *c = col;
+                            if ds.write {
+                                *d = zs;
+                            }
+                            written += 1;
+                        }
+                    }
+                    interp.step(&mut cur);
+                    frag.x += 1;
+                }
+            }
+            None => {
+                for c in crow.iter_mut() {
+                    frag.depth = interp.depth(&cur);
+                    if let Some(col) = shade(&cur, &mut frag) {
+                        *c = col;
+                        written += 1;
+                    }
+                    interp.step(&mut cur);
+                    frag.x += 1;
+                }
+            }
+        }
+    }
+    written
+}

@@ -1,0 +1,9 @@
+//! The standard scenes of the benchmarks and demos, built from fixel's own
+//! integer code (`no_std`, tables evaluated at compile time), so the host,
+//! a Cortex-M0 and a Cortex-M4 render the same bytes.
+//!
+//! The definitions follow the project's bench-scene notes: OpenGL
+//! conventions, a UV sphere of 32 x 32 quads seen through
+//! `gluPerspective(60 deg, W/H, 0.1, 100)`, and so on; see each item.
+
+pub mod sphere;

@@ -1,0 +1,95 @@
+//! [`EdgeFunction`]: the implicit line equation of a triangle edge, in exact
+//! integers, with the top-left fill rule.
+
+use crate::math::fixed_point::SubPixel;
+
+/// The edge function of the directed edge `a -> b` (lecture 9, "edge
+/// equations"), in sub-pixel units (y down):
+///
+/// `E(p) = (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x) = A p.x + B p.y + C`
+///
+/// with `A = a.y - b.y`, `B = b.x - a.x`. For a triangle `v0, v1, v2` with
+/// positive area `E_01(v2) > 0` every interior point is positive for all
+/// three edges, and `E / area` is the barycentric coordinate of the opposite
+/// vertex. With snapped coordinates below 2^22 in magnitude, `A` and `B` fit
+/// in 24 bits and `E` in 47, so `i64` is exact.
+///
+/// # Top-left rule
+/// A pixel centre exactly on an edge (`E = 0`) belongs to the triangle only
+/// if the edge is a *left* edge (`A > 0`: the interior lies to its right) or
+/// a *top* edge (`A = 0, B > 0`: horizontal, interior below). The rule is
+/// applied by a bias: `bias = 0` for top and left edges, `-1` otherwise, and a
+/// centre is covered when `E + bias >= 0` for all three edges. Two triangles
+/// sharing an edge see it with opposite directions, so exactly one of them
+/// owns each centre on it: no gaps, no double hits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EdgeFunction {
+    /// Coefficient of x: `a.y - b.y`.
+    pub a: i64,
+    /// Coefficient of y: `b.x - a.x`.
+    pub b: i64,
+    /// Constant term: `-(A a.x + B a.y)`.
+    pub c: i64,
+    /// The top-left bias: 0 for top and left edges, -1 otherwise.
+    pub bias: i64,
+}
+
+impl EdgeFunction {
+    /// The edge function of `from -> to` (sub-pixel coordinates).
+    #[inline]
+    #[must_use]
+    pub fn new(from: (SubPixel, SubPixel), to: (SubPixel, SubPixel)) -> Self {
+        let (ax, ay) = (from.0 as i64, from.1 as i64);
+        let (bx, by) = (to.0 as i64, to.1 as i64);
+        let a = ay - by;
+        let b = bx - ax;
+        let c = -(a * ax + b * ay);
+        let top_left = a > 0 || (a == 0 && b > 0);
+        Self { a, b, c, bias: if top_left { 0 } else { -1 } }
+    }
+
+    /// `E(x, y)` at a sub-pixel position, without the bias.
+    #[inline]
+    #[must_use]
+    pub fn eval(&self, x: i64, y: i64) -> i64 {
+        self.a * x + self.b * y + self.c
+    }
+
+    /// Whether the sub-pixel position `(x, y)` is covered by this edge's
+    /// half-plane under the top-left rule: `E + bias >= 0`.
+    #[inline]
+    #[must_use]
+    pub fn covers(&self, x: i64, y: i64) -> bool {
+        self.eval(x, y) + self.bias >= 0
+    }
+
+    /// Whether this is a top or left edge.
+    #[inline]
+    #[must_use]
+    pub fn is_top_left(&self) -> bool {
+        self.bias == 0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn top_left_classification() {
+        // Oriented (positive area, y down) triangle: (0,0) (10,0) (0,10).
+        let top = EdgeFunction::new((0, 0), (10, 0));
+        let diagonal = EdgeFunction::new((10, 0), (0, 10));
+        let left = EdgeFunction::new((0, 10), (0, 0));
+        assert!(top.is_top_left() && left.is_top_left() && !diagonal.is_top_left());
+        // A bottom edge is not top-left.
+        assert!(!EdgeFunction::new((10, 10), (0, 10)).is_top_left());
+        // Interior is positive for every edge; area = E_01(v2).
+        for e in [top, diagonal, left] {
+            assert!(e.eval(2, 2) > 0);
+        }
+        assert_eq!(top.eval(0, 10), 100);
+        // On the left edge: covered; on the diagonal: not.
+        assert!(left.covers(0, 5) && !diagonal.covers(5, 5));
+    }
+}

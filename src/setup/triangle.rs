@@ -1,0 +1,286 @@
+//! [`TriangleSetup`]: everything the rasterizer needs for one triangle,
+//! computed once — orientation, culling, edge functions, the pixel bounding
+//! box and the barycentric gradients that drive attribute interpolation.
+
+use super::{CullMode, EdgeFunction, FrontFace, WindowVertex};
+use crate::math::fixed_point::{MAX_WINDOW_COORD, SUBPIXEL_BITS, SUBPIXEL_HALF};
+use crate::math::{Fx, Reciprocal};
+use crate::target::PixelRect;
+
+/// Fractional bits of barycentric coordinates and of the extra precision
+/// kept below every interpolated attribute.
+pub(crate) const BARY_BITS: u32 = 30;
+
+/// Barycentric coordinates of the triangle as functions of the pixel.
+///
+/// `lambda_k(p) = E_k(p) / area2`, in 0.30 fixed point, where `E_k` is the
+/// edge function of the edge opposite vertex `k` (lecture 9: "a barycentric
+/// coordinate is a signed distance from a line", scaled so it is 1 at its
+/// vertex). Only `lambda_1` and `lambda_2` are kept: `lambda_0 = 1 - l1 - l2`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Barycentrics {
+    e1: EdgeFunction,
+    e2: EdgeFunction,
+    recip_area: Reciprocal,
+    dx1: i64,
+    dx2: i64,
+}
+
+impl Barycentrics {
+    /// `(lambda_1, lambda_2)` at the centre of pixel `(i, j)`, 0.30 fixed point.
+    #[inline]
+    #[must_use]
+    pub fn at(&self, i: i32, j: i32) -> (i64, i64) {
+        let x = ((i as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        (
+            self.recip_area.mul_floor(self.e1.eval(x, y), BARY_BITS),
+            self.recip_area.mul_floor(self.e2.eval(x, y), BARY_BITS),
+        )
+    }
+
+    /// The change of `(lambda_1, lambda_2)` from one pixel to the next in x.
+    #[inline]
+    #[must_use]
+    pub fn step_x(&self) -> (i64, i64) {
+        (self.dx1, self.dx2)
+    }
+}
+
+/// An attribute as a plane over the triangle: `a(p) = a0 + l1 (a1 - a0) +
+/// l2 (a2 - a0)`, evaluated in units of 2^-30 of the attribute's raw value.
+///
+/// Inside the triangle the value is a convex combination of the vertex
+/// values, so for raw values below 2^32 it stays below 2^62: `i64` holds it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct LinearPlane {
+    base: i64,
+    d1: i64,
+    d2: i64,
+    /// Per-pixel step in x.
+    pub dx: i64,
+}
+
+impl LinearPlane {
+    /// The accumulator at barycentrics `(l1, l2)`.
+    #[inline]
+    pub fn at(&self, l: (i64, i64)) -> i64 {
+        // Wrapping arithmetic: inside the triangle the result is bounded (see
+        // the type docs), outside it is never used.
+        self.base.wrapping_add(l.0.wrapping_mul(self.d1)).wrapping_add(l.1.wrapping_mul(self.d2))
+    }
+}
+
+/// A triangle ready for rasterization: oriented, culled, with exact edge
+/// functions and clipped to a pixel rectangle.
+///
+/// # Guarantees
+/// The signed area is positive (vertices reordered if needed), every vertex
+/// lies within +-[`MAX_WINDOW_COORD`] pixels, and the pixel bounding box is
+/// non-empty and inside the clip rectangle given to [`TriangleSetup::new`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TriangleSetup<const N: usize> {
+    vertices: [WindowVertex<N>; 3],
+    edges: [EdgeFunction; 3],
+    area2: i64,
+    bary: Barycentrics,
+    bbox: PixelRect,
+    front_facing: bool,
+    flat: [Fx; N],
+}
+
+impl<const N: usize> TriangleSetup<N> {
+    /// Sets up the triangle `v[0], v[1], v[2]` for the pixels of `clip`.
+    ///
+    /// `flat` are the varyings used for flat shading (those of the provoking
+    /// vertex). Returns `None` — the triangle covers nothing — when it is
+    /// degenerate (zero area), culled, outside `clip`, or has a coordinate
+    /// beyond +-[`MAX_WINDOW_COORD`] pixels (a documented skip, never an
+    /// overflow).
+    #[must_use]
+    pub fn new(
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        cull: CullMode,
+        front_face: FrontFace,
+        clip: &PixelRect,
+    ) -> Option<Self> {
+        let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
+        if v.iter().any(|p| p.x <= -limit || p.x >= limit || p.y <= -limit || p.y >= limit) {
+            return None;
+        }
+        let (x0, y0) = (v[0].x as i64, v[0].y as i64);
+        let area2 = (v[1].x as i64 - x0) * (v[2].y as i64 - y0) - (v[2].x as i64 - x0) * (v[1].y as i64 - y0);
+        if area2 == 0 {
+            return None;
+        }
+        let front_facing = front_face.is_front(area2);
+        if cull.culls(front_facing) {
+            return None;
+        }
+        let (vertices, area2) = if area2 > 0 { (v, area2) } else { ([v[0], v[2], v[1]], -area2) };
+
+        // Pixel (i, j) is a candidate when its centre lies inside the
+        // vertices' bounding box: 256 i + 128 in [x_min, x_max].
+        let (mut xmin, mut xmax, mut ymin, mut ymax) = (i32::MAX, i32::MIN, i32::MAX, i32::MIN);
+        for p in &vertices {
+            xmin = xmin.min(p.x);
+            xmax = xmax.max(p.x);
+            ymin = ymin.min(p.y);
+            ymax = ymax.max(p.y);
+        }
+        let h = SUBPIXEL_HALF - 1;
+        let i0 = (xmin + h) >> SUBPIXEL_BITS;
+        let i1 = ((xmax - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1;
+        let j0 = (ymin + h) >> SUBPIXEL_BITS;
+        let j1 = ((ymax - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1;
+        let (bx0, bx1) = (i0.max(clip.x0()), i1.min(clip.x1()));
+        let (by0, by1) = (j0.max(clip.y0()), j1.min(clip.y1()));
+        if bx0 >= bx1 || by0 >= by1 {
+            return None;
+        }
+        // Inside `clip`, so the rectangle's guarantees hold.
+        let bbox = PixelRect::new(bx0, by0, bx1, by1).ok()?;
+
+        let pos = |k: usize| (vertices[k].x, vertices[k].y);
+        let edges = [EdgeFunction::new(pos(1), pos(2)), EdgeFunction::new(pos(2), pos(0)), EdgeFunction::new(pos(0), pos(1))];
+        let recip_area = Reciprocal::of(area2 as u64)?;
+        // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
+        // neighbouring centres can both be inside, so saturation is harmless.
+        let step = |e: &EdgeFunction| recip_area.mul_floor(e.a << SUBPIXEL_BITS, BARY_BITS);
+        let bary = Barycentrics { e1: edges[1], e2: edges[2], recip_area, dx1: step(&edges[1]), dx2: step(&edges[2]) };
+        Some(Self { vertices, edges, area2, bary, bbox, front_facing, flat })
+    }
+
+    /// The vertices, reordered so the signed area is positive.
+    #[must_use]
+    pub fn vertices(&self) -> &[WindowVertex<N>; 3] {
+        &self.vertices
+    }
+
+    /// The edge functions; `edges()[k]` is the edge opposite vertex `k`.
+    #[must_use]
+    pub fn edges(&self) -> &[EdgeFunction; 3] {
+        &self.edges
+    }
+
+    /// Twice the triangle's area in sub-pixel units squared (positive).
+    #[must_use]
+    pub fn area2(&self) -> i64 {
+        self.area2
+    }
+
+    /// The pixels whose centres may be covered, clipped.
+    #[must_use]
+    pub fn bbox(&self) -> PixelRect {
+        self.bbox
+    }
+
+    /// Whether the triangle faces the viewer.
+    #[must_use]
+    pub fn front_facing(&self) -> bool {
+        self.front_facing
+    }
+
+    /// The barycentric coordinates as functions of the pixel.
+    #[must_use]
+    pub fn barycentrics(&self) -> &Barycentrics {
+        &self.bary
+    }
+
+    /// The varyings used for flat shading.
+    #[must_use]
+    pub fn flat_varyings(&self) -> &[Fx; N] {
+        &self.flat
+    }
+
+    /// Whether the centre of pixel `(i, j)` is covered (the reference test:
+    /// all three edge functions with the top-left bias).
+    #[must_use]
+    pub fn covers(&self, i: i32, j: i32) -> bool {
+        let x = ((i as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        self.edges.iter().all(|e| e.covers(x, y))
+    }
+
+    /// The plane through per-vertex values `a` (raw integers, |a| < 2^32).
+    pub(crate) fn plane(&self, a: [i64; 3]) -> LinearPlane {
+        let (d1, d2) = (a[1] - a[0], a[2] - a[0]);
+        let (s1, s2) = self.bary.step_x();
+        LinearPlane {
+            base: a[0] << BARY_BITS,
+            d1,
+            d2,
+            dx: s1.saturating_mul(d1).saturating_add(s2.saturating_mul(d2)),
+        }
+    }
+
+    /// `1/w` of each vertex, normalised so the largest is in [2^29, 2^30]
+    /// (0.30 fixed point; at least 1).
+    pub(crate) fn inv_w_normalised(&self) -> [i64; 3] {
+        let s = self.vertices.map(|v| v.inv_w.shift());
+        let s_min = s[0].min(s[1]).min(s[2]);
+        let mut q = [0i64; 3];
+        for k in 0..3 {
+            let sh = s[k] - s_min + 2;
+            q[k] = if sh >= 64 { 1 } else { ((self.vertices[k].inv_w.mantissa() >> sh) as i64).max(1) };
+        }
+        q
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::target::Depth;
+
+    fn wv(x: i32, y: i32) -> WindowVertex<0> {
+        WindowVertex::new(x, y, Depth::NEAR, [])
+    }
+
+    fn clip() -> PixelRect {
+        PixelRect::new(0, 0, 64, 64).unwrap()
+    }
+
+    #[test]
+    fn orientation_culling_and_degenerates() {
+        // Clockwise on screen (y down) = counter-clockwise in NDC = front.
+        let ccw_ndc = [wv(0, 0), wv(0, 2560), wv(2560, 0)];
+        let t = TriangleSetup::new(ccw_ndc, [], CullMode::None, FrontFace::Ccw, &clip()).unwrap();
+        assert!(t.front_facing() && t.area2() > 0);
+        assert!(TriangleSetup::new(ccw_ndc, [], CullMode::Back, FrontFace::Ccw, &clip()).is_some());
+        assert!(TriangleSetup::new(ccw_ndc, [], CullMode::Front, FrontFace::Ccw, &clip()).is_none());
+        assert!(TriangleSetup::new(ccw_ndc, [], CullMode::Back, FrontFace::Cw, &clip()).is_none());
+        let line = [wv(0, 0), wv(100, 100), wv(200, 200)];
+        assert!(TriangleSetup::new(line, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
+        let huge = [wv(0, 0), wv(i32::MAX, 0), wv(0, 256)];
+        assert!(TriangleSetup::new(huge, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
+        let outside = [wv(-5000, 0), wv(-3000, 0), wv(-4000, 2000)];
+        assert!(TriangleSetup::new(outside, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
+    }
+
+    #[test]
+    fn bounding_box_uses_pixel_centres() {
+        // x from 128 (centre of pixel 0) to 383 (just before the centre of pixel 1 + 1).
+        let t = TriangleSetup::new([wv(128, 128), wv(383, 128), wv(128, 640)], [], CullMode::None, FrontFace::Ccw, &clip())
+            .unwrap();
+        let b = t.bbox();
+        assert_eq!((b.x0(), b.x1(), b.y0(), b.y1()), (0, 1, 0, 3));
+    }
+
+    #[test]
+    fn barycentrics_at_vertices() {
+        // Vertices at pixel centres (0,0), (8,0), (0,8).
+        let c = |i: i32| i * 256 + 128;
+        let t = TriangleSetup::new([wv(c(0), c(0)), wv(c(8), c(0)), wv(c(0), c(8))], [], CullMode::None, FrontFace::Ccw, &clip())
+            .unwrap();
+        let one = 1i64 << BARY_BITS;
+        assert_eq!(t.barycentrics().at(0, 0), (0, 0));
+        assert_eq!(t.barycentrics().at(8, 0), (one, 0));
+        assert_eq!(t.barycentrics().at(0, 8), (0, one));
+        assert_eq!(t.barycentrics().at(4, 4), (one / 2, one / 2));
+        assert_eq!(t.barycentrics().step_x(), (one / 8, 0));
+        let p = t.plane([0, 800, 1600]);
+        assert_eq!(p.at(t.barycentrics().at(4, 2)) >> BARY_BITS, 4 * 100 + 2 * 200);
+    }
+}

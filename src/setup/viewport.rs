@@ -1,0 +1,104 @@
+//! The perspective divide and viewport transform (lecture 4, "vertex
+//! post-processing"): clip space to snapped window coordinates.
+
+use super::WindowVertex;
+use crate::math::fixed_point::SUBPIXEL_BITS;
+use crate::math::Reciprocal;
+use crate::target::{Depth, PixelRect};
+use crate::vertex::ClipVertex;
+
+/// The depth range convention of clip space.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum ClipSpace {
+    /// OpenGL: `-w <= z <= w`, window depth `z_w = (z/w + 1) / 2`.
+    #[default]
+    NegOneToOne,
+    /// Direct3D / Vulkan: `0 <= z <= w`, window depth `z_w = z/w`.
+    ZeroToOne,
+}
+
+/// The viewport: the window rectangle NDC `[-1, 1]^2` maps onto, and the
+/// clip-space depth convention.
+///
+/// `x_w = x0 + (x_ndc + 1) width / 2`, `y_w = y0 + (1 - y_ndc) height / 2`
+/// (NDC y up, window y down), snapped to 1/256 pixel rounding to nearest
+/// with ties to even.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Viewport {
+    /// The window rectangle.
+    pub rect: PixelRect,
+    /// The clip-space depth convention.
+    pub clip_space: ClipSpace,
+}
+
+impl Viewport {
+    /// A viewport over `rect` with OpenGL clip space.
+    #[must_use]
+    pub const fn new(rect: PixelRect) -> Self {
+        Self { rect, clip_space: ClipSpace::NegOneToOne }
+    }
+
+    /// Divides by `w` and maps to the window; `w` must be positive (clipping
+    /// guarantees `w >= W_MIN`), other values are treated as `W_MIN`.
+    #[must_use]
+    pub fn project<const N: usize>(&self, v: &ClipVertex<N>) -> WindowVertex<N> {
+        let p = v.position;
+        let w = p.w.to_bits().max(crate::math::wide::widen(crate::clip::W_MIN).to_bits());
+        let r = Reciprocal::of(w as u64).unwrap_or(Reciprocal::ONE);
+        let half_w = self.rect.width() as i64 * (1 << (SUBPIXEL_BITS - 1)); // width/2 in sub-pixels
+        let half_h = self.rect.height() as i64 * (1 << (SUBPIXEL_BITS - 1));
+        // x_ndc * width/2 in sub-pixels = x * half_w / w, rounded half to even.
+        let dx = r.mul_half_even_i128(p.x.to_bits() as i128 * half_w as i128, 0);
+        let dy = r.mul_half_even_i128(p.y.to_bits() as i128 * half_h as i128, 0);
+        // (x and w are both 32.32, so x/w needs no rescaling.)
+        let cx = ((self.rect.x0() as i64) << SUBPIXEL_BITS) + half_w;
+        let cy = ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h;
+        let clamp = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
+        let z = p.z.to_bits();
+        let depth = match self.clip_space {
+            ClipSpace::NegOneToOne => r.mul_round(z.saturating_add(w), 31),
+            ClipSpace::ZeroToOne => r.mul_round(z, 32),
+        };
+        WindowVertex {
+            x: clamp(cx + dx),
+            y: clamp(cy - dy),
+            depth: Depth(depth.clamp(0, u32::MAX as i64) as u32),
+            inv_w: r,
+            varyings: v.varyings,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Vec4;
+
+    #[test]
+    fn ndc_corners_and_centre() {
+        let vp = Viewport::new(PixelRect::new(0, 0, 320, 240).unwrap());
+        let at = |x: f32, y: f32, z: f32, w: f32| vp.project(&ClipVertex::<0>::from_vec4(Vec4::from_f32(x, y, z, w), []));
+        let c = at(0.0, 0.0, 0.0, 1.0);
+        assert_eq!((c.x, c.y, c.depth), (160 * 256, 120 * 256, Depth(1 << 31)));
+        let tl = at(-2.0, 2.0, -2.0, 2.0); // NDC (-1, 1, -1)
+        assert_eq!((tl.x, tl.y, tl.depth), (0, 0, Depth::NEAR));
+        let br = at(3.0, -3.0, 3.0, 3.0); // NDC (1, -1, 1)
+        assert_eq!((br.x, br.y, br.depth), (320 * 256, 240 * 256, Depth::FAR));
+        let mut zo = vp;
+        zo.clip_space = ClipSpace::ZeroToOne;
+        let v = zo.project(&ClipVertex::<0>::from_vec4(Vec4::from_f32(0.0, 0.0, 0.5, 1.0), []));
+        assert_eq!(v.depth, Depth(1 << 31));
+    }
+
+    #[test]
+    fn snapping_rounds_half_to_even() {
+        // A 1-pixel-wide viewport: x_ndc * 128 sub-pixels. x_ndc = 1/256
+        // gives 0.5 sub-pixel, which rounds to 0; 3/256 gives 1.5 -> 2.
+        let vp = Viewport::new(PixelRect::new(0, 0, 1, 1).unwrap());
+        let at = |x: f32| vp.project(&ClipVertex::<0>::from_vec4(Vec4::from_f32(x, 0.0, 0.0, 1.0), [])).x;
+        assert_eq!(at(1.0 / 256.0), 128);
+        assert_eq!(at(3.0 / 256.0), 130);
+        assert_eq!(at(-1.0 / 256.0), 128);
+        assert_eq!(at(-3.0 / 256.0), 126);
+    }
+}

@@ -1,0 +1,48 @@
+//! Fragment shaders that colour from a constant or from interpolated
+//! vertex colours (Gouraud).
+
+use crate::color::{unorm8, FromColor, Rgb888};
+use crate::fragment::{Fragment, FragmentShader};
+use core::marker::PhantomData;
+
+/// Colours every fragment with one colour (for any number of varyings).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SolidColor<C>(pub C);
+
+impl<C: Copy, const N: usize> FragmentShader<N> for SolidColor<C> {
+    type Color = C;
+
+    #[inline(always)]
+    fn shade(&self, _: &Fragment<N>) -> Option<C> {
+        Some(self.0)
+    }
+}
+
+/// Gouraud colour: varyings 0, 1, 2 are red, green and blue in [0, 1]
+/// (clamped), output as `C` rounded to nearest.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VertexColor<C>(PhantomData<C>);
+
+impl<C> VertexColor<C> {
+    /// The shader.
+    #[must_use]
+    pub const fn new() -> Self {
+        Self(PhantomData)
+    }
+}
+
+impl<C> Default for VertexColor<C> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<C: Copy + FromColor<Rgb888>, const N: usize> FragmentShader<N> for VertexColor<C> {
+    type Color = C;
+
+    #[inline(always)]
+    fn shade(&self, f: &Fragment<N>) -> Option<C> {
+        let ch = |i: usize| f.varyings.get(i).map_or(0, |v| unorm8(*v));
+        Some(C::from_color(Rgb888::new(ch(0), ch(1), ch(2))))
+    }
+}

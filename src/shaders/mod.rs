@@ -1,0 +1,5 @@
+//! Ready-made shaders for common cases.
+
+mod color;
+
+pub use color::{SolidColor, VertexColor};
