@@ -11,6 +11,7 @@ pub mod clip;
 pub mod color;
 mod error;
 pub mod fragment;
+pub mod geometry;
 pub mod math;
 pub mod pipeline;
 pub mod primitive;
@@ -30,6 +31,7 @@ pub const MAX_TARGET_SIZE: u32 = 4096;
 pub mod prelude {
     pub use crate::color::{FromColor, Gray8, Rgb565, Rgb888, RgbColor, Rgba8888};
     pub use crate::fragment::{Fragment, FragmentShader};
+    pub use crate::geometry::MeshVertex;
     pub use crate::math::{fx, fx_int, DVec4, Fx, Fx64, Mat4, Vec2, Vec3, Vec4};
     pub use crate::pipeline::{DrawStats, Pipeline, VertexCache};
     pub use crate::primitive::{LineTopology, Topology};

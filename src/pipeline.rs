@@ -12,7 +12,7 @@
 //! triangles is shaded, tested against the clip planes and projected once.
 
 use crate::clip::{clip_segment, ClipPolygon, ClipVolume, Outcode};
-use crate::color::FromColor;
+use crate::color::Merge;
 use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
@@ -222,7 +222,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         let mut cache = VertexCache::<N, 4>::new();
@@ -240,7 +240,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         let mut cache = VertexCache::<N, 16>::new();
@@ -260,7 +260,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
@@ -281,7 +281,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         let vp = self.viewport_for(fb)?;
@@ -312,7 +312,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     ) where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         let mut cv = [cache.slots[0].clip; 3];
@@ -365,7 +365,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         stats: &mut DrawStats,
     ) where
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         stats.triangles_set_up += 1;
@@ -387,7 +387,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         self.lines(fb, vertices, vertices.len(), |k| k, topology)
@@ -404,7 +404,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
@@ -424,7 +424,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
-        C: Copy + FromColor<FS::Color>,
+        C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
         let vp = self.viewport_for(fb)?;

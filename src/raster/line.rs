@@ -2,7 +2,7 @@
 //! endpoints, and depth-tested, shaded lines through the fragment stage.
 
 use super::RasterState;
-use crate::color::FromColor;
+use crate::color::Merge;
 use crate::fragment::{Fragment, FragmentShader};
 use crate::math::fixed_point::{saturate_i32, SUBPIXEL_BITS};
 use crate::math::Fx;
@@ -103,7 +103,7 @@ pub(crate) fn draw<const N: usize, C, D, FS>(
     state: &RasterState,
 ) -> u32
 where
-    C: Copy + FromColor<FS::Color>,
+    C: Copy + Merge<FS::Color>,
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
@@ -151,7 +151,7 @@ pub(crate) fn put<const N: usize, C, D, FS>(
     state: &RasterState,
 ) -> bool
 where
-    C: Copy + FromColor<FS::Color>,
+    C: Copy + Merge<FS::Color>,
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
@@ -165,9 +165,8 @@ where
     }
     let frag = Fragment { x, y, depth, front_facing: true, varyings };
     let Some(c) = shader.shade(&frag) else { return false };
-    if !color.set(x, y, C::from_color(c)) {
-        return false;
-    }
+    let Some(dst) = color.get_mut(x, y) else { return false };
+    C::merge(dst, c, state.blend);
     if state.depth.write {
         if let Some(zb) = zbuf {
             zb.set(x, y, zs);

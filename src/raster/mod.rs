@@ -23,7 +23,7 @@ pub use line::LinePixels;
 pub use span::{Span, Spans};
 pub use state::{ProvokingVertex, RasterState};
 
-use crate::color::FromColor;
+use crate::color::Merge;
 use crate::fragment::FragmentShader;
 use crate::setup::{TriangleSetup, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
@@ -50,7 +50,7 @@ pub fn draw_triangle<const N: usize, C, D, FS>(
     state: &RasterState,
 ) -> u32
 where
-    C: Copy + FromColor<FS::Color>,
+    C: Copy + Merge<FS::Color>,
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
@@ -73,7 +73,7 @@ pub fn draw_setup<const N: usize, C, D, FS>(
     state: &RasterState,
 ) -> u32
 where
-    C: Copy + FromColor<FS::Color>,
+    C: Copy + Merge<FS::Color>,
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
@@ -90,7 +90,7 @@ pub fn draw_line<const N: usize, C, D, FS>(
     state: &RasterState,
 ) -> u32
 where
-    C: Copy + FromColor<FS::Color>,
+    C: Copy + Merge<FS::Color>,
     D: DepthFormat,
     FS: FragmentShader<N>,
 {

@@ -18,6 +18,7 @@
 
 use crate::math::fixed_point::{SUBPIXEL_BITS, SUBPIXEL_HALF};
 use crate::setup::{EdgeFunction, TriangleSetup};
+use crate::target::PixelRect;
 
 /// A run of covered pixels `x0..x1` on row `y` (frame coordinates).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -81,7 +82,15 @@ impl Spans {
     /// The spans of `t`.
     #[must_use]
     pub fn new<const N: usize>(t: &TriangleSetup<N>) -> Self {
-        let b = t.bbox();
+        Self::within(t, &t.bbox())
+    }
+
+    /// The spans of `t` inside `clip` (e.g. one band of the frame the
+    /// triangle was set up for): the walk starts at the first row of the
+    /// overlap, so rows above it cost nothing.
+    #[must_use]
+    pub fn within<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
+        let b = t.bbox().intersect(clip);
         let y = ((b.y0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
         let mut walkers = heapless::Vec::new();
         let mut horizontal = None;
@@ -132,7 +141,7 @@ impl Iterator for Spans {
 mod tests {
     use super::*;
     use crate::setup::{CullMode, FrontFace, WindowVertex};
-    use crate::target::{Depth, PixelRect};
+    use crate::target::Depth;
 
     fn setup(p: [(i32, i32); 3], clip: PixelRect) -> Option<TriangleSetup<0>> {
         let v = p.map(|(x, y)| WindowVertex::new(x, y, Depth::NEAR, []));
@@ -185,6 +194,19 @@ mod tests {
             [(0, 0), (2560, 1), (1, 2560)],
         ] {
             check_against_reference(&setup(p, clip).unwrap());
+        }
+    }
+
+    #[test]
+    fn spans_within_a_band_equal_the_full_spans_of_that_band() {
+        let clip = PixelRect::new(0, 0, 64, 64).unwrap();
+        let t = setup([(300, 200), (15000, 3000), (4000, 16000)], clip).unwrap();
+        let all: std::vec::Vec<Span> = Spans::new(&t).collect();
+        for (y0, y1) in [(0, 7), (7, 14), (20, 21), (50, 64), (60, 100)] {
+            let band = PixelRect::new(-10, y0, 100, y1).unwrap();
+            let part: std::vec::Vec<Span> = Spans::within(&t, &band).collect();
+            let expect: std::vec::Vec<Span> = all.iter().copied().filter(|s| s.y >= y0 && s.y < y1).collect();
+            assert_eq!(part, expect);
         }
     }
 

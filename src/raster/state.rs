@@ -2,6 +2,7 @@
 //! fragment merging.
 
 use super::Interpolation;
+use crate::color::BlendMode;
 use crate::setup::{CullMode, FrontFace};
 use crate::target::{DepthState, PixelRect};
 
@@ -32,12 +33,14 @@ pub struct RasterState {
     /// Only pixels inside this rectangle (frame coordinates) are written;
     /// `None` writes the whole target.
     pub scissor: Option<PixelRect>,
+    /// How fragment colours merge with the buffer.
+    pub blend: BlendMode,
 }
 
 impl RasterState {
     /// The defaults: no culling, counter-clockwise front faces, `LESS` with
     /// writes, perspective-correct varyings, last provoking vertex, no
-    /// scissor.
+    /// scissor, no blending.
     #[must_use]
     pub fn new() -> Self {
         Self::default()
@@ -75,6 +78,13 @@ impl RasterState {
     #[must_use]
     pub const fn with_provoking(mut self, p: ProvokingVertex) -> Self {
         self.provoking = p;
+        self
+    }
+
+    /// With the given blend mode.
+    #[must_use]
+    pub const fn with_blend(mut self, blend: BlendMode) -> Self {
+        self.blend = blend;
         self
     }
 

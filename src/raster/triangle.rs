@@ -4,7 +4,7 @@
 use super::interpolate::{Cursor, Interpolants};
 use super::span::Spans;
 use super::RasterState;
-use crate::color::FromColor;
+use crate::color::Merge;
 use crate::fragment::{Fragment, FragmentShader};
 use crate::setup::TriangleSetup;
 use crate::target::{DepthFormat, Framebuffer};
@@ -16,26 +16,28 @@ use crate::target::{DepthFormat, Framebuffer};
 /// written out of bounds.
 pub(crate) fn fill<const N: usize, C, D, FS>(t: &TriangleSetup<N>, fb: &mut Framebuffer<'_, C, D>, shader: &FS, state: &RasterState) -> u32
 where
-    C: Copy + FromColor<FS::Color>,
+    C: Copy + Merge<FS::Color>,
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
     let interp = Interpolants::new(t, state.interpolation);
-    let (color, depth) = fb.split();
-    let ox = color.rect().x0();
+    let ox = fb.color.rect().x0();
     let mut written = 0u32;
     let front_facing = t.front_facing();
     let bary = t.barycentrics();
     let ds = state.depth;
+    let clip = super::clip_rect(fb, state);
+    let (color, depth) = fb.split();
     let mut depth = depth;
-    for span in Spans::new(t) {
+    for span in Spans::within(t, &clip) {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
         let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { continue };
         let mut cur = interp.start(bary.at(span.x0, span.y));
         let mut frag = Fragment { x: span.x0, y: span.y, depth: crate::target::Depth::FAR, front_facing, varyings: [crate::math::Fx::ZERO; N] };
-        let shade = |cur: &Cursor<N>, frag: &mut Fragment<N>| -> Option<C> {
+        let blend = state.blend;
+        let shade = |cur: &Cursor<N>, frag: &mut Fragment<N>| -> Option<FS::Color> {
             frag.varyings = interp.varyings(cur);
-            shader.shade(frag).map(C::from_color)
+            shader.shade(frag)
         };
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
             Some(drow) => {
@@ -45,7 +47,7 @@ where
                     if ds.func.passes(zs, *d) {
                         frag.depth = z;
                         if let Some(col) = shade(&cur, &mut frag) {
-                            *c = col;
+                            C::merge(c, col, blend);
                             if ds.write {
                                 *d = zs;
                             }
@@ -60,7 +62,7 @@ where
                 for c in crow.iter_mut() {
                     frag.depth = interp.depth(&cur);
                     if let Some(col) = shade(&cur, &mut frag) {
-                        *c = col;
+                        C::merge(c, col, blend);
                         written += 1;
                     }
                     interp.step(&mut cur);

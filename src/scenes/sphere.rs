@@ -9,6 +9,7 @@
 
 use crate::math::trig::sin_cos_of_wide;
 use crate::math::{fx, Angle, Fx, Fx64, Mat4, Vec2, Vec3, Vec4};
+use crate::geometry::MeshVertex;
 use crate::vertex::{ClipVertex, VertexShader};
 
 /// Stacks (rings of quads from pole to pole).
@@ -19,17 +20,6 @@ pub const SLICES: usize = 32;
 pub const VERTEX_COUNT: usize = (STACKS + 1) * (SLICES + 1);
 /// Triangles (the pole rows emit one per quad).
 pub const TRIANGLE_COUNT: usize = 2 * STACKS * SLICES - 2 * SLICES;
-
-/// A mesh vertex: position, normal and texture coordinates.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct MeshVertex {
-    /// Position in model space.
-    pub position: Vec3,
-    /// Unit normal in model space.
-    pub normal: Vec3,
-    /// Texture coordinates.
-    pub uv: Vec2,
-}
 
 const fn frac(n: usize, d: usize, scale: i64) -> Fx {
     // n/d * scale in 16.16, rounded.
