@@ -3,11 +3,12 @@
 //! it.
 
 use crate::math::Fx;
+use crate::raster::interpolate::{Cursor, Interpolants};
 use crate::target::Depth;
 
 /// What the rasterizer hands a fragment shader for one covered pixel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Fragment<const N: usize> {
+#[derive(Clone, Copy, Debug)]
+pub struct Fragment<'a, const N: usize> {
     /// Pixel column in frame coordinates.
     pub x: i32,
     /// Pixel row in frame coordinates (0 at the top).
@@ -22,16 +23,56 @@ pub struct Fragment<const N: usize> {
     /// The varyings interpolated at the pixel centre as the pipeline's
     /// [`Interpolation`](crate::raster::Interpolation) mode says.
     pub varyings: [Fx; N],
+    source: Option<(&'a Interpolants<N>, Cursor<N>)>,
+}
+
+impl<const N: usize> Fragment<'static, N> {
+    /// A fragment with no triangle behind it (no derivatives), e.g. for lines
+    /// or for testing a shader.
+    #[must_use]
+    pub const fn new(x: i32, y: i32, depth: Depth, front_facing: bool, varyings: [Fx; N]) -> Self {
+        Self { x, y, depth, front_facing, varyings, source: None }
+    }
+}
+
+impl<'a, const N: usize> Fragment<'a, N> {
+    pub(crate) fn with_source(
+        x: i32,
+        y: i32,
+        depth: Depth,
+        front_facing: bool,
+        varyings: [Fx; N],
+        interp: &'a Interpolants<N>,
+        cursor: Cursor<N>,
+    ) -> Self {
+        Self { x, y, depth, front_facing, varyings, source: Some((interp, cursor)) }
+    }
+
+    /// The screen-space derivatives `(dv/dx, dv/dy)` of varying `i` at this
+    /// pixel, per pixel, exact for the interpolation mode in use (for
+    /// perspective-correct varyings they vary across the triangle). `None`
+    /// for fragments of lines and points, or when `i >= N`.
+    ///
+    /// Computed on demand, so shaders that do not ask pay nothing; used for
+    /// texture level-of-detail.
+    #[must_use]
+    pub fn derivatives(&self, i: usize) -> Option<(Fx, Fx)> {
+        if i >= N {
+            return None;
+        }
+        let (interp, cursor) = self.source.as_ref()?;
+        Some(interp.derivatives(cursor, i))
+    }
 }
 
 /// A fragment shader: colours a [`Fragment`], or discards it with `None`.
 ///
 /// A discarded fragment writes neither colour nor depth.
 pub trait FragmentShader<const N: usize> {
-    /// The colour this shader outputs; the colour buffer converts it with
-    /// [`FromColor`](crate::color::FromColor).
+    /// The colour this shader outputs; the colour buffer merges it in with
+    /// [`Merge`](crate::color::Merge).
     type Color: Copy;
 
     /// Shades one fragment.
-    fn shade(&self, fragment: &Fragment<N>) -> Option<Self::Color>;
+    fn shade(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color>;
 }

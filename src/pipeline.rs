@@ -203,7 +203,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         &self.volume
     }
 
-    fn viewport_for<C: Copy, D: DepthFormat>(&self, fb: &Framebuffer<'_, C, D>) -> Result<Viewport, Error> {
+    pub(crate) fn viewport_for<C: Copy, D: DepthFormat>(&self, fb: &Framebuffer<'_, C, D>) -> Result<Viewport, Error> {
         let rect = self.viewport.unwrap_or_else(|| fb.color.rect());
         let m = MAX_TARGET_SIZE as i32;
         if rect.is_empty() || rect.x0().abs() > m || rect.y0().abs() > m {
@@ -286,34 +286,63 @@ impl<VS, FS> Pipeline<VS, FS> {
     {
         let vp = self.viewport_for(fb)?;
         let clip = raster::clip_rect(fb, &self.state);
+        let mut fragments = 0;
+        let mut stats = self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, |t| {
+            fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
+        })?;
+        stats.fragments = fragments;
+        Ok(stats)
+    }
+
+    /// The geometry half of a draw: vertex shading (cached), primitive
+    /// assembly, trivial rejection, clipping, divide and viewport, and
+    /// triangle setup (culling, edges) against `clip`; every triangle that
+    /// survives is handed to `emit`. The fragment half is
+    /// [`raster::draw_setup`]; splitting them lets a frame be set up once
+    /// and rasterized band by band.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn for_each_setup<const N: usize, const S: usize>(
+        &self,
+        vertices: &[VS::Input],
+        stream_len: usize,
+        index_of: impl Fn(usize) -> usize,
+        topology: Topology,
+        cache: &mut VertexCache<N, S>,
+        vp: &Viewport,
+        clip: &PixelRect,
+        mut emit: impl FnMut(&TriangleSetup<N>),
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+    {
         cache.clear();
         let mut stats = DrawStats::default();
         for n in 0..topology.triangle_count(stream_len) {
             let idx = topology.triangle(n).map(&index_of);
             if idx.iter().any(|&i| i >= vertices.len()) {
-                return Err(Error::IndexOutOfBounds { index: idx.iter().copied().max().unwrap_or(0), len: vertices.len() });
+                return Err(Error::IndexOutOfBounds {
+                    index: idx.iter().copied().max().unwrap_or(0),
+                    len: vertices.len(),
+                });
             }
             stats.primitives += 1;
-            self.triangle(fb, vertices, idx, cache, &vp, &clip, &mut stats);
+            self.triangle(vertices, idx, cache, vp, clip, &mut stats, &mut emit);
         }
         Ok(stats)
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn triangle<const N: usize, const S: usize, C, D>(
+    pub(crate) fn triangle<const N: usize, const S: usize>(
         &self,
-        fb: &mut Framebuffer<'_, C, D>,
         vertices: &[VS::Input],
         idx: [usize; 3],
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
         stats: &mut DrawStats,
+        emit: &mut impl FnMut(&TriangleSetup<N>),
     ) where
         VS: VertexShader<N>,
-        FS: FragmentShader<N>,
-        C: Copy + Merge<FS::Color>,
-        D: DepthFormat,
     {
         let mut cv = [cache.slots[0].clip; 3];
         let mut codes = [0u16; 3];
@@ -337,7 +366,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
                 wv[k] = *s.window.get_or_insert_with(|| vp.project(&s.clip));
             }
-            self.rasterize(fb, wv, flat, clip, stats);
+            self.setup(wv, flat, clip, stats, emit);
             return;
         }
         stats.clipped += 1;
@@ -351,27 +380,23 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut prev = vp.project(&pv[1]);
         for v in &pv[2..] {
             let next = vp.project(v);
-            self.rasterize(fb, [first, prev, next], flat, clip, stats);
+            self.setup([first, prev, next], flat, clip, stats, emit);
             prev = next;
         }
     }
 
-    fn rasterize<const N: usize, C, D>(
+    fn setup<const N: usize>(
         &self,
-        fb: &mut Framebuffer<'_, C, D>,
         wv: [WindowVertex<N>; 3],
         flat: [Fx; N],
         clip: &PixelRect,
         stats: &mut DrawStats,
-    ) where
-        FS: FragmentShader<N>,
-        C: Copy + Merge<FS::Color>,
-        D: DepthFormat,
-    {
+        emit: &mut impl FnMut(&TriangleSetup<N>),
+    ) {
         stats.triangles_set_up += 1;
         if let Some(t) = TriangleSetup::new(wv, flat, self.state.cull, self.state.front_face, clip) {
             stats.triangles_rasterized += 1;
-            stats.fragments += raster::draw_setup(fb, &t, &self.fragment, &self.state);
+            emit(&t);
         }
     }
 

@@ -125,7 +125,10 @@ mod tests {
     fn strips_keep_the_first_winding() {
         let s = Topology::TriangleStrip;
         assert_eq!(s.triangle_count(6), 4);
-        assert_eq!([s.triangle(0), s.triangle(1), s.triangle(2), s.triangle(3)], [[0, 1, 2], [2, 1, 3], [2, 3, 4], [4, 3, 5]]);
+        assert_eq!(
+            [s.triangle(0), s.triangle(1), s.triangle(2), s.triangle(3)],
+            [[0, 1, 2], [2, 1, 3], [2, 3, 4], [4, 3, 5]]
+        );
         let f = Topology::TriangleFan;
         assert_eq!([f.triangle(0), f.triangle(1), f.triangle(2)], [[0, 1, 2], [0, 2, 3], [0, 3, 4]]);
         assert_eq!(Topology::TriangleList.triangle_count(7), 2);

@@ -15,7 +15,9 @@ use fixel::setup::Viewport;
 fn fixel_sphere(w: u32, h: u32) -> DrawStats {
     let mut color = vec![Rgba8888::opaque(0x20, 0x20, 0x20); (w * h) as usize];
     let mut depth = vec![u32::MAX; (w * h) as usize];
-    let mut fb = Framebuffer::new(ColorBuffer::new(&mut color, w, h).unwrap(), DepthBuffer::new(&mut depth, w, h).unwrap()).unwrap();
+    let mut fb =
+        Framebuffer::new(ColorBuffer::new(&mut color, w, h).unwrap(), DepthBuffer::new(&mut depth, w, h).unwrap())
+            .unwrap();
     let state = RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE);
     let p = Pipeline::new(sphere::LitSphere::new(w, h), VertexColor::<Rgba8888>::new()).with_state(state);
     let mut cache = VertexCache::<6, 64>::new();

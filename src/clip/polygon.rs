@@ -116,7 +116,11 @@ mod tests {
     fn triangle_crossing_the_near_plane() {
         let vol = ClipVolume::new(ClipSpace::NegOneToOne);
         // One vertex behind the near plane (z < -w).
-        let mut p = ClipPolygon::triangle(cv(0.0, 0.0, 0.0, 1.0, 0.0), cv(1.0, 0.0, 0.0, 1.0, 1.0), cv(0.0, 1.0, -3.0, 1.0, 2.0));
+        let mut p = ClipPolygon::triangle(
+            cv(0.0, 0.0, 0.0, 1.0, 0.0),
+            cv(1.0, 0.0, 0.0, 1.0, 1.0),
+            cv(0.0, 1.0, -3.0, 1.0, 2.0),
+        );
         let codes = [0u16, 0, 1 << 1];
         p.clip(&vol, codes.iter().fold(0, |a, c| a | c));
         let v = p.vertices();
@@ -134,12 +138,20 @@ mod tests {
     #[test]
     fn fully_outside_and_behind() {
         let vol = ClipVolume::new(ClipSpace::NegOneToOne);
-        let mut p = ClipPolygon::triangle(cv(0.0, 0.0, 0.0, -1.0, 0.0), cv(1.0, 0.0, 0.0, -1.0, 0.0), cv(0.0, 1.0, 0.0, -2.0, 0.0));
+        let mut p = ClipPolygon::triangle(
+            cv(0.0, 0.0, 0.0, -1.0, 0.0),
+            cv(1.0, 0.0, 0.0, -1.0, 0.0),
+            cv(0.0, 1.0, 0.0, -2.0, 0.0),
+        );
         p.clip(&vol, 0x7F);
         assert!(p.vertices().is_empty());
         // A triangle spanning from in front of the camera to behind it keeps
         // only the part with w >= W_MIN.
-        let mut p = ClipPolygon::triangle(cv(0.0, 0.0, 0.5, 1.0, 0.0), cv(0.5, 0.0, 0.5, 1.0, 0.0), cv(0.0, 0.5, 0.5, -1.0, 0.0));
+        let mut p = ClipPolygon::triangle(
+            cv(0.0, 0.0, 0.5, 1.0, 0.0),
+            cv(0.5, 0.0, 0.5, 1.0, 0.0),
+            cv(0.0, 0.5, 0.5, -1.0, 0.0),
+        );
         p.clip(&vol, 0x7F);
         assert!(p.vertices().len() >= 3);
         for q in p.vertices() {

@@ -7,7 +7,7 @@
 //! |---|---|---|---|---|
 //! | [`Fx`] | signed 16.16 in `i32` | [-32768, 32768) | 2^-16 ≈ 1.5e-5 | model, world, eye and clip coordinates, matrix entries, varyings |
 //! | [`SubPixel`] | signed 24.8 in `i32` | ±[`MAX_WINDOW_COORD`] px | 1/256 px | snapped window coordinates |
-//! | [`Depth`](crate::Depth) | unsigned 0.32 in `u32` | [0, 1] | 2^-32 | window depth z_w |
+//! | [`Depth`](crate::target::Depth) | unsigned 0.32 in `u32` | [0, 1] | 2^-32 | window depth z_w |
 //!
 //! Products of two [`Fx`] values are formed in `i64` (32.32) and accumulated
 //! there before a single narrowing step, so a dot product or a matrix row

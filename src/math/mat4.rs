@@ -33,12 +33,8 @@ const I: Fx64 = Fx64::ONE;
 
 impl Mat4 {
     /// The identity matrix.
-    pub const IDENTITY: Self = Self::from_cols(
-        DVec4::new(I, O, O, O),
-        DVec4::new(O, I, O, O),
-        DVec4::new(O, O, I, O),
-        DVec4::new(O, O, O, I),
-    );
+    pub const IDENTITY: Self =
+        Self::from_cols(DVec4::new(I, O, O, O), DVec4::new(O, I, O, O), DVec4::new(O, O, I, O), DVec4::new(O, O, O, I));
 
     /// The zero matrix.
     pub const ZERO: Self = Self::from_cols(DVec4::ZERO, DVec4::ZERO, DVec4::ZERO, DVec4::ZERO);
@@ -133,7 +129,8 @@ impl Mat4 {
         let [c0, c1, c2, c3] = self.cols;
         let (x, y, z, w) = (v.x.to_bits() as i128, v.y.to_bits() as i128, v.z.to_bits() as i128, v.w.to_bits() as i128);
         let row = |a: Fx64, b: Fx64, c: Fx64, d: Fx64| {
-            let acc = a.to_bits() as i128 * x + b.to_bits() as i128 * y + c.to_bits() as i128 * z + d.to_bits() as i128 * w;
+            let acc =
+                a.to_bits() as i128 * x + b.to_bits() as i128 * y + c.to_bits() as i128 * z + d.to_bits() as i128 * w;
             Fx64::from_bits(saturate_i64(round_shift_i128(acc, FX_FRAC_BITS)))
         };
         DVec4::new(
@@ -199,7 +196,11 @@ impl Mat4 {
         let (_, det, shifts) = self.cofactors();
         // det(E) = det' 2^40 2^(sum s_i); the raw Fx64 value is that times 2^-96.
         let e: i32 = shifts.iter().sum::<i32>() - 56;
-        let v = if e >= 0 { det.checked_shl(e as u32).unwrap_or(if det < 0 { i128::MIN } else { i128::MAX }) } else { round_shift_i128(det, (-e).min(127) as u32) };
+        let v = if e >= 0 {
+            det.checked_shl(e as u32).unwrap_or(if det < 0 { i128::MIN } else { i128::MAX })
+        } else {
+            round_shift_i128(det, (-e).min(127) as u32)
+        };
         Fx64::from_bits(saturate_i64(v))
     }
 
@@ -267,7 +268,8 @@ impl Mat4 {
                 let cs = others(c);
                 let g = |i: usize, j: usize| a[rs[i]][cs[j]];
                 // |minor| < 6 * 2^120.
-                let minor = g(0, 0) * (g(1, 1) * g(2, 2) - g(1, 2) * g(2, 1)) - g(0, 1) * (g(1, 0) * g(2, 2) - g(1, 2) * g(2, 0))
+                let minor = g(0, 0) * (g(1, 1) * g(2, 2) - g(1, 2) * g(2, 1))
+                    - g(0, 1) * (g(1, 0) * g(2, 2) - g(1, 2) * g(2, 0))
                     + g(0, 2) * (g(1, 0) * g(2, 1) - g(1, 1) * g(2, 0));
                 let minor = round_shift_i128(minor, 40);
                 *e = if (r + c) % 2 == 0 { minor } else { -minor };
@@ -336,7 +338,12 @@ pub(crate) mod tests {
 
     #[test]
     fn rows_and_columns() {
-        let m = Mat4::from_rows_f32([[1.0, 2.0, 3.0, 4.0], [5.0, 6.0, 7.0, 8.0], [9.0, 10.0, 11.0, 12.0], [13.0, 14.0, 15.0, 16.0]]);
+        let m = Mat4::from_rows_f32([
+            [1.0, 2.0, 3.0, 4.0],
+            [5.0, 6.0, 7.0, 8.0],
+            [9.0, 10.0, 11.0, 12.0],
+            [13.0, 14.0, 15.0, 16.0],
+        ]);
         assert_eq!(m.get(0, 3), Fx64::from_num(4));
         assert_eq!(m.transpose().get(0, 3), Fx64::from_num(13));
         assert_eq!(m * Vec4::from_f32(1.0, 0.0, 0.0, 1.0), DVec4::from_vec4(Vec4::from_f32(5.0, 13.0, 21.0, 29.0)));
@@ -347,13 +354,23 @@ pub(crate) mod tests {
 
     #[test]
     fn general_inverse() {
-        let m = Mat4::from_rows_f32([[2.0, 0.0, 1.0, 3.0], [1.0, 3.0, 0.0, -1.0], [0.0, 1.0, 4.0, 2.0], [0.0, 0.0, 0.0, 1.0]]);
+        let m = Mat4::from_rows_f32([
+            [2.0, 0.0, 1.0, 3.0],
+            [1.0, 3.0, 0.0, -1.0],
+            [0.0, 1.0, 4.0, 2.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ]);
         let inv = m.try_inverse().unwrap();
         assert!(max_diff(&(m * inv), &Mat4::IDENTITY) <= 4);
         assert!(max_diff(&(inv * m), &Mat4::IDENTITY) <= 4);
         assert_eq!(m.determinant(), Fx64::from_num(25));
         // Large entries: scaled before the cofactors.
-        let big = Mat4::from_rows_f32([[20000.0, 0.0, 0.0, 1.0], [0.0, 0.001, 0.0, 0.0], [0.0, 0.0, 3.0, 0.0], [0.0, 0.0, 0.0, 1.0]]);
+        let big = Mat4::from_rows_f32([
+            [20000.0, 0.0, 0.0, 1.0],
+            [0.0, 0.001, 0.0, 0.0],
+            [0.0, 0.0, 3.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ]);
         let inv = big.try_inverse().unwrap();
         assert!((inv.get(0, 0).to_num::<f64>() - 1.0 / 20000.0).abs() < 1e-9);
         assert!((inv.get(1, 1).to_num::<f64>() - 1.0 / big.get(1, 1).to_num::<f64>()).abs() < 1e-6);

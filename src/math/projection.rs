@@ -10,9 +10,9 @@
 //! suffix); `rh` means eye space looks along `-z` (OpenGL), `lh` along `+z`
 //! (the notes). NDC x is right and y up in all of them.
 
+use super::angle::Angle;
 use super::fixed_point::{Fx, FX_FRAC_BITS};
 use super::mat4::Mat4;
-use super::angle::Angle;
 use super::wide::{div_shift_round, Fx64, FX64_FRAC_BITS};
 use crate::Error;
 
@@ -59,7 +59,8 @@ fn depth_terms(near: Fx, far: Fx, zero_to_one: bool) -> Result<(Fx64, Fx64), Err
 impl Mat4 {
     /// The notes' canonical orthographic projection `M_o` onto `z = 0`:
     /// `(x, y, z, 1) -> (x, y, 0, 1)`.
-    pub const CANONICAL_ORTHOGRAPHIC: Self = Self::from_rows_wide([[I, O, O, O], [O, I, O, O], [O, O, O, O], [O, O, O, I]]);
+    pub const CANONICAL_ORTHOGRAPHIC: Self =
+        Self::from_rows_wide([[I, O, O, O], [O, I, O, O], [O, O, O, O], [O, O, O, I]]);
 
     /// The notes' canonical perspective projection `M_p` onto the plane
     /// `z = f`, viewpoint at the origin looking along `+z`.
@@ -105,14 +106,24 @@ impl Mat4 {
     ///
     /// `g = cot(fovy/2)`; rows `(g/aspect, 0, 0, 0)`, `(0, g, 0, 0)`,
     /// `(0, 0, (f+n)/(n-f), 2fn/(n-f))`, `(0, 0, -1, 0)`.
-    pub fn try_perspective_rh_gl(fovy: impl Into<Angle>, aspect: impl Into<Fx64>, near: Fx, far: Fx) -> Result<Self, Error> {
+    pub fn try_perspective_rh_gl(
+        fovy: impl Into<Angle>,
+        aspect: impl Into<Fx64>,
+        near: Fx,
+        far: Fx,
+    ) -> Result<Self, Error> {
         let (a, b) = depth_terms(near, far, false)?;
         Self::perspective(fovy.into(), aspect.into(), a, b, -I)
     }
 
     /// Like [`try_perspective_rh_gl`](Self::try_perspective_rh_gl) but with
     /// NDC z in [0, 1] (Direct3D / Vulkan style clip space `0 <= z <= w`).
-    pub fn try_perspective_rh_zo(fovy: impl Into<Angle>, aspect: impl Into<Fx64>, near: Fx, far: Fx) -> Result<Self, Error> {
+    pub fn try_perspective_rh_zo(
+        fovy: impl Into<Angle>,
+        aspect: impl Into<Fx64>,
+        near: Fx,
+        far: Fx,
+    ) -> Result<Self, Error> {
         let (a, b) = depth_terms(near, far, true)?;
         Self::perspective(fovy.into(), aspect.into(), a, b, -I)
     }
@@ -120,13 +131,19 @@ impl Mat4 {
     /// Left-handed perspective for the notes' canonical view (looking along
     /// `+z`, e.g. after [`try_view_from_direction`](Self::try_view_from_direction)):
     /// `z = near` maps to NDC -1, `z = far` to +1, `w = z`.
-    pub fn try_perspective_lh_gl(fovy: impl Into<Angle>, aspect: impl Into<Fx64>, near: Fx, far: Fx) -> Result<Self, Error> {
+    pub fn try_perspective_lh_gl(
+        fovy: impl Into<Angle>,
+        aspect: impl Into<Fx64>,
+        near: Fx,
+        far: Fx,
+    ) -> Result<Self, Error> {
         let (a, b) = depth_terms(near, far, false)?;
         Self::perspective(fovy.into(), aspect.into(), -a, b, I)
     }
 
     fn perspective(fovy: Angle, aspect: Fx64, a: Fx64, b: Fx64, w_sign: Fx64) -> Result<Self, Error> {
-        if fovy.radians() <= Fx64::ZERO || fovy.radians() >= super::wide::widen(super::trig::PI) || aspect <= Fx64::ZERO {
+        if fovy.radians() <= Fx64::ZERO || fovy.radians() >= super::wide::widen(super::trig::PI) || aspect <= Fx64::ZERO
+        {
             return Err(Error::InvalidProjection);
         }
         let (s, c) = fovy.half().sin_cos();

@@ -1,8 +1,8 @@
 //! Modelling transforms (lectures 1–2): translation, scaling, rotations about
 //! the axes and about a general line.
 
-use super::mat4::Mat4;
 use super::angle::Angle;
+use super::mat4::Mat4;
 use super::vec::Vec3;
 use super::wide::{div_shift_round, isqrt_u128, saturate_i64, widen, DVec3, DVec4, Fx64, FX64_FRAC_BITS};
 
@@ -21,7 +21,12 @@ impl Mat4 {
     /// Translation by a wide vector.
     #[must_use]
     pub const fn from_translation_wide(t: DVec3) -> Self {
-        Self::from_cols(DVec4::new(I, O, O, O), DVec4::new(O, I, O, O), DVec4::new(O, O, I, O), DVec4::new(t.x, t.y, t.z, I))
+        Self::from_cols(
+            DVec4::new(I, O, O, O),
+            DVec4::new(O, I, O, O),
+            DVec4::new(O, O, I, O),
+            DVec4::new(t.x, t.y, t.z, I),
+        )
     }
 
     /// Scaling by `s` along the axes: `diag(sx, sy, sz, 1)`. Its inverse
@@ -86,7 +91,9 @@ impl Mat4 {
         let a_inv = Self::from_translation_wide(p);
         let (dx, dz) = (d.x.to_bits() as i128, d.z.to_bits() as i128);
         let v_raw = isqrt_u128((dx * dx + dz * dz) as u128) as i128; // 32 fractional bits
-        let ratio = |n: i128| -> Option<Fx64> { Some(Fx64::from_bits(saturate_i64(div_shift_round(n, v_raw, FX64_FRAC_BITS)?))) };
+        let ratio = |n: i128| -> Option<Fx64> {
+            Some(Fx64::from_bits(saturate_i64(div_shift_round(n, v_raw, FX64_FRAC_BITS)?)))
+        };
         let (cb, sb) = if v_raw == 0 { (I, O) } else { (ratio(dz)?, ratio(dx)?) };
         let b = Self::from_rows_wide([[cb, O, -sb, O], [O, I, O, O], [sb, O, cb, O], [O, O, O, I]]);
         // |d| = 1 after normalising.
@@ -123,12 +130,22 @@ mod tests {
         let ts = t * s;
         assert_eq!(
             ts,
-            Mat4::from_rows_f32([[2.0, 0.0, 0.0, 5.0], [0.0, 2.0, 0.0, 5.0], [0.0, 0.0, 2.0, 20.0], [0.0, 0.0, 0.0, 1.0]])
+            Mat4::from_rows_f32([
+                [2.0, 0.0, 0.0, 5.0],
+                [0.0, 2.0, 0.0, 5.0],
+                [0.0, 0.0, 2.0, 20.0],
+                [0.0, 0.0, 0.0, 1.0]
+            ])
         );
         let st = s * t;
         assert_eq!(
             st,
-            Mat4::from_rows_f32([[2.0, 0.0, 0.0, 10.0], [0.0, 2.0, 0.0, 10.0], [0.0, 0.0, 2.0, 40.0], [0.0, 0.0, 0.0, 1.0]])
+            Mat4::from_rows_f32([
+                [2.0, 0.0, 0.0, 10.0],
+                [0.0, 2.0, 0.0, 10.0],
+                [0.0, 0.0, 2.0, 40.0],
+                [0.0, 0.0, 0.0, 1.0]
+            ])
         );
         assert_ne!(ts, st);
         assert_eq!(ts.transform_point(v3(1.0, 1.0, 1.0)).to_vec4(), Vec4::from_f32(7.0, 7.0, 22.0, 1.0));

@@ -30,7 +30,13 @@ pub const fn widen(v: Fx) -> Fx64 {
 #[must_use]
 pub const fn narrow(v: Fx64) -> Fx {
     let r = round_shift_i128(v.to_bits() as i128, FX64_FRAC_BITS - FX_FRAC_BITS);
-    Fx::from_bits(saturate_i32(if r > i64::MAX as i128 { i64::MAX } else if r < i64::MIN as i128 { i64::MIN } else { r as i64 }))
+    Fx::from_bits(saturate_i32(if r > i64::MAX as i128 {
+        i64::MAX
+    } else if r < i64::MIN as i128 {
+        i64::MIN
+    } else {
+        r as i64
+    }))
 }
 
 /// Clamps an `i128` into the `i64` range.
@@ -208,7 +214,8 @@ impl DVec3 {
     #[must_use]
     pub fn cross(self, rhs: Self) -> Self {
         let w = |a: Fx64, b: Fx64, c: Fx64, d: Fx64| {
-            let v = (a.to_bits() as i128 * b.to_bits() as i128).saturating_sub(c.to_bits() as i128 * d.to_bits() as i128);
+            let v =
+                (a.to_bits() as i128 * b.to_bits() as i128).saturating_sub(c.to_bits() as i128 * d.to_bits() as i128);
             Fx64::from_bits(saturate_i64(round_shift_i128(v, FX64_FRAC_BITS)))
         };
         Self::new(w(self.y, rhs.z, self.z, rhs.y), w(self.z, rhs.x, self.x, rhs.z), w(self.x, rhs.y, self.y, rhs.x))

@@ -60,6 +60,7 @@ pub(crate) struct Interpolants<const N: usize> {
 }
 
 /// The per-span part: accumulators at the current pixel.
+/// (Public to the crate so fragments can carry it for derivatives.)
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Cursor<const N: usize> {
     z: i64,
@@ -139,6 +140,33 @@ impl<const N: usize> Interpolants<N> {
     #[inline(always)]
     pub fn depth(&self, c: &Cursor<N>) -> Depth {
         Depth(value(c.z).clamp(0, u32::MAX as i64) as u32)
+    }
+
+    /// `(d/dx, d/dy)` of varying `i` at the cursor, per pixel.
+    pub fn derivatives(&self, c: &Cursor<N>, i: usize) -> (Fx, Fx) {
+        let to_fx = |v: i64| Fx::from_bits(saturate_i32(value(v)));
+        match self.mode {
+            Interpolation::Flat => (Fx::ZERO, Fx::ZERO),
+            Interpolation::Linear => (to_fx(self.planes[i].dx), to_fx(self.planes[i].dy)),
+            Interpolation::Perspective => {
+                // lambda'_k = B_k / Q with B_k, Q linear:
+                // d lambda'_k = (dB_k Q - B_k dQ) / Q^2, then
+                // dv = d1 d lambda'_1 + d2 d lambda'_2.
+                let q = c.persp[2].max(1) as i128;
+                let d = |k: usize, dx: bool| -> i64 {
+                    let (db, dq) =
+                        if dx { (self.persp[k].dx, self.persp[2].dx) } else { (self.persp[k].dy, self.persp[2].dy) };
+                    let num = db as i128 * q - c.persp[k] as i128 * dq as i128;
+                    crate::math::wide::div_shift_round(num, q * q, BARY_BITS).map_or(0, crate::math::wide::saturate_i64)
+                };
+                let dv = |dx: bool| {
+                    let v =
+                        (d(0, dx) as i128 * self.d1[i] as i128 + d(1, dx) as i128 * self.d2[i] as i128) >> BARY_BITS;
+                    Fx::from_bits(saturate_i32(crate::math::wide::saturate_i64(v)))
+                };
+                (dv(true), dv(false))
+            }
+        }
     }
 
     /// The varyings at the cursor.

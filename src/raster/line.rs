@@ -163,7 +163,7 @@ where
             _ => return false,
         }
     }
-    let frag = Fragment { x, y, depth, front_facing: true, varyings };
+    let frag = Fragment::new(x, y, depth, true, varyings);
     let Some(c) = shader.shade(&frag) else { return false };
     let Some(dst) = color.get_mut(x, y) else { return false };
     C::merge(dst, c, state.blend);
@@ -187,7 +187,8 @@ mod tests {
         let steep: Vec<_> = LinePixels::new(0, 0, 1, 4).collect();
         assert_eq!(steep.len(), 5);
         assert_eq!((steep[0], steep[4]), ((0, 0), (1, 4)));
-        for (x1, y1) in [(7, 3), (-7, 3), (7, -3), (-7, -3), (3, 7), (-3, 7), (3, -7), (-3, -7), (0, 5), (5, 0), (0, 0)] {
+        for (x1, y1) in [(7, 3), (-7, 3), (7, -3), (-7, -3), (3, 7), (-3, 7), (3, -7), (-3, -7), (0, 5), (5, 0), (0, 0)]
+        {
             let p: Vec<_> = LinePixels::new(0, 0, x1, y1).collect();
             assert_eq!(p.first(), Some(&(0, 0)));
             assert_eq!(p.last(), Some(&(x1, y1)));

@@ -2,9 +2,9 @@
 //! interpolated there.
 //!
 //! The stages, one file each: [`span`] walks the exact edge functions of a
-//! [`TriangleSetup`] row by row; [`interpolate`] steps depth and varyings;
+//! [`TriangleSetup`] row by row; `interpolate` steps depth and varyings;
 //! `triangle` runs the early depth test, the fragment shader and the
-//! writes; [`line`] draws Bresenham lines through the same fragment stage.
+//! writes; [`mod@line`] draws Bresenham lines through the same fragment stage.
 //!
 //! The functions here are the rasterizer's own entry points: they take
 //! vertices already in window coordinates ([`WindowVertex`]: sub-pixel
@@ -12,7 +12,7 @@
 //! fill rule use exactly the setup, fill rule, depth test and fragment stage
 //! the 3D pipeline uses.
 
-pub mod interpolate;
+pub(crate) mod interpolate;
 pub mod line;
 pub mod span;
 mod state;

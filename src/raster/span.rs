@@ -216,6 +216,8 @@ mod tests {
         let t = setup([(0, 0), (4000 * 256, 4000 * 256 + 300), (4000 * 256, 4000 * 256 + 900)], clip).unwrap();
         let visited: u32 = Spans::new(&t).map(|s| (s.x1 - s.x0) as u32).sum();
         assert!(visited < 10_000, "{visited}"); // the bounding box has 16 million pixels
-        check_against_reference(&setup([(0, 0), (40 * 256, 40 * 256 + 300), (40 * 256, 40 * 256 + 900)], clip).unwrap());
+        check_against_reference(
+            &setup([(0, 0), (40 * 256, 40 * 256 + 300), (40 * 256, 40 * 256 + 900)], clip).unwrap(),
+        );
     }
 }

@@ -14,7 +14,12 @@ use crate::target::{DepthFormat, Framebuffer};
 /// The triangle's bounding box must lie inside `fb`'s colour buffer (the
 /// callers clip it there); rows or columns outside are skipped, never
 /// written out of bounds.
-pub(crate) fn fill<const N: usize, C, D, FS>(t: &TriangleSetup<N>, fb: &mut Framebuffer<'_, C, D>, shader: &FS, state: &RasterState) -> u32
+pub(crate) fn fill<const N: usize, C, D, FS>(
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+) -> u32
 where
     C: Copy + Merge<FS::Color>,
     D: DepthFormat,
@@ -33,11 +38,11 @@ where
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
         let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { continue };
         let mut cur = interp.start(bary.at(span.x0, span.y));
-        let mut frag = Fragment { x: span.x0, y: span.y, depth: crate::target::Depth::FAR, front_facing, varyings: [crate::math::Fx::ZERO; N] };
+        let mut x = span.x0;
         let blend = state.blend;
-        let shade = |cur: &Cursor<N>, frag: &mut Fragment<N>| -> Option<FS::Color> {
-            frag.varyings = interp.varyings(cur);
-            shader.shade(frag)
+        let shade = |cur: &Cursor<N>, x: i32, depth| -> Option<FS::Color> {
+            let frag = Fragment::with_source(x, span.y, depth, front_facing, interp.varyings(cur), &interp, *cur);
+            shader.shade(&frag)
         };
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
             Some(drow) => {
@@ -45,8 +50,7 @@ where
                     let z = interp.depth(&cur);
                     let zs = D::from_depth(z);
                     if ds.func.passes(zs, *d) {
-                        frag.depth = z;
-                        if let Some(col) = shade(&cur, &mut frag) {
+                        if let Some(col) = shade(&cur, x, z) {
                             C::merge(c, col, blend);
                             if ds.write {
                                 *d = zs;
@@ -55,18 +59,17 @@ where
                         }
                     }
                     interp.step(&mut cur);
-                    frag.x += 1;
+                    x += 1;
                 }
             }
             None => {
                 for c in crow.iter_mut() {
-                    frag.depth = interp.depth(&cur);
-                    if let Some(col) = shade(&cur, &mut frag) {
+                    if let Some(col) = shade(&cur, x, interp.depth(&cur)) {
                         C::merge(c, col, blend);
                         written += 1;
                     }
                     interp.step(&mut cur);
-                    frag.x += 1;
+                    x += 1;
                 }
             }
         }

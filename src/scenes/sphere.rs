@@ -7,9 +7,9 @@
 //! unless `i = 0` and `(b, d, c)` unless `i = 31`: 1984 triangles over 1089
 //! vertices, counter-clockwise seen from outside.
 
+use crate::geometry::MeshVertex;
 use crate::math::trig::sin_cos_of_wide;
 use crate::math::{fx, Angle, Fx, Fx64, Mat4, Vec2, Vec3, Vec4};
-use crate::geometry::MeshVertex;
 use crate::vertex::{ClipVertex, VertexShader};
 
 /// Stacks (rings of quads from pole to pole).

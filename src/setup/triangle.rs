@@ -24,6 +24,8 @@ pub struct Barycentrics {
     recip_area: Reciprocal,
     dx1: i64,
     dx2: i64,
+    dy1: i64,
+    dy2: i64,
 }
 
 impl Barycentrics {
@@ -45,6 +47,13 @@ impl Barycentrics {
     pub fn step_x(&self) -> (i64, i64) {
         (self.dx1, self.dx2)
     }
+
+    /// The change of `(lambda_1, lambda_2)` from one pixel to the next in y.
+    #[inline]
+    #[must_use]
+    pub fn step_y(&self) -> (i64, i64) {
+        (self.dy1, self.dy2)
+    }
 }
 
 /// An attribute as a plane over the triangle: `a(p) = a0 + l1 (a1 - a0) +
@@ -59,6 +68,8 @@ pub(crate) struct LinearPlane {
     d2: i64,
     /// Per-pixel step in x.
     pub dx: i64,
+    /// Per-pixel step in y (used for derivatives, not for stepping).
+    pub dy: i64,
 }
 
 impl LinearPlane {
@@ -143,12 +154,21 @@ impl<const N: usize> TriangleSetup<N> {
         let bbox = PixelRect::new(bx0, by0, bx1, by1).ok()?;
 
         let pos = |k: usize| (vertices[k].x, vertices[k].y);
-        let edges = [EdgeFunction::new(pos(1), pos(2)), EdgeFunction::new(pos(2), pos(0)), EdgeFunction::new(pos(0), pos(1))];
+        let edges =
+            [EdgeFunction::new(pos(1), pos(2)), EdgeFunction::new(pos(2), pos(0)), EdgeFunction::new(pos(0), pos(1))];
         let recip_area = Reciprocal::of(area2 as u64)?;
         // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
         // neighbouring centres can both be inside, so saturation is harmless.
-        let step = |e: &EdgeFunction| recip_area.mul_floor(e.a << SUBPIXEL_BITS, BARY_BITS);
-        let bary = Barycentrics { e1: edges[1], e2: edges[2], recip_area, dx1: step(&edges[1]), dx2: step(&edges[2]) };
+        let step = |c: i64| recip_area.mul_floor(c << SUBPIXEL_BITS, BARY_BITS);
+        let bary = Barycentrics {
+            e1: edges[1],
+            e2: edges[2],
+            recip_area,
+            dx1: step(edges[1].a),
+            dx2: step(edges[2].a),
+            dy1: step(edges[1].b),
+            dy2: step(edges[2].b),
+        };
         Some(Self { vertices, edges, area2, bary, bbox, front_facing, flat })
     }
 
@@ -207,11 +227,13 @@ impl<const N: usize> TriangleSetup<N> {
     pub(crate) fn plane(&self, a: [i64; 3]) -> LinearPlane {
         let (d1, d2) = (a[1] - a[0], a[2] - a[0]);
         let (s1, s2) = self.bary.step_x();
+        let (t1, t2) = self.bary.step_y();
         LinearPlane {
             base: a[0] << BARY_BITS,
             d1,
             d2,
             dx: s1.saturating_mul(d1).saturating_add(s2.saturating_mul(d2)),
+            dy: t1.saturating_mul(d1).saturating_add(t2.saturating_mul(d2)),
         }
     }
 
@@ -262,8 +284,9 @@ mod tests {
     #[test]
     fn bounding_box_uses_pixel_centres() {
         // x from 128 (centre of pixel 0) to 383 (just before the centre of pixel 1 + 1).
-        let t = TriangleSetup::new([wv(128, 128), wv(383, 128), wv(128, 640)], [], CullMode::None, FrontFace::Ccw, &clip())
-            .unwrap();
+        let t =
+            TriangleSetup::new([wv(128, 128), wv(383, 128), wv(128, 640)], [], CullMode::None, FrontFace::Ccw, &clip())
+                .unwrap();
         let b = t.bbox();
         assert_eq!((b.x0(), b.x1(), b.y0(), b.y1()), (0, 1, 0, 3));
     }
@@ -272,8 +295,14 @@ mod tests {
     fn barycentrics_at_vertices() {
         // Vertices at pixel centres (0,0), (8,0), (0,8).
         let c = |i: i32| i * 256 + 128;
-        let t = TriangleSetup::new([wv(c(0), c(0)), wv(c(8), c(0)), wv(c(0), c(8))], [], CullMode::None, FrontFace::Ccw, &clip())
-            .unwrap();
+        let t = TriangleSetup::new(
+            [wv(c(0), c(0)), wv(c(8), c(0)), wv(c(0), c(8))],
+            [],
+            CullMode::None,
+            FrontFace::Ccw,
+            &clip(),
+        )
+        .unwrap();
         let one = 1i64 << BARY_BITS;
         assert_eq!(t.barycentrics().at(0, 0), (0, 0));
         assert_eq!(t.barycentrics().at(8, 0), (one, 0));

@@ -77,7 +77,8 @@ mod tests {
     #[test]
     fn ndc_corners_and_centre() {
         let vp = Viewport::new(PixelRect::new(0, 0, 320, 240).unwrap());
-        let at = |x: f32, y: f32, z: f32, w: f32| vp.project(&ClipVertex::<0>::from_vec4(Vec4::from_f32(x, y, z, w), []));
+        let at =
+            |x: f32, y: f32, z: f32, w: f32| vp.project(&ClipVertex::<0>::from_vec4(Vec4::from_f32(x, y, z, w), []));
         let c = at(0.0, 0.0, 0.0, 1.0);
         assert_eq!((c.x, c.y, c.depth), (160 * 256, 120 * 256, Depth(1 << 31)));
         let tl = at(-2.0, 2.0, -2.0, 2.0); // NDC (-1, 1, -1)

@@ -13,7 +13,7 @@ impl<C: Copy, const N: usize> FragmentShader<N> for SolidColor<C> {
     type Color = C;
 
     #[inline(always)]
-    fn shade(&self, _: &Fragment<N>) -> Option<C> {
+    fn shade(&self, _: &Fragment<'_, N>) -> Option<C> {
         Some(self.0)
     }
 }
@@ -41,7 +41,7 @@ impl<C: Copy + FromColor<Rgb888>, const N: usize> FragmentShader<N> for VertexCo
     type Color = C;
 
     #[inline(always)]
-    fn shade(&self, f: &Fragment<N>) -> Option<C> {
+    fn shade(&self, f: &Fragment<'_, N>) -> Option<C> {
         let ch = |i: usize| f.varyings.get(i).map_or(0, |v| unorm8(*v));
         Some(C::from_color(Rgb888::new(ch(0), ch(1), ch(2))))
     }
