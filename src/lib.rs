@@ -7,12 +7,14 @@ extern crate alloc;
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
+pub mod canvas;
 pub mod clip;
 pub mod color;
 mod error;
 pub mod fragment;
 pub mod geometry;
 pub mod math;
+pub mod painter;
 pub mod pipeline;
 pub mod primitive;
 pub mod raster;
@@ -32,7 +34,7 @@ pub mod prelude {
     pub use crate::color::{FromColor, Gray8, Rgb565, Rgb888, RgbColor, Rgba8888};
     pub use crate::fragment::{Fragment, FragmentShader};
     pub use crate::geometry::MeshVertex;
-    pub use crate::math::{fx, fx_int, DVec4, Fx, Fx64, Mat4, Vec2, Vec3, Vec4};
+    pub use crate::math::{aspect_ratio, fx, fx_int, Angle, DVec3, DVec4, Fx, Fx64, Mat4, Vec2, Vec3, Vec4};
     pub use crate::pipeline::{DrawStats, Pipeline, VertexCache};
     pub use crate::primitive::{LineTopology, Topology};
     pub use crate::raster::{Interpolation, ProvokingVertex, RasterState};

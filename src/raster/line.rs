@@ -113,8 +113,10 @@ where
     if !include_last {
         pixels = pixels.without_last();
     }
-    // Attribute accumulators with 32 fractional bits, stepped once per pixel.
-    let lerp = |p: i64, q: i64| (p << 32, ((q - p) << 32) / steps);
+    // Attribute accumulators with 24 fractional bits (raw values below 2^32
+    // keep them below 2^56), stepped once per pixel.
+    const F: u32 = 24;
+    let lerp = |p: i64, q: i64| (p << F, ((q - p) << F) / steps);
     let (mut z, dz) = lerp(a.depth.0 as i64, b.depth.0 as i64);
     let mut acc = [(0i64, 0i64); N];
     for (i, e) in acc.iter_mut().enumerate() {
@@ -123,10 +125,10 @@ where
     let mut written = 0;
     for (x, y) in pixels {
         if clip.contains(x, y) {
-            let depth = Depth(((z + (1 << 31)) >> 32).clamp(0, u32::MAX as i64) as u32);
+            let depth = Depth(((z + (1 << (F - 1))) >> F).clamp(0, u32::MAX as i64) as u32);
             let varyings = match state.interpolation {
                 super::Interpolation::Flat => b.varyings,
-                _ => acc.map(|(v, _)| Fx::from_bits(saturate_i32((v + (1 << 31)) >> 32))),
+                _ => acc.map(|(v, _)| Fx::from_bits(saturate_i32((v + (1 << (F - 1))) >> F))),
             };
             if put(fb, x, y, depth, varyings, shader, state) {
                 written += 1;

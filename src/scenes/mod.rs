@@ -6,4 +6,7 @@
 //! conventions, a UV sphere of 32 x 32 quads seen through
 //! `gluPerspective(60 deg, W/H, 0.1, 100)`, and so on; see each item.
 
+pub mod lambert;
+pub mod shapes;
+pub mod showcase;
 pub mod sphere;

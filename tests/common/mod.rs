@@ -19,10 +19,13 @@ pub fn to_rgba<C: Copy>(pixels: &[C]) -> Vec<u8>
 where
     Rgba8888: FromColor<C>,
 {
-    pixels.iter().flat_map(|&c| {
-        let p = Rgba8888::from_color(c);
-        [p.r, p.g, p.b, p.a]
-    }).collect()
+    pixels
+        .iter()
+        .flat_map(|&c| {
+            let p = Rgba8888::from_color(c);
+            [p.r, p.g, p.b, p.a]
+        })
+        .collect()
 }
 
 fn save(path: &PathBuf, w: u32, h: u32, rgba: &[u8]) {
@@ -45,7 +48,11 @@ pub fn check_golden(name: &str, w: u32, h: u32, rgba: &[u8]) {
         Ok(img) => img.to_rgba8(),
         Err(e) => {
             save(&actual_path, w, h, rgba);
-            panic!("{name}: cannot read {} ({e}); actual image written to {}; run with FIXEL_BLESS=1 to create it", golden.display(), actual_path.display());
+            panic!(
+                "{name}: cannot read {} ({e}); actual image written to {}; run with FIXEL_BLESS=1 to create it",
+                golden.display(),
+                actual_path.display()
+            );
         }
     };
     if expected.dimensions() == (w, h) && expected.as_raw().as_slice() == rgba {
@@ -83,4 +90,11 @@ pub fn check_golden(name: &str, w: u32, h: u32, rgba: &[u8]) {
 /// Renders a coverage grid as ASCII art: `#` where `covered(x, y)`.
 pub fn ascii(w: i32, h: i32, covered: impl Fn(i32, i32) -> char) -> Vec<String> {
     (0..h).map(|y| (0..w).map(|x| covered(x, y)).collect()).collect()
+}
+
+/// Proptest settings: `default` cases, or `PROPTEST_CASES` when set (for a
+/// long run by hand).
+pub fn cases(default: u32) -> proptest::test_runner::Config {
+    let cases = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default);
+    proptest::test_runner::Config { cases, ..Default::default() }
 }

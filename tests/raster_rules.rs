@@ -1,0 +1,210 @@
+//! The rasterization rules, checked through the rasterizer's own entry point
+//! (window-space triangles): pixel centres, the top-left rule, sub-pixel
+//! snapping, watertightness, extreme coordinates and derivatives.
+
+mod common;
+
+use fixel::prelude::*;
+use fixel::raster;
+use proptest::prelude::*;
+use std::cell::RefCell;
+
+/// A fragment shader that counts hits per pixel (and never writes colour
+/// through the buffer: the count is the output).
+struct Count<'a> {
+    w: i32,
+    hits: &'a RefCell<Vec<u8>>,
+}
+
+impl<const N: usize> FragmentShader<N> for Count<'_> {
+    type Color = u8;
+    fn shade(&self, f: &Fragment<'_, N>) -> Option<u8> {
+        let mut h = self.hits.borrow_mut();
+        let k = (f.y * self.w + f.x) as usize;
+        h[k] = h[k].saturating_add(1);
+        Some(b'#')
+    }
+}
+
+fn c(i: i32) -> i32 {
+    i * 256 + 128
+}
+
+fn wv(x: i32, y: i32) -> WindowVertex<0> {
+    WindowVertex::new(x, y, Depth::NEAR, [])
+}
+
+/// Draws triangles (sub-pixel coordinates) into a `w x h` grid and returns
+/// the ASCII picture and the per-pixel hit counts.
+fn draw(w: u32, h: u32, tris: &[[(i32, i32); 3]]) -> (Vec<String>, Vec<u8>) {
+    let mut px = vec![b'.'; (w * h) as usize];
+    let hits = RefCell::new(vec![0u8; (w * h) as usize]);
+    {
+        let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, w, h).unwrap());
+        let shader = Count { w: w as i32, hits: &hits };
+        for t in tris {
+            raster::draw_triangle(&mut fb, t.map(|(x, y)| wv(x, y)), &shader, &RasterState::new());
+        }
+    }
+    let rows = px.chunks(w as usize).map(|r| String::from_utf8(r.to_vec()).unwrap()).collect();
+    (rows, hits.into_inner())
+}
+
+#[test]
+fn pixel_centres_and_the_top_left_rule() {
+    // A right triangle with its legs through pixel centres: the top and left
+    // edges are inside, the diagonal (a right edge) is outside.
+    let (img, _) = draw(6, 5, &[[(c(0), c(0)), (c(4), c(0)), (c(0), c(4))]]);
+    assert_eq!(img, ["####..", "###...", "##....", "#.....", "......"]);
+    // The same square's other half takes the diagonal: together each pixel
+    // of the 5 x 5 centre grid is covered exactly once... except the far
+    // edges (bottom and right), which belong to no triangle of this quad.
+    let (img, hits) =
+        draw(6, 5, &[[(c(0), c(0)), (c(4), c(0)), (c(0), c(4))], [(c(4), c(0)), (c(4), c(4)), (c(0), c(4))]]);
+    assert_eq!(img, ["####..", "####..", "####..", "####..", "......"]);
+    assert!(hits.iter().all(|&n| n <= 1));
+}
+
+#[test]
+fn both_windings_cover_the_same_pixels() {
+    let a = draw(9, 9, &[[(300, 200), (2100, 700), (900, 2200)]]).0;
+    let b = draw(9, 9, &[[(300, 200), (900, 2200), (2100, 700)]]).0;
+    assert_eq!(a, b);
+}
+
+#[test]
+fn degenerate_triangles_cover_nothing() {
+    let (img, _) = draw(4, 4, &[[(c(0), c(0)), (c(3), c(3)), (c(1), c(1))], [(c(2), c(2)); 3]]);
+    assert!(img.iter().all(|r| r == "...."));
+}
+
+#[test]
+fn sub_pixel_positions_decide_coverage() {
+    // An edge 1/256 pixel left of a centre covers it; exactly on it (a left
+    // edge) too; 1/256 to the right does not.
+    for (x, expect) in [(127, '#'), (128, '#'), (129, '.')] {
+        let (img, _) = draw(2, 2, &[[(x, 0), (x, 512), (512, 0)]]);
+        assert_eq!(img[0].chars().next(), Some(expect), "edge at {x}");
+    }
+}
+
+#[test]
+fn extreme_coordinates_do_not_overflow() {
+    let m = (1 << 22) - 1;
+    let tris = [
+        [(-m, -m), (m, -m), (-m, m)],
+        [(m, m), (-m, m), (m, -m)],
+        [(-m, -m), (m, m), (-m, m - 1)],
+        [(i32::MIN, 0), (i32::MAX, 0), (0, i32::MAX)],
+        [(0, 0), (m, 1), (1, m)],
+    ];
+    let (_, hits) = draw(64, 64, &tris[..2]);
+    // The two halves of a huge square cover the 64 x 64 target exactly once.
+    assert!(hits.iter().all(|&n| n == 1));
+    let _ = draw(64, 64, &tris);
+}
+
+/// A jittered grid mesh: `n x n` quads over the square `[lo, hi]^2` (in
+/// sub-pixels), shared vertices, both diagonals at random.
+fn grid_mesh(n: usize, lo: i32, hi: i32, jitter: &[(i32, i32)], flips: &[bool]) -> Vec<[(i32, i32); 3]> {
+    let step = (hi - lo) / n as i32;
+    let at = |i: usize, j: usize| {
+        let (jx, jy) =
+            if i == 0 || j == 0 || i == n || j == n { (0, 0) } else { jitter[(i * (n + 1) + j) % jitter.len()] };
+        (lo + i as i32 * step + jx, lo + j as i32 * step + jy)
+    };
+    let mut tris = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1));
+            if flips[(i * n + j) % flips.len()] {
+                tris.push([a, b, d]);
+                tris.push([a, d, c]);
+            } else {
+                tris.push([a, b, c]);
+                tris.push([b, d, c]);
+            }
+        }
+    }
+    tris
+}
+
+proptest! {
+    #![proptest_config(common::cases(48))]
+
+    /// Random meshes with shared edges are watertight: every pixel whose
+    /// centre is inside the mesh's outline is covered exactly once.
+    #[test]
+    fn meshes_are_watertight(
+        n in 2usize..7,
+        jitter in proptest::collection::vec((-300i32..300, -300i32..300), 49),
+        flips in proptest::collection::vec(any::<bool>(), 36),
+        lo in 100i32..600,
+    ) {
+        let hi = lo + 30 * 256;
+        let (_, hits) = draw(40, 40, &grid_mesh(n, lo, hi, &jitter, &flips));
+        for y in 0..40 {
+            for x in 0..40 {
+                let (cx, cy) = (c(x), c(y));
+                let inside = cx >= lo && cx < hi - (hi - lo) % n as i32 && cy >= lo && cy < hi - (hi - lo) % n as i32;
+                let h = hits[(y * 40 + x) as usize];
+                prop_assert!(h <= 1, "pixel ({x}, {y}) covered {h} times");
+                if inside {
+                    prop_assert_eq!(h, 1, "gap at ({}, {})", x, y);
+                }
+            }
+        }
+    }
+
+    /// Coverage is invariant under translation by whole pixels.
+    #[test]
+    fn coverage_is_translation_invariant(
+        p in proptest::array::uniform3((0i32..2560, 0i32..2560)),
+        dx in 0i32..10, dy in 0i32..10,
+    ) {
+        let t = [p[0], p[1], p[2]];
+        let moved = t.map(|(x, y)| (x + dx * 256, y + dy * 256));
+        let (a, _) = draw(24, 24, &[t]);
+        let (b, _) = draw(24, 24, &[moved]);
+        for y in 0..24 - dy as usize {
+            prop_assert_eq!(&a[y][..24 - dx as usize], &b[y + dy as usize][dx as usize..]);
+        }
+    }
+}
+
+#[test]
+fn derivatives_match_finite_differences() {
+    // A perspective triangle: u goes 0 -> 8 with w from 1 to 4.
+    let v = |x: i32, y: i32, w: f32, u: f32| WindowVertex::<1>::new(x, y, Depth::NEAR, [fx(u)]).with_w(fx(w));
+    let tri = [v(c(0), c(0), 1.0, 0.0), v(c(60), c(0), 4.0, 8.0), v(c(0), c(60), 1.0, 0.0)];
+    struct D<'a>(&'a RefCell<Vec<(i32, i32, f64, f64, f64)>>);
+    impl FragmentShader<1> for D<'_> {
+        type Color = u8;
+        fn shade(&self, f: &Fragment<'_, 1>) -> Option<u8> {
+            let (dx, dy) = f.derivatives(0).unwrap();
+            self.0.borrow_mut().push((f.x, f.y, f.varyings[0].to_num(), dx.to_num(), dy.to_num()));
+            Some(1)
+        }
+    }
+    for mode in [Interpolation::Perspective, Interpolation::Linear] {
+        let log = RefCell::new(Vec::new());
+        let mut px = vec![0u8; 64 * 64];
+        let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, 64, 64).unwrap());
+        raster::draw_triangle(&mut fb, tri, &D(&log), &RasterState::new().with_interpolation(mode));
+        let log = log.into_inner();
+        let at = |x: i32, y: i32| log.iter().find(|e| e.0 == x && e.1 == y).copied();
+        let mut checked = 0;
+        for &(x, y, u, dx, dy) in &log {
+            if let (Some(r), Some(d)) = (at(x + 1, y), at(x, y + 1)) {
+                // Central-ish check: the derivative lies between the
+                // forward differences at this pixel and the next.
+                let fdx = r.2 - u;
+                let fdy = d.2 - u;
+                assert!((dx - fdx).abs() < 0.02 + fdx.abs() * 0.05, "{mode:?} dx at ({x},{y}): {dx} vs {fdx}");
+                assert!((dy - fdy).abs() < 0.02 + fdy.abs() * 0.05, "{mode:?} dy at ({x},{y}): {dy} vs {fdy}");
+                checked += 1;
+            }
+        }
+        assert!(checked > 1000);
+    }
+}
