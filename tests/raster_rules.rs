@@ -177,7 +177,8 @@ fn derivatives_match_finite_differences() {
     // A perspective triangle: u goes 0 -> 8 with w from 1 to 4.
     let v = |x: i32, y: i32, w: f32, u: f32| WindowVertex::<1>::new(x, y, Depth::NEAR, [fx(u)]).with_w(fx(w));
     let tri = [v(c(0), c(0), 1.0, 0.0), v(c(60), c(0), 4.0, 8.0), v(c(0), c(60), 1.0, 0.0)];
-    struct D<'a>(&'a RefCell<Vec<(i32, i32, f64, f64, f64)>>);
+    type Log = RefCell<Vec<(i32, i32, f64, f64, f64)>>;
+    struct D<'a>(&'a Log);
     impl FragmentShader<1> for D<'_> {
         type Color = u8;
         fn shade(&self, f: &Fragment<'_, 1>) -> Option<u8> {
