@@ -3,11 +3,11 @@
 //! it.
 
 use crate::math::Fx;
-use crate::raster::interpolate::{Cursor, Interpolants};
+use crate::raster::interpolate::Derivatives;
 use crate::target::Depth;
 
 /// What the rasterizer hands a fragment shader for one covered pixel.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy)]
 pub struct Fragment<'a, const N: usize> {
     /// Pixel column in frame coordinates.
     pub x: i32,
@@ -23,7 +23,20 @@ pub struct Fragment<'a, const N: usize> {
     /// The varyings interpolated at the pixel centre as the pipeline's
     /// [`Interpolation`](crate::raster::Interpolation) mode says.
     pub varyings: [Fx; N],
-    source: Option<(&'a Interpolants<N>, Cursor<N>)>,
+    source: Option<&'a dyn Derivatives<N>>,
+}
+
+impl<const N: usize> core::fmt::Debug for Fragment<'_, N> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Fragment")
+            .field("x", &self.x)
+            .field("y", &self.y)
+            .field("depth", &self.depth)
+            .field("front_facing", &self.front_facing)
+            .field("varyings", &self.varyings)
+            .field("has_derivatives", &self.source.is_some())
+            .finish()
+    }
 }
 
 impl<const N: usize> Fragment<'static, N> {
@@ -42,10 +55,9 @@ impl<'a, const N: usize> Fragment<'a, N> {
         depth: Depth,
         front_facing: bool,
         varyings: [Fx; N],
-        interp: &'a Interpolants<N>,
-        cursor: Cursor<N>,
+        source: &'a dyn Derivatives<N>,
     ) -> Self {
-        Self { x, y, depth, front_facing, varyings, source: Some((interp, cursor)) }
+        Self { x, y, depth, front_facing, varyings, source: Some(source) }
     }
 
     /// The screen-space derivatives `(dv/dx, dv/dy)` of varying `i` at this
@@ -60,8 +72,7 @@ impl<'a, const N: usize> Fragment<'a, N> {
         if i >= N {
             return None;
         }
-        let (interp, cursor) = self.source.as_ref()?;
-        Some(interp.derivatives(cursor, i))
+        Some(self.source?.at(self.x, self.y, i))
     }
 }
 

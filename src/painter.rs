@@ -68,7 +68,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         // Farthest first; equal depths in submission order.
         keys.sort_unstable_by(|a, b| b.depth.cmp(&a.depth).then(a.triangle.cmp(&b.triangle)));
         let vp = self.viewport_for(fb)?;
-        let clip = raster::clip_rect(fb, &self.state);
+        let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
         let mut cache = VertexCache::<N, 4>::new();
         let mut stats = DrawStats::default();
         let mut fragments = 0;

@@ -149,6 +149,9 @@ pub struct Pipeline<VS, FS> {
     pub state: RasterState,
     /// The window rectangle NDC maps to; `None` uses the colour buffer's
     /// rectangle. Set it to the whole frame when drawing into a band.
+    /// Nothing is drawn outside it (clipping is done against a guard band
+    /// larger than the view volume, and the rasterizer clips exactly to the
+    /// viewport, the scissor and the buffer).
     pub viewport: Option<PixelRect>,
     clip_space: ClipSpace,
     volume: ClipVolume,
@@ -285,7 +288,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         D: DepthFormat,
     {
         let vp = self.viewport_for(fb)?;
-        let clip = raster::clip_rect(fb, &self.state);
+        let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
         let mut fragments = 0;
         let mut stats = self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, |t| {
             fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
@@ -453,7 +456,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         D: DepthFormat,
     {
         let vp = self.viewport_for(fb)?;
-        let clip = raster::clip_rect(fb, &self.state);
+        let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
         let mut cache = VertexCache::<N, 4>::new();
         let mut stats = DrawStats::default();
         for n in 0..topology.segment_count(stream_len) {

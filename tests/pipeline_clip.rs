@@ -131,3 +131,24 @@ fn user_clip_planes_cut_and_far_planes_do_not_change_inside_pixels() {
         }
     }
 }
+
+#[test]
+fn nothing_is_drawn_outside_the_viewport() {
+    // A triangle much larger than the view volume (inside the guard band):
+    // with a 10 x 10 viewport in the middle, only the viewport is touched.
+    let tri = [clip_vertex(-1.9, -1.9, 0.0, 1.0), clip_vertex(1.9, -1.9, 0.0, 1.0), clip_vertex(0.0, 1.9, 0.0, 1.0)];
+    let mut px = vec![0u8; (W * H) as usize];
+    let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, W, H).unwrap());
+    let vp = PixelRect::new(19, 13, 29, 23).unwrap();
+    Pipeline::new(PassThrough, SolidColor(1u8)).with_viewport(vp).draw(&mut fb, &tri, Topology::TriangleList).unwrap();
+    for y in 0..H as i32 {
+        for x in 0..W as i32 {
+            let v = px[(y * W as i32 + x) as usize];
+            assert_eq!(v == 1, vp.contains(x, y) && v == 1, "({x}, {y}) drawn outside");
+            if !vp.contains(x, y) {
+                assert_eq!(v, 0, "({x}, {y})");
+            }
+        }
+    }
+    assert!(px.iter().filter(|&&v| v == 1).count() > 50);
+}

@@ -38,6 +38,54 @@ pub fn unorm8(v: Fx) -> u8 {
     ((b * 255 + (1 << 15)) >> 16) as u8
 }
 
+/// Construction from red, green and blue in the unit interval ([`Fx`],
+/// clamped to [0, 1]), each channel rounded to nearest at the format's own
+/// depth: `round(v * (2^bits - 1))`. Rounding once, at the target depth, is
+/// more accurate than going through 8 bits first.
+pub trait FromUnitRgb: Copy {
+    /// The colour nearest to `(r, g, b)`.
+    fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self;
+}
+
+/// `round(clamp(v, 0, 1) * max)` for a channel maximum `max`, computed as
+/// `clamp((v max + 1/2) >> 16, 0, max)` (equal: clamping commutes with the
+/// monotone rounding), which needs one clamp on a small integer.
+#[inline(always)]
+fn unit_channel(v: Fx, max: u32) -> u8 {
+    let c = (v.to_bits() as i64 * max as i64 + (1 << 15)) >> 16;
+    // Branch-free clamp: zero if negative, then the upper bound.
+    let c = c & !(c >> 63);
+    (if c > max as i64 { max as i64 } else { c }) as u8
+}
+
+impl FromUnitRgb for Rgb888 {
+    #[inline(always)]
+    fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
+        Rgb888::new(unit_channel(r, 255), unit_channel(g, 255), unit_channel(b, 255))
+    }
+}
+impl FromUnitRgb for Rgba8888 {
+    #[inline(always)]
+    fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
+        Rgba8888::new(unit_channel(r, 255), unit_channel(g, 255), unit_channel(b, 255), 255)
+    }
+}
+impl FromUnitRgb for Rgb565 {
+    #[inline(always)]
+    fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
+        Rgb565::new(unit_channel(r, 31), unit_channel(g, 63), unit_channel(b, 31))
+    }
+}
+impl FromUnitRgb for Gray8 {
+    #[inline(always)]
+    fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
+        // BT.601 weights in 1/65536 on the unit values, then to 8 bits.
+        let c = |v: Fx| v.to_bits().clamp(0, 1 << 16) as u64;
+        let y = (c(r) * 19595 + c(g) * 38470 + c(b) * 7471 + (1 << 15)) >> 16;
+        Gray8::new(((y * 255 + (1 << 15)) >> 16) as u8)
+    }
+}
+
 /// BT.601 luma, `round(0.299 r + 0.587 g + 0.114 b)` with weights in 1/65536.
 #[inline]
 const fn luma(r: u8, g: u8, b: u8) -> u8 {
@@ -140,6 +188,20 @@ mod tests {
         assert_eq!(Rgba8888::from_color(Rgb565::new(31, 0, 0)), Rgba8888::opaque(255, 0, 0));
         assert_eq!(Gray8::from_color(Rgb888::new(255, 255, 255)), Gray8::new(255));
         assert_eq!(Gray8::from_color(Rgb888::new(255, 0, 0)), Gray8::new(76));
+    }
+
+    #[test]
+    fn unit_rgb_rounds_at_the_target_depth() {
+        for k in 0..=1000u32 {
+            let v = Fx::from_bits((k * 65536 / 1000) as i32);
+            let x = v.to_num::<f64>();
+            let c = Rgb565::from_unit_rgb(v, v, v);
+            assert_eq!(c.r() as f64, (x * 31.0).round(), "{x}");
+            assert_eq!(c.g() as f64, (x * 63.0).round(), "{x}");
+            assert_eq!(Rgb888::from_unit_rgb(v, v, v).r() as f64, (x * 255.0).round());
+        }
+        assert_eq!(Rgba8888::from_unit_rgb(Fx::from_num(2), Fx::from_num(-1), Fx::ONE), Rgba8888::opaque(255, 0, 255));
+        assert_eq!(Gray8::from_unit_rgb(Fx::ONE, Fx::ONE, Fx::ONE), Gray8::new(255));
     }
 
     #[test]

@@ -9,7 +9,7 @@ mod convert;
 mod merge;
 mod rgba;
 
-pub use convert::{unorm8, FromColor};
+pub use convert::{unorm8, FromColor, FromUnitRgb};
 pub use embedded_graphics_core::pixelcolor::{Gray8, GrayColor, Rgb565, Rgb888, RgbColor};
 pub use merge::{BlendMode, Merge};
 pub use rgba::Rgba8888;

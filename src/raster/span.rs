@@ -10,13 +10,19 @@
 //! - a right edge (`A < 0`) from the right: `i <= floor(K / 256|A|)`;
 //! - a horizontal edge (`A = 0`) keeps or removes the whole row.
 //!
-//! From one row to the next `K` grows by `256 B`, so `floor(K / 256|A|)` is
-//! advanced like a Bresenham DDA with an integer quotient and remainder: two
-//! divisions per edge at setup, only additions per row, and the result is
-//! exactly the edge-function test of [`TriangleSetup::covers`] (proven by
-//! the tests against it).
+//! From one row to the next `K` grows by `256 B`. Measured from the bounding
+//! box's left column `x0`, `K' = K + 256 A x0`, the bound is
+//! `floor(K' / 256|A|)` — and only values within a few columns of the box
+//! matter, so `K'` is clamped to `+-(width + 2) 256|A|` and divided by one
+//! multiplication with the edge's [`Reciprocal`] (relative error < 2^-30,
+//! so the quotient is off by at most one) and one remainder correction. No
+//! division instruction, three reciprocals per triangle, a handful of
+//! integer operations per edge and row, and exactly the result of the
+//! edge-function test of [`TriangleSetup::covers`] (proven by the tests
+//! against it).
 
 use crate::math::fixed_point::{SUBPIXEL_BITS, SUBPIXEL_HALF};
+use crate::math::Reciprocal;
 use crate::setup::{EdgeFunction, TriangleSetup};
 use crate::target::PixelRect;
 
@@ -31,39 +37,44 @@ pub struct Span {
     pub x1: i32,
 }
 
-/// `floor(K(j) / den)` for successive rows, by quotient and remainder.
+/// One edge's column bound for successive rows: `floor(K'(j) / den)`.
 #[derive(Clone, Copy, Debug)]
 struct EdgeWalker {
-    q: i64,
-    r: i64,
+    k: i64,
+    dk: i64,
     den: i64,
-    dq: i64,
-    dr: i64,
+    recip: Reciprocal,
+    limit: i64,
     left: bool,
 }
 
 impl EdgeWalker {
-    fn new(e: &EdgeFunction, k: i64) -> Self {
+    fn new(e: &EdgeFunction, k: i64, x0: i32, width: i64) -> Self {
         let den = e.a.abs() << SUBPIXEL_BITS;
-        let step = e.b << SUBPIXEL_BITS;
         Self {
-            q: k.div_euclid(den),
-            r: k.rem_euclid(den),
+            k: k + (e.a << SUBPIXEL_BITS) * x0 as i64,
+            dk: e.b << SUBPIXEL_BITS,
             den,
-            dq: step.div_euclid(den),
-            dr: step.rem_euclid(den),
+            // den >= 256, so the reciprocal exists.
+            recip: Reciprocal::of(den as u64).unwrap_or(Reciprocal::ONE),
+            limit: (width + 2) * den,
             left: e.a > 0,
         }
     }
 
+    /// `floor(K' / den)` clamped to about `+-(width + 2)`, then the row step.
     #[inline]
-    fn step(&mut self) {
-        self.q += self.dq;
-        self.r += self.dr;
-        if self.r >= self.den {
-            self.r -= self.den;
-            self.q += 1;
+    fn bound_and_step(&mut self) -> i64 {
+        let k = self.k.clamp(-self.limit, self.limit);
+        let mut q = self.recip.mul_floor(k, 0);
+        let r = k - q * self.den;
+        if r < 0 {
+            q -= 1;
+        } else if r >= self.den {
+            q += 1;
         }
+        self.k += self.dk;
+        q
     }
 }
 
@@ -74,8 +85,8 @@ pub struct Spans {
     horizontal: Option<EdgeFunction>,
     j: i32,
     j1: i32,
-    x0: i64,
-    x1: i64,
+    x0: i32,
+    width: i64,
 }
 
 impl Spans {
@@ -94,15 +105,16 @@ impl Spans {
         let y = ((b.y0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
         let mut walkers = heapless::Vec::new();
         let mut horizontal = None;
+        let width = b.width() as i64;
         for e in t.edges() {
             if e.a == 0 {
                 horizontal = Some(*e);
             } else {
                 let k = e.a * SUBPIXEL_HALF as i64 + e.b * y + e.c + e.bias;
-                let _ = walkers.push(EdgeWalker::new(e, k)); // at most 3 edges
+                let _ = walkers.push(EdgeWalker::new(e, k, b.x0(), width)); // at most 3 edges
             }
         }
-        Self { walkers, horizontal, j: b.y0(), j1: b.y1(), x0: b.x0() as i64, x1: b.x1() as i64 - 1 }
+        Self { walkers, horizontal, j: b.y0(), j1: b.y1(), x0: b.x0(), width }
     }
 }
 
@@ -112,14 +124,15 @@ impl Iterator for Spans {
     fn next(&mut self) -> Option<Span> {
         while self.j < self.j1 {
             let j = self.j;
-            let (mut lo, mut hi) = (self.x0, self.x1);
+            // Columns relative to the box: lo..=hi within 0..width.
+            let (mut lo, mut hi) = (0i64, self.width - 1);
             for w in &mut self.walkers {
+                let q = w.bound_and_step();
                 if w.left {
-                    lo = lo.max(-w.q);
+                    lo = lo.max(-q);
                 } else {
-                    hi = hi.min(w.q);
+                    hi = hi.min(q);
                 }
-                w.step();
             }
             self.j += 1;
             if let Some(h) = &self.horizontal {
@@ -130,7 +143,7 @@ impl Iterator for Spans {
             }
             if lo <= hi {
                 // lo and hi lie within the bounding box, which fits i32.
-                return Some(Span { y: j, x0: lo as i32, x1: hi as i32 + 1 });
+                return Some(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
             }
         }
         None

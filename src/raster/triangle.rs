@@ -1,18 +1,21 @@
 //! Filling a set-up triangle: spans, early depth test, fragment shader,
 //! colour and depth writes.
 
-use super::interpolate::{Cursor, Interpolants};
+use super::interpolate::{
+    DepthPlane, Derivatives, FlatVaryings, Interpolation, LinearVaryings, PerspectiveVaryings, Varyings,
+    WithBarycentrics,
+};
 use super::span::Spans;
 use super::RasterState;
 use crate::color::Merge;
 use crate::fragment::{Fragment, FragmentShader};
 use crate::setup::TriangleSetup;
-use crate::target::{DepthFormat, Framebuffer};
+use crate::target::{DepthFormat, DepthFunc, DepthState, Framebuffer};
 
 /// Rasterizes `t` into `fb`; returns the number of fragments written.
 ///
-/// The triangle's bounding box must lie inside `fb`'s colour buffer (the
-/// callers clip it there); rows or columns outside are skipped, never
+/// Spans are clipped to the framebuffer (and scissor), so a triangle set up
+/// for a whole frame can be drawn into any band of it; nothing is ever
 /// written out of bounds.
 pub(crate) fn fill<const N: usize, C, D, FS>(
     t: &TriangleSetup<N>,
@@ -25,50 +28,171 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
-    let interp = Interpolants::new(t, state.interpolation);
-    let ox = fb.color.rect().x0();
-    let mut written = 0u32;
-    let front_facing = t.front_facing();
+    match state.interpolation {
+        Interpolation::Perspective if N > 0 => fill_with(&PerspectiveVaryings::new(t), t, fb, shader, state),
+        Interpolation::Linear => fill_with(&LinearVaryings::new(t), t, fb, shader, state),
+        _ => fill_with(&FlatVaryings::new(t), t, fb, shader, state),
+    }
+}
+
+/// The per-span constants of the pixel loop.
+struct SpanCx<'a, const N: usize, V, FS> {
+    y: i32,
+    x: i32,
+    front_facing: bool,
+    blend: crate::color::BlendMode,
+    shader: &'a FS,
+    varyings: &'a V,
+    derivatives: &'a dyn Derivatives<N>,
+}
+
+/// A depth test resolved at compile time for the common cases, so the
+/// pixel loop holds only that comparison.
+trait DepthTest {
+    fn pass<D: DepthFormat>(z: D, stored: D, state: &DepthState) -> bool;
+    fn write(state: &DepthState) -> bool;
+}
+
+/// `LESS` with writes.
+struct LessWrite;
+/// `LEQUAL` with writes.
+struct LessEqualWrite;
+/// Any function and write mask, read from the state.
+struct AnyTest;
+
+impl DepthTest for LessWrite {
+    #[inline(always)]
+    fn pass<D: DepthFormat>(z: D, stored: D, _: &DepthState) -> bool {
+        z < stored
+    }
+    #[inline(always)]
+    fn write(_: &DepthState) -> bool {
+        true
+    }
+}
+
+impl DepthTest for LessEqualWrite {
+    #[inline(always)]
+    fn pass<D: DepthFormat>(z: D, stored: D, _: &DepthState) -> bool {
+        z <= stored
+    }
+    #[inline(always)]
+    fn write(_: &DepthState) -> bool {
+        true
+    }
+}
+
+impl DepthTest for AnyTest {
+    #[inline(always)]
+    fn pass<D: DepthFormat>(z: D, stored: D, state: &DepthState) -> bool {
+        state.func.passes(z, stored)
+    }
+    #[inline(always)]
+    fn write(state: &DepthState) -> bool {
+        state.write
+    }
+}
+
+/// One span with a depth buffer: early depth test, shade, merge, write.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn depth_span<const N: usize, V, C, D, FS, T>(
+    cx: &SpanCx<'_, N, V, FS>,
+    crow: &mut [C],
+    drow: &mut [D],
+    mut z: i64,
+    dz: i64,
+    mut acc: V::Acc,
+    state: DepthState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    T: DepthTest,
+{
+    let mut written = 0;
+    for (k, (c, d)) in crow.iter_mut().zip(drow.iter_mut()).enumerate() {
+        let zw = DepthPlane::value(z);
+        let zs = D::from_depth(zw);
+        if T::pass(zs, *d, &state) {
+            let frag = Fragment::with_source(
+                cx.x + k as i32,
+                cx.y,
+                zw,
+                cx.front_facing,
+                cx.varyings.value(&acc),
+                cx.derivatives,
+            );
+            if let Some(col) = cx.shader.shade(&frag) {
+                C::merge(c, col, cx.blend);
+                if T::write(&state) {
+                    *d = zs;
+                }
+                written += 1;
+            }
+        }
+        z = z.wrapping_add(dz);
+        cx.varyings.step(&mut acc);
+    }
+    written
+}
+
+fn fill_with<const N: usize, V, C, D, FS>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+{
+    let depth_plane = DepthPlane::new(t);
     let bary = t.barycentrics();
-    let ds = state.depth;
+    let derivatives = WithBarycentrics { bary, varyings };
     let clip = super::clip_rect(fb, state);
-    let (color, depth) = fb.split();
-    let mut depth = depth;
+    let ox = fb.color.rect().x0();
+    let (color, mut depth) = fb.split();
+    let front_facing = t.front_facing();
+    let (ds, blend) = (state.depth, state.blend);
+    let dz = depth_plane.dx();
+    let mut written = 0u32;
     for span in Spans::within(t, &clip) {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
         let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { continue };
-        let mut cur = interp.start(bary.at(span.x0, span.y));
+        let l = bary.at(span.x0, span.y);
+        let mut z = depth_plane.start(l);
+        let mut acc = varyings.start(l);
         let mut x = span.x0;
-        let blend = state.blend;
-        let shade = |cur: &Cursor<N>, x: i32, depth| -> Option<FS::Color> {
-            let frag = Fragment::with_source(x, span.y, depth, front_facing, interp.varyings(cur), &interp, *cur);
-            shader.shade(&frag)
+        let shade = |acc: &V::Acc, x: i32, z: crate::target::Depth| -> Option<FS::Color> {
+            shader.shade(&Fragment::with_source(x, span.y, z, front_facing, varyings.value(acc), &derivatives))
         };
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
             Some(drow) => {
-                for (c, d) in crow.iter_mut().zip(drow.iter_mut()) {
-                    let z = interp.depth(&cur);
-                    let zs = D::from_depth(z);
-                    if ds.func.passes(zs, *d) {
-                        if let Some(col) = shade(&cur, x, z) {
-                            C::merge(c, col, blend);
-                            if ds.write {
-                                *d = zs;
-                            }
-                            written += 1;
-                        }
+                let drow = &mut drow[..crow.len()];
+                let cx =
+                    SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
+                written += match (ds.func, ds.write) {
+                    (DepthFunc::Less, true) => depth_span::<_, _, _, _, _, LessWrite>(&cx, crow, drow, z, dz, acc, ds),
+                    (DepthFunc::LessEqual, true) => {
+                        depth_span::<_, _, _, _, _, LessEqualWrite>(&cx, crow, drow, z, dz, acc, ds)
                     }
-                    interp.step(&mut cur);
-                    x += 1;
-                }
+                    _ => depth_span::<_, _, _, _, _, AnyTest>(&cx, crow, drow, z, dz, acc, ds),
+                };
             }
             None => {
                 for c in crow.iter_mut() {
-                    if let Some(col) = shade(&cur, x, interp.depth(&cur)) {
+                    if let Some(col) = shade(&acc, x, DepthPlane::value(z)) {
                         C::merge(c, col, blend);
                         written += 1;
                     }
-                    interp.step(&mut cur);
+                    z = z.wrapping_add(dz);
+                    varyings.step(&mut acc);
                     x += 1;
                 }
             }

@@ -11,6 +11,9 @@ use crate::target::PixelRect;
 /// kept below every interpolated attribute.
 pub(crate) const BARY_BITS: u32 = 30;
 
+/// Vertex depths are clamped to `[DEPTH_MARGIN, 2^32 - 1 - DEPTH_MARGIN]`.
+pub(crate) const DEPTH_MARGIN: u32 = 1 << 8;
+
 /// Barycentric coordinates of the triangle as functions of the pixel.
 ///
 /// `lambda_k(p) = E_k(p) / area2`, in 0.30 fixed point, where `E_k` is the
@@ -129,7 +132,12 @@ impl<const N: usize> TriangleSetup<N> {
         if cull.culls(front_facing) {
             return None;
         }
-        let (vertices, area2) = if area2 > 0 { (v, area2) } else { ([v[0], v[2], v[1]], -area2) };
+        let (mut vertices, area2) = if area2 > 0 { (v, area2) } else { ([v[0], v[2], v[1]], -area2) };
+        // Keep interpolated depth inside [0, 2^32) without per-pixel clamps
+        // (see raster::interpolate).
+        for p in &mut vertices {
+            p.depth.0 = p.depth.0.clamp(DEPTH_MARGIN, u32::MAX - DEPTH_MARGIN);
+        }
 
         // Pixel (i, j) is a candidate when its centre lies inside the
         // vertices' bounding box: 256 i + 128 in [x_min, x_max].

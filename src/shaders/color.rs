@@ -1,8 +1,9 @@
 //! Fragment shaders that colour from a constant or from interpolated
 //! vertex colours (Gouraud).
 
-use crate::color::{unorm8, FromColor, Rgb888};
+use crate::color::FromUnitRgb;
 use crate::fragment::{Fragment, FragmentShader};
+use crate::math::Fx;
 use core::marker::PhantomData;
 
 /// Colours every fragment with one colour (for any number of varyings).
@@ -19,7 +20,8 @@ impl<C: Copy, const N: usize> FragmentShader<N> for SolidColor<C> {
 }
 
 /// Gouraud colour: varyings 0, 1, 2 are red, green and blue in [0, 1]
-/// (clamped), output as `C` rounded to nearest.
+/// (clamped), output as `C` with each channel rounded to nearest at `C`'s
+/// depth ([`FromUnitRgb`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VertexColor<C>(PhantomData<C>);
 
@@ -37,12 +39,12 @@ impl<C> Default for VertexColor<C> {
     }
 }
 
-impl<C: Copy + FromColor<Rgb888>, const N: usize> FragmentShader<N> for VertexColor<C> {
+impl<C: FromUnitRgb, const N: usize> FragmentShader<N> for VertexColor<C> {
     type Color = C;
 
     #[inline(always)]
     fn shade(&self, f: &Fragment<'_, N>) -> Option<C> {
-        let ch = |i: usize| f.varyings.get(i).map_or(0, |v| unorm8(*v));
-        Some(C::from_color(Rgb888::new(ch(0), ch(1), ch(2))))
+        let ch = |i: usize| f.varyings.get(i).copied().unwrap_or(Fx::ZERO);
+        Some(C::from_unit_rgb(ch(0), ch(1), ch(2)))
     }
 }

@@ -42,26 +42,6 @@ impl DepthFunc {
     }
 }
 
-impl DepthFunc {
-    /// The function as three flags `(less, equal, greater)`: a fragment
-    /// passes when the flag of its comparison outcome is set. Branch-free
-    /// form for inner loops: `(lt & (z < s)) | (eq & (z == s)) | (gt & (z > s))`.
-    #[inline(always)]
-    #[must_use]
-    pub const fn outcome_mask(self) -> (bool, bool, bool) {
-        match self {
-            Self::Never => (false, false, false),
-            Self::Less => (true, false, false),
-            Self::Equal => (false, true, false),
-            Self::LessEqual => (true, true, false),
-            Self::Greater => (false, false, true),
-            Self::NotEqual => (true, false, true),
-            Self::GreaterEqual => (false, true, true),
-            Self::Always => (true, true, true),
-        }
-    }
-}
-
 /// The depth test and whether passing fragments write their depth.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
@@ -116,8 +96,6 @@ mod tests {
         ];
         for (f, expect) in table {
             assert_eq!([f.passes(1, 2), f.passes(2, 2), f.passes(3, 2)], expect, "{f:?}");
-            let (lt, eq, gt) = f.outcome_mask();
-            assert_eq!([lt, eq, gt], expect, "{f:?}");
         }
     }
 }
