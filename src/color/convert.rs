@@ -4,7 +4,7 @@
 //! computed exactly in integers (`(2 v M + N) / (2 N)` with `N = 2^n - 1`,
 //! `M = 2^m - 1`), never by shifting off low bits.
 
-use super::{Gray8, GrayColor, Rgb565, Rgb888, RgbColor, Rgba8888};
+use super::{Gray8, GrayColor, Rgb565, Rgb888, RgbColor, RgbFx, Rgba8888};
 use crate::math::Fx;
 
 /// Conversion from colour `S`, rounding each channel to nearest.
@@ -29,13 +29,30 @@ const fn rescale(v: u8, from: u32, to: u32) -> u8 {
     ((2 * v as u32 * to + from) / (2 * from)) as u8
 }
 
+/// A unit interval value (0.0..=1.0 in [`Fx`], clamped) as an integer
+/// channel of maximum `max`, `round(v * max)` (ties upwards), for any
+/// `max < 2^16` (31 and 63 for [`Rgb565`], 255 for 8 bits).
+#[inline]
+#[must_use]
+pub fn unorm(v: Fx, max: u16) -> u16 {
+    let b = v.to_bits().clamp(0, 1 << 16) as u32;
+    ((b * max as u32 + (1 << 15)) >> 16) as u16
+}
+
 /// A unit interval value (0.0..=1.0 in [`Fx`], clamped) as an 8-bit channel,
 /// `round(v * 255)`.
 #[inline]
 #[must_use]
 pub fn unorm8(v: Fx) -> u8 {
-    let b = v.to_bits().clamp(0, 1 << 16) as u32;
-    ((b * 255 + (1 << 15)) >> 16) as u8
+    unorm(v, 255) as u8
+}
+
+/// An 8-bit channel as a unit interval value, `round(c / 255)` in 16.16.
+/// [`unorm8`] maps the result back to `c` exactly.
+#[inline]
+#[must_use]
+pub const fn unit_from_u8(c: u8) -> Fx {
+    Fx::from_bits(((c as u32 * (2 << 16) + 255) / 510) as i32)
 }
 
 /// BT.601 luma, `round(0.299 r + 0.587 g + 0.114 b)` with weights in 1/65536.
@@ -44,7 +61,9 @@ const fn luma(r: u8, g: u8, b: u8) -> u8 {
     ((r as u32 * 19595 + g as u32 * 38470 + b as u32 * 7471 + (1 << 15)) >> 16) as u8
 }
 
-trait Channels: Copy {
+/// Decoding to 8-bit channels `(r, g, b, a)`, rounding (alpha 255 for
+/// opaque formats).
+pub(crate) trait Channels: Copy {
     fn rgb8(self) -> (u8, u8, u8, u8);
 }
 
@@ -86,7 +105,7 @@ macro_rules! via_rgb8 {
 }
 
 /// Construction from 8-bit channels with rounding.
-trait FromRgb8 {
+pub(crate) trait FromRgb8 {
     fn from_rgb8(r: u8, g: u8, b: u8, a: u8) -> Self;
 }
 impl FromRgb8 for Rgb888 {
@@ -121,6 +140,45 @@ via_rgb8! {
     Gray8 => [Rgb888, Rgb565, Rgba8888];
 }
 
+/// Construction from [`RgbFx`] channels in `[0, 1]` (clamped), rounding
+/// each straight to the format's own channel width (no 8-bit detour).
+macro_rules! from_rgb_fx {
+    ($($dst:ty => |$c:ident| $e:expr;)*) => {$(
+        impl FromColor<RgbFx> for $dst {
+            #[inline]
+            fn from_color($c: RgbFx) -> Self {
+                $e
+            }
+        }
+    )*};
+}
+
+from_rgb_fx! {
+    Rgb888 => |c| Rgb888::new(unorm8(c.r), unorm8(c.g), unorm8(c.b));
+    Rgb565 => |c| Rgb565::new(unorm(c.r, 31) as u8, unorm(c.g, 63) as u8, unorm(c.b, 31) as u8);
+    Rgba8888 => |c| Rgba8888::opaque(unorm8(c.r), unorm8(c.g), unorm8(c.b));
+    Gray8 => |c| {
+        // BT.601 luma in 16.16 from the unclamped-then-clamped channels.
+        let c = c.clamp_unit();
+        let l = c.r.to_bits() as i64 * 19595 + c.g.to_bits() as i64 * 38470 + c.b.to_bits() as i64 * 7471;
+        Gray8::new(unorm8(crate::math::fixed_point::from_wide(l)))
+    };
+}
+
+macro_rules! to_rgb_fx {
+    ($($src:ty),*) => {$(
+        impl FromColor<$src> for RgbFx {
+            #[inline]
+            fn from_color(src: $src) -> Self {
+                let (r, g, b, _) = src.rgb8();
+                RgbFx::new(unit_from_u8(r), unit_from_u8(g), unit_from_u8(b))
+            }
+        }
+    )*};
+}
+
+to_rgb_fx!(Rgb888, Rgb565, Rgba8888, Gray8);
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -152,6 +210,32 @@ mod tests {
         for k in 0..=255u32 {
             let v = Fx::from_num(k as f64 / 255.0);
             assert_eq!(unorm8(v) as u32, k);
+            assert_eq!(unit_from_u8(k as u8), v);
+        }
+        assert_eq!(unorm(Fx::from_num(0.5), 31), 16);
+        assert_eq!(unorm(Fx::from_num(0.5), 63), 32);
+    }
+
+    #[test]
+    fn fixed_point_colours_round_straight_to_each_width() {
+        let c = RgbFx::from_f32(0.5, 0.25, 2.0);
+        assert_eq!(Rgb888::from_color(c), Rgb888::new(128, 64, 255));
+        assert_eq!(Rgb565::from_color(c), Rgb565::new(16, 16, 31));
+        assert_eq!(Rgba8888::from_color(c), Rgba8888::opaque(128, 64, 255));
+        assert_eq!(Gray8::from_color(RgbFx::WHITE), Gray8::new(255));
+        assert_eq!(Gray8::from_color(RgbFx::from_f32(1.0, 0.0, 0.0)), Gray8::new(76));
+        // Every 16.16 value rounds as round(v * 31) would in exact arithmetic
+        // (rounding to 8 bits first gets some of them wrong by one).
+        let mut via_8_bit_differs = 0;
+        for raw in 0..=1u32 << 16 {
+            let v = Fx::from_bits(raw as i32);
+            let exact = ((raw as f64 / 65536.0) * 31.0 + 0.5).floor() as u8;
+            assert_eq!(Rgb565::from_color(RgbFx::splat(v)).r(), exact, "{raw}");
+            via_8_bit_differs += (Rgb565::from_color(Rgb888::new(unorm8(v), 0, 0)).r() != exact) as u32;
+        }
+        assert!(via_8_bit_differs > 0);
+        for v in 0..=255u8 {
+            assert_eq!(Rgb888::from_color(RgbFx::from_color(Rgb888::new(v, v, v))), Rgb888::new(v, v, v));
         }
     }
 }

@@ -7,7 +7,9 @@
 
 pub mod angle;
 pub mod camera;
+pub mod exp;
 pub mod fixed_point;
+pub mod inv_sqrt;
 pub mod mat4;
 pub mod projection;
 pub mod reciprocal;
