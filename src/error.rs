@@ -45,6 +45,9 @@ pub enum Error {
     },
     /// A bounded collection (clip planes, display list, stack...) is full.
     CapacityExceeded,
+    /// A matrix that must be inverted has none (e.g. a model matrix with a
+    /// zero scale, whose normals are undefined).
+    SingularMatrix,
 }
 
 impl fmt::Display for Error {
@@ -67,6 +70,7 @@ impl fmt::Display for Error {
                 write!(f, "scratch buffer holds {available} elements, the draw needs {needed}")
             }
             Self::CapacityExceeded => f.write_str("bounded collection is full"),
+            Self::SingularMatrix => f.write_str("matrix has no inverse"),
         }
     }
 }

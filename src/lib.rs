@@ -9,9 +9,12 @@ extern crate std;
 
 pub mod clip;
 pub mod color;
+pub mod display;
 mod error;
+pub mod fog;
 pub mod fragment;
 pub mod geometry;
+pub mod lighting;
 pub mod math;
 pub mod pipeline;
 pub mod primitive;

@@ -1,7 +1,7 @@
 //! Fragment shaders that colour from a constant or from interpolated
 //! vertex colours (Gouraud).
 
-use crate::color::{unorm8, FromColor, Rgb888};
+use crate::color::{unorm8, FromColor, Rgb888, Rgba8888};
 use crate::fragment::{Fragment, FragmentShader};
 use core::marker::PhantomData;
 
@@ -44,5 +44,22 @@ impl<C: Copy + FromColor<Rgb888>, const N: usize> FragmentShader<N> for VertexCo
     fn shade(&self, f: &Fragment<'_, N>) -> Option<C> {
         let ch = |i: usize| f.varyings.get(i).map_or(0, |v| unorm8(*v));
         Some(C::from_color(Rgb888::new(ch(0), ch(1), ch(2))))
+    }
+}
+
+/// Gouraud colour with alpha: varyings 0..4 are red, green, blue and alpha
+/// in [0, 1] (clamped), output as [`Rgba8888`] rounded to nearest, so the
+/// colour buffer can blend it (see [`BlendMode`](crate::color::BlendMode)).
+/// Missing varyings read as 0 (alpha as 1).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct VertexRgba;
+
+impl<const N: usize> FragmentShader<N> for VertexRgba {
+    type Color = Rgba8888;
+
+    #[inline(always)]
+    fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
+        let ch = |i: usize, missing: u8| f.varyings.get(i).map_or(missing, |v| unorm8(*v));
+        Some(Rgba8888::new(ch(0, 0), ch(1, 0), ch(2, 0), ch(3, 255)))
     }
 }

@@ -1,0 +1,119 @@
+//! [`LitObject`]: the uniforms every lit shader shares, and [`Shading`],
+//! the choice between the three shading levels of lecture 6.
+
+use super::{flat, gouraud, phong};
+use crate::color::{unorm8, Merge, RgbFx, Rgba8888};
+use crate::fog::Fog;
+use crate::geometry::MeshVertex;
+use crate::lighting::{Lights, Material, NormalMatrix};
+use crate::math::{Fx, Mat4, Vec3};
+use crate::pipeline::DrawStats;
+use crate::primitive::{Index, Topology};
+use crate::raster::RasterState;
+use crate::target::{DepthFormat, Framebuffer};
+use crate::Error;
+
+/// The three shading levels of lecture 6 ("Using Shading").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Shading {
+    /// One shade per polygon: the model evaluated at the provoking vertex
+    /// ([`flat`]).
+    Flat,
+    /// A shade per vertex, colours interpolated ([`gouraud`]).
+    #[default]
+    Gouraud,
+    /// Normals and positions interpolated, the model evaluated per pixel
+    /// ([`phong`]).
+    Phong,
+}
+
+/// One object drawn with lighting: its transforms and material, and the
+/// scene's camera, lights and fog.
+///
+/// Lighting is computed in world space: positions go through `model`,
+/// normals through its [`NormalMatrix`], and `eye` is the camera position.
+/// Meshes are [`MeshVertex`] slices with unit model-space normals (for
+/// averaged vertex normals of a mesh, see [`geometry`](crate::geometry)).
+#[derive(Clone, Copy, Debug)]
+pub struct LitObject<'a, const L: usize> {
+    /// `projection * view * model`.
+    pub mvp: Mat4,
+    /// Model to world.
+    pub model: Mat4,
+    /// The model matrix's normal matrix.
+    pub normals: NormalMatrix,
+    /// The camera position in world space.
+    pub eye: Vec3,
+    /// The scene's lights (world space).
+    pub lights: &'a Lights<L>,
+    /// The object's material.
+    pub material: Material,
+    /// Optional distance fog.
+    pub fog: Option<Fog>,
+}
+
+impl<'a, const L: usize> LitObject<'a, L> {
+    /// The uniforms for `model` seen through `view` and `projection`; the
+    /// eye is `view^-1 (0, 0, 0)`. [`Error::SingularMatrix`] when the view
+    /// or the model's upper 3x3 has no inverse.
+    pub fn try_new(
+        model: Mat4,
+        view: Mat4,
+        projection: Mat4,
+        lights: &'a Lights<L>,
+        material: Material,
+    ) -> Result<Self, Error> {
+        let normals = NormalMatrix::from_model(&model).ok_or(Error::SingularMatrix)?;
+        let eye = view.try_inverse().ok_or(Error::SingularMatrix)?.transform_point3(Vec3::ZERO);
+        Ok(Self { mvp: projection * view * model, model, normals, eye, lights, material, fog: None })
+    }
+
+    /// With distance fog.
+    #[must_use]
+    pub const fn with_fog(mut self, fog: Fog) -> Self {
+        self.fog = Some(fog);
+        self
+    }
+
+    /// The colour of world point `p` with unit world normal `n`: the
+    /// illumination model, then fog at `|eye - p|`, channels clamped to
+    /// `[0, 1]`, alpha from the material.
+    #[must_use]
+    pub fn shade(&self, p: Vec3, n: Vec3) -> [Fx; 4] {
+        let mut c = self.lights.illuminate(&self.material, p, n, self.eye);
+        if let Some(fog) = &self.fog {
+            c = fog.apply(c, (self.eye - p).length());
+        }
+        let c: RgbFx = c.clamp_unit();
+        [c.r, c.g, c.b, self.material.alpha.clamp(Fx::ZERO, Fx::ONE)]
+    }
+
+    /// [`shade`](Self::shade) as an 8-bit colour.
+    #[must_use]
+    pub fn shade_rgba(&self, p: Vec3, n: Vec3) -> Rgba8888 {
+        let [r, g, b, a] = self.shade(p, n).map(unorm8);
+        Rgba8888::new(r, g, b, a)
+    }
+
+    /// Draws an indexed triangle mesh at the given shading level with
+    /// `state` (its interpolation mode is set as the level needs).
+    pub fn draw<C, D, I: Index>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        shading: Shading,
+        vertices: &[MeshVertex],
+        indices: &[I],
+        state: RasterState,
+    ) -> Result<DrawStats, Error>
+    where
+        C: Copy + Merge<Rgba8888>,
+        D: DepthFormat,
+    {
+        let t = Topology::TriangleList;
+        match shading {
+            Shading::Flat => flat::pipeline(*self, state).draw_indexed(fb, vertices, indices, t),
+            Shading::Gouraud => gouraud::pipeline(*self, state).draw_indexed(fb, vertices, indices, t),
+            Shading::Phong => phong::pipeline(*self, state).draw_indexed(fb, vertices, indices, t),
+        }
+    }
+}
