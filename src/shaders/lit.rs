@@ -10,7 +10,7 @@ use crate::math::{Fx, Mat4, Vec3};
 use crate::pipeline::DrawStats;
 use crate::primitive::{Index, Topology};
 use crate::raster::RasterState;
-use crate::target::{DepthFormat, Framebuffer};
+use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::Error;
 
 /// The three shading levels of lecture 6 ("Using Shading").
@@ -96,24 +96,40 @@ impl<'a, const L: usize> LitObject<'a, L> {
     }
 
     /// Draws an indexed triangle mesh at the given shading level with
-    /// `state` (its interpolation mode is set as the level needs).
+    /// `state` (its interpolation mode is set as the level needs), into
+    /// `viewport` (`None`: the colour buffer's rectangle). The scissor is
+    /// narrowed to the viewport: the pipeline clips x and y only at its
+    /// guard band, so without it geometry outside the view volume would
+    /// reach pixels outside a viewport smaller than the buffer.
     pub fn draw<C, D, I: Index>(
         &self,
         fb: &mut Framebuffer<'_, C, D>,
         shading: Shading,
-        vertices: &[MeshVertex],
-        indices: &[I],
+        (vertices, indices): (&[MeshVertex], &[I]),
         state: RasterState,
+        viewport: Option<PixelRect>,
     ) -> Result<DrawStats, Error>
     where
         C: Copy + Merge<Rgba8888>,
         D: DepthFormat,
     {
         let t = Topology::TriangleList;
+        let state = match (viewport, state.scissor) {
+            (Some(v), Some(s)) => state.with_scissor(Some(v.intersect(&s))),
+            (Some(v), None) => state.with_scissor(Some(v)),
+            (None, _) => state,
+        };
+        macro_rules! run {
+            ($p:expr) => {{
+                let mut p = $p;
+                p.viewport = viewport;
+                p.draw_indexed(fb, vertices, indices, t)
+            }};
+        }
         match shading {
-            Shading::Flat => flat::pipeline(*self, state).draw_indexed(fb, vertices, indices, t),
-            Shading::Gouraud => gouraud::pipeline(*self, state).draw_indexed(fb, vertices, indices, t),
-            Shading::Phong => phong::pipeline(*self, state).draw_indexed(fb, vertices, indices, t),
+            Shading::Flat => run!(flat::pipeline(*self, state)),
+            Shading::Gouraud => run!(gouraud::pipeline(*self, state)),
+            Shading::Phong => run!(phong::pipeline(*self, state)),
         }
     }
 }
