@@ -16,6 +16,6 @@ pub use cie::{Chromaticity, Cie, RGB_TO_CIE};
 pub use convert::{unit_from_u8, unorm, unorm8, FromColor};
 pub use embedded_graphics_core::pixelcolor::{Gray8, GrayColor, Rgb565, Rgb888, RgbColor};
 pub use hsv::Hsv;
-pub use merge::{BlendMode, Merge};
+pub use merge::{blend, div255, BlendMode, Merge};
 pub use rgb_fx::RgbFx;
 pub use rgba::Rgba8888;
