@@ -95,3 +95,37 @@ where
         self.shader.shade(f).map(|c| self.encoder.encode(c, f.x, f.y))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::color::{Rgb888, RgbColor};
+    use std::vec::Vec;
+
+    #[test]
+    fn band_by_band_equals_the_whole_frame() {
+        let (w, h) = (20u32, 12u32);
+        let mut src: Vec<Rgb888> =
+            (0..w * h).map(|i| Rgb888::new((i * 7) as u8, (i * 3) as u8, (255 - i) as u8)).collect();
+        let enc = DisplayEncoder::DITHERED.with_gamma(&GammaTable::SRGB);
+        let mut whole = std::vec![Rgb565::BLACK; (w * h) as usize];
+        {
+            let s = Surface::new(&mut src, w, h).unwrap();
+            enc.encode_surface(&s, &mut Surface::new(&mut whole, w, h).unwrap());
+        }
+        // Bands of 5 rows (the last one short), each its own small buffer.
+        for y0 in (0..h).step_by(5) {
+            let bh = 5.min(h - y0);
+            let rows = &mut src[(y0 * w) as usize..((y0 + bh) * w) as usize];
+            let s = Surface::new(rows, w, bh).unwrap().with_origin(0, y0 as i32).unwrap();
+            let mut band = std::vec![Rgb565::BLACK; (w * bh) as usize];
+            enc.encode_surface(&s, &mut Surface::new(&mut band, w, bh).unwrap().with_origin(0, y0 as i32).unwrap());
+            assert_eq!(band[..], whole[(y0 * w) as usize..((y0 + bh) * w) as usize]);
+        }
+        // Plain encoding is the rounding conversion.
+        assert_eq!(
+            DisplayEncoder::PLAIN.encode(Rgb888::new(100, 100, 100), 0, 0),
+            Rgb565::from_color(Rgb888::new(100, 100, 100))
+        );
+    }
+}

@@ -12,7 +12,10 @@
 //! **Measured error** (test `specular_power_error_bound`, every `q` in
 //! `1..=256` on 4097 values of `x` in `[0, 1]`, including both ends): the
 //! 16.16 result of [`powi_unit`] is within 0.5 + 2^-10 steps of the exact
-//! `x^q`, i.e. correctly rounded except within 2^-10 of a tie.
+//! `x^q` (0.50000 measured), i.e. correctly rounded except within 2^-10 of
+//! a tie. In a shaded highlight the larger error is upstream: the unit
+//! vectors are rounded to 16.16, and `x^q` multiplies a relative error of
+//! `x` by `q`.
 //!
 //! [`Vec3::dot_wide`]: crate::math::Vec3::dot_wide
 
