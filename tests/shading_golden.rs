@@ -393,6 +393,7 @@ fn gradient_to_rgb565_with_and_without_dithering() {
         total / (w / 4) as f64
     };
     let (plain, dith) = (err(12), err(44));
+    println!("gradient 4x4-block mean error in red levels: plain {plain:.3}, dithered {dith:.3}");
     assert!(dith < 0.5 * plain, "plain {plain} dithered {dith}");
     check_golden("shading_dither", w, h, &to_rgba(&px));
 }
