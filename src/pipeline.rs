@@ -204,7 +204,13 @@ impl<VS, FS> Pipeline<VS, FS> {
     }
 
     pub(crate) fn viewport_for<C: Copy, D: DepthFormat>(&self, fb: &Framebuffer<'_, C, D>) -> Result<Viewport, Error> {
-        let rect = self.viewport.unwrap_or_else(|| fb.color.rect());
+        self.viewport_in(fb.color.rect())
+    }
+
+    /// The viewport of a draw whose target covers `target` (used when
+    /// [`viewport`](Self::viewport) is `None`).
+    pub(crate) fn viewport_in(&self, target: PixelRect) -> Result<Viewport, Error> {
+        let rect = self.viewport.unwrap_or(target);
         let m = MAX_TARGET_SIZE as i32;
         if rect.is_empty() || rect.x0().abs() > m || rect.y0().abs() > m {
             return Err(Error::InvalidRect);

@@ -10,7 +10,7 @@
 //! significant bits (`2^31 <= d < 2^32`), and
 //!
 //! ```text
-//! m = floor(2^63 / d),  1/x ≈ m / 2^(95 - s),   2^31 < m <= 2^32
+//! m = floor(2^63 / d),  1/x ≈ m / 2^(95 - s),   2^31 <= m <= 2^32
 //! ```
 //!
 //! The relative error is below 2^-30 (truncating `x` to 32 bits and the floor
@@ -40,7 +40,20 @@ impl Reciprocal {
         Some(Self { mantissa: (1u64 << 63) / d as u64, shift: 95 - s })
     }
 
-    /// The mantissa `m`, in (2^31, 2^32].
+    /// Rebuilds a reciprocal from its [`mantissa`](Self::mantissa) and
+    /// [`shift`](Self::shift) (e.g. after storing them compactly); `None`
+    /// unless `mantissa` is in [2^31, 2^32] and `shift` in [32, 95], the
+    /// ranges [`of`](Self::of) produces.
+    #[must_use]
+    pub const fn from_parts(mantissa: u64, shift: u32) -> Option<Self> {
+        if mantissa < 1 << 31 || mantissa > 1 << 32 || shift < 32 || shift > 95 {
+            return None;
+        }
+        Some(Self { mantissa, shift })
+    }
+
+    /// The mantissa `m`, in [2^31, 2^32] (2^31 only for `x` just below a
+    /// power of two, e.g. `u64::MAX`).
     #[inline]
     #[must_use]
     pub const fn mantissa(self) -> u64 {
@@ -156,6 +169,19 @@ mod tests {
         }
         assert_eq!(Reciprocal::of(1).unwrap(), Reciprocal::ONE);
         assert_eq!(Reciprocal::of(0), None);
+    }
+
+    #[test]
+    fn parts_round_trip_and_are_checked() {
+        for x in [1u64, 3, 1000, u32::MAX as u64 + 7, u64::MAX] {
+            let r = Reciprocal::of(x).unwrap();
+            assert_eq!(Reciprocal::from_parts(r.mantissa(), r.shift()), Some(r));
+        }
+        assert_eq!(Reciprocal::from_parts((1 << 31) - 1, 40), None);
+        assert_eq!(Reciprocal::of(u64::MAX).unwrap().mantissa(), 1 << 31);
+        assert_eq!(Reciprocal::from_parts((1 << 32) + 1, 40), None);
+        assert_eq!(Reciprocal::from_parts(1 << 32, 31), None);
+        assert_eq!(Reciprocal::from_parts(1 << 32, 96), None);
     }
 
     #[test]

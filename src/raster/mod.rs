@@ -31,7 +31,11 @@ use crate::target::{DepthFormat, Framebuffer, PixelRect};
 /// The pixels a draw may write: the colour buffer's rectangle, narrowed by
 /// the scissor.
 pub(crate) fn clip_rect<C: Copy, D: DepthFormat>(fb: &Framebuffer<'_, C, D>, state: &RasterState) -> PixelRect {
-    let r = fb.color.rect();
+    scissored(fb.color.rect(), state)
+}
+
+/// `r` narrowed by the scissor of `state`.
+pub(crate) fn scissored(r: PixelRect, state: &RasterState) -> PixelRect {
     match &state.scissor {
         Some(s) => r.intersect(s),
         None => r,
