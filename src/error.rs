@@ -72,3 +72,12 @@ impl fmt::Display for Error {
 }
 
 impl core::error::Error for Error {}
+
+/// Lets `?` pass the result of an infallible operation (e.g. drawing into a
+/// [`ColorBuffer`](crate::target::ColorBuffer) or presenting to an
+/// in-memory display) where a fixel [`Error`] is expected.
+impl From<core::convert::Infallible> for Error {
+    fn from(e: core::convert::Infallible) -> Self {
+        match e {}
+    }
+}

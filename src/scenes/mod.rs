@@ -5,5 +5,9 @@
 //! The definitions follow the project's bench-scene notes: OpenGL
 //! conventions, a UV sphere of 32 x 32 quads seen through
 //! `gluPerspective(60 deg, W/H, 0.1, 100)`, and so on; see each item.
+//! [`mod@bench`] draws them into a framebuffer, a display list or a band.
 
+pub mod bench;
+pub mod fill;
+pub mod many_small;
 pub mod sphere;

@@ -12,3 +12,7 @@ pub use depth_test::{DepthFunc, DepthState};
 pub use framebuffer::Framebuffer;
 pub use rect::PixelRect;
 pub use surface::{ColorBuffer, DepthBuffer, Surface};
+#[cfg(feature = "embedded-graphics")]
+mod draw_target;
+#[cfg(feature = "embedded-graphics")]
+mod present;

@@ -1,0 +1,133 @@
+//! The standard benchmark scenes as draw calls into any
+//! [`DrawSink`]: a whole framebuffer, a display list, or one band.
+//!
+//! Common settings (bench-scene notes): colour cleared to `(0x20, 0x20,
+//! 0x20)`, depth to the far plane, depth test "less or equal" with writes.
+//! The host renders a scene into one full framebuffer and the firmware in
+//! bands; both call the functions here, so a byte difference means a
+//! platform difference, never a different scene.
+//!
+//! Adding a scene: a function drawing it into a `DrawSink` (its shader
+//! type and varying count are the sink's parameters), a [`BenchScene`]
+//! variant and its name.
+
+use super::{fill, many_small, sphere};
+use crate::band::DrawSink;
+use crate::color::{FromColor, Rgb888};
+use crate::geometry::MeshVertex;
+use crate::pipeline::{DrawStats, Pipeline, VertexCache};
+use crate::primitive::Topology;
+use crate::raster::RasterState;
+use crate::setup::CullMode;
+use crate::shaders::{SolidColor, VertexColor};
+use crate::target::DepthState;
+use crate::vertex::{ClipVertex, PassThrough, VertexShader};
+use crate::Error;
+
+/// The clear colour of every scene.
+pub const CLEAR: Rgb888 = Rgb888::new(0x20, 0x20, 0x20);
+
+/// Triangles per draw of [`draw_many_small`]: the triangles are generated
+/// on the fly, this many at a time (`48 x 32` bytes of vertices).
+pub const MANY_SMALL_BATCH: usize = 16;
+
+/// The standard scenes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BenchScene {
+    /// [`draw_fill`].
+    Fill,
+    /// [`draw_gouraud_mesh`].
+    GouraudMesh,
+    /// [`draw_many_small`].
+    ManySmall,
+}
+
+impl BenchScene {
+    /// Every scene, in the notes' order.
+    pub const ALL: [Self; 3] = [Self::Fill, Self::GouraudMesh, Self::ManySmall];
+
+    /// The scene's name in the notes (`fill`, `gouraud-mesh`, `many-small`).
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Fill => "fill",
+            Self::GouraudMesh => "gouraud-mesh",
+            Self::ManySmall => "many-small",
+        }
+    }
+}
+
+/// "Less or equal" with depth writes, culling as given.
+#[must_use]
+pub fn state(cull: CullMode) -> RasterState {
+    RasterState::new().with_cull(cull).with_depth(DepthState::LESS_EQUAL_WRITE)
+}
+
+/// The fill scene ([`fill`]): a full-screen Gouraud quad, no culling.
+pub fn draw_fill<C, S>(sink: &mut S) -> Result<DrawStats, Error>
+where
+    C: Copy + FromColor<Rgb888>,
+    S: DrawSink<VertexColor<C>, 3>,
+{
+    let pipeline = Pipeline::new(PassThrough, VertexColor::<C>::new()).with_state(state(CullMode::None));
+    let mut cache = VertexCache::<3, 4>::new();
+    sink.draw_indexed_cached(&pipeline, &fill::VERTICES, &fill::INDICES, Topology::TriangleList, &mut cache)
+}
+
+/// The benchmark sphere's shader reduced to its colour varyings, so the
+/// Gouraud scene needs 3 varyings instead of 6 (same clip positions and
+/// colours as [`sphere::LitSphere`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GouraudSphere(pub sphere::LitSphere);
+
+impl VertexShader<3> for GouraudSphere {
+    type Input = MeshVertex;
+
+    fn shade(&self, v: &MeshVertex) -> ClipVertex<3> {
+        let c = self.0.shade(v);
+        ClipVertex::new(c.position, [c.varyings[0], c.varyings[1], c.varyings[2]])
+    }
+}
+
+/// The gouraud-mesh scene ([`sphere`]): the lit UV sphere, back faces
+/// culled, through `cache` (its size changes speed and RAM, never pixels;
+/// 34 or more slots keep a whole row of the grid).
+pub fn draw_gouraud_mesh<C, S, const CACHE: usize>(
+    sink: &mut S,
+    width: u32,
+    height: u32,
+    cache: &mut VertexCache<3, CACHE>,
+) -> Result<DrawStats, Error>
+where
+    C: Copy + FromColor<Rgb888>,
+    S: DrawSink<VertexColor<C>, 3>,
+{
+    let shader = GouraudSphere(sphere::LitSphere::new(width, height));
+    let pipeline = Pipeline::new(shader, VertexColor::<C>::new()).with_state(state(CullMode::Back));
+    sink.draw_indexed_cached(&pipeline, &sphere::VERTICES, sphere::index_list(), Topology::TriangleList, cache)
+}
+
+/// The many-small scene ([`many_small`]): 20,000 tiny flat triangles, no
+/// culling, drawn [`MANY_SMALL_BATCH`] at a time in generation order.
+pub fn draw_many_small<C, S>(sink: &mut S, width: u32, height: u32) -> Result<DrawStats, Error>
+where
+    C: Copy + FromColor<Rgb888>,
+    S: DrawSink<SolidColor<C>, 0>,
+{
+    let pipeline =
+        Pipeline::new(PassThrough, SolidColor(C::from_color(many_small::COLOR))).with_state(state(CullMode::None));
+    let mut stats = DrawStats::default();
+    let mut batch = [ClipVertex::new(crate::math::DVec4::ZERO, []); 3 * MANY_SMALL_BATCH];
+    let mut triangles = many_small::Triangles::new(width, height);
+    loop {
+        let mut n = 0;
+        for (slot, tri) in batch.chunks_exact_mut(3).zip(triangles.by_ref()) {
+            slot.copy_from_slice(&tri);
+            n += 3;
+        }
+        if n == 0 {
+            return Ok(stats);
+        }
+        stats.accumulate(&sink.draw(&pipeline, &batch[..n], Topology::TriangleList)?);
+    }
+}

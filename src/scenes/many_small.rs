@@ -1,0 +1,157 @@
+//! The benchmark's many-small scene: 20,000 equilateral triangles of area
+//! 10 px², one flat colour, no culling, placed by a xorshift32 generator.
+//!
+//! Per triangle, in this order: `cx = f W`, `cy = f H` (pixels, y down),
+//! `theta = 2 pi f`, `z = 1.8 f - 0.9`, where each `f = (x >> 8) / 2^24`
+//! takes the next state of `x ^= x << 13; x ^= x >> 17; x ^= x << 5` from
+//! seed `0x12345678`. Vertex `k` sits at `(cx + r cos(theta + 2 pi k / 3),
+//! cy - r sin(theta + 2 pi k / 3))` with circumradius
+//! `r = sqrt(40 / (3 sqrt 3))` and goes to clip space as
+//! `(2 px / W - 1, 1 - 2 py / H, z, 1)`.
+//!
+//! # Integer generation, and why the counts differ from the notes
+//! The notes' fragment counts (119,446 at 320x240, 171,611 at 640x480) come
+//! from evaluating this in `f32`, whose rounding of `cx`, `r cos(..)` and
+//! the clip coordinates decides which pixel centres on the tiny triangles'
+//! edges are inside. Here every step is exact integer or 32.32 fixed-point
+//! arithmetic (`f W` exactly, the angle by fixel's table-free
+//! [`sin_cos_of_wide`], the other two vertices by rotating the first by
+//! ±120°, rounding to nearest), so the host, a Cortex-M0 without FPU and a
+//! Cortex-M4F compute the same bits. The triangles are the notes'
+//! triangles to within about 2^-20 pixel, but a different rounding moves a
+//! few edge pixels: with a `u16` or `u32` depth buffer fixel counts 119,449
+//! fragments at 320x240 (notes: 119,446), 171,607 at 640x480 (171,611) and
+//! 55,911 at 160x120; without depth test 198,944 pixels are covered at
+//! 320x240, 10 per triangle on average as the area says (checked by
+//! tests/band_scenes.rs).
+
+use crate::math::trig::sin_cos_of_wide;
+use crate::math::{DVec4, Fx64};
+use crate::vertex::ClipVertex;
+
+/// Triangles in the scene.
+pub const TRIANGLES: usize = 20_000;
+/// The generator's seed.
+pub const SEED: u32 = 0x1234_5678;
+/// The triangles' colour `(0x1A, 0x80, 0xFF)`.
+pub const COLOR: embedded_graphics_core::pixelcolor::Rgb888 =
+    embedded_graphics_core::pixelcolor::Rgb888::new(0x1A, 0x80, 0xFF);
+
+/// `r = sqrt(40 / (3 sqrt 3)) = 2.77452763...` pixels, 32.32.
+const RADIUS: i64 = 11_916_505_448;
+/// `2 pi`, 32.32.
+const TWO_PI: i64 = 26_986_075_409;
+/// `cos 120° = -1/2` and `sin 120° = sqrt(3) / 2`, 32.32.
+const COS_120: i64 = -(1 << 31);
+const SIN_120: i64 = 3_719_550_787;
+/// `1.8` and `0.9`, 32.32.
+const Z_SCALE: i64 = 7_730_941_133;
+const Z_OFFSET: i64 = 3_865_470_566;
+
+/// `a b` for 32.32 values, rounded to nearest.
+const fn mul(a: i64, b: i64) -> i64 {
+    ((a as i128 * b as i128 + (1 << 31)) >> 32) as i64
+}
+
+/// The scene's triangles, in generation order, as clip vertices for a
+/// `width x height` frame.
+#[derive(Clone, Debug)]
+pub struct Triangles {
+    state: u32,
+    left: usize,
+    width: u32,
+    height: u32,
+}
+
+impl Triangles {
+    /// The 20,000 triangles of the scene for a `width x height` frame.
+    #[must_use]
+    pub const fn new(width: u32, height: u32) -> Self {
+        Self {
+            state: SEED,
+            left: TRIANGLES,
+            width: if width == 0 { 1 } else { width },
+            height: if height == 0 { 1 } else { height },
+        }
+    }
+
+    /// The next `f`, as its 24 fractional bits.
+    fn next_f(&mut self) -> i64 {
+        let mut x = self.state;
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        self.state = x;
+        (x >> 8) as i64
+    }
+
+    /// Window pixels (32.32) to a clip vertex: `(2 px / W - 1, 1 - 2 py / H, z, 1)`.
+    fn clip(&self, px: i64, py: i64, z: i64) -> ClipVertex<0> {
+        // Exact quotients rounded to nearest; |2 px| < 2^45 for frames up
+        // to 4096 pixels, so nothing overflows.
+        let div = |n: i64, d: i64| (2 * n + d).div_euclid(2 * d);
+        let x = div(2 * px, self.width as i64) - (1 << 32);
+        let y = (1 << 32) - div(2 * py, self.height as i64);
+        let b = Fx64::from_bits;
+        ClipVertex::new(DVec4::new(b(x), b(y), b(z), Fx64::ONE), [])
+    }
+}
+
+impl Iterator for Triangles {
+    type Item = [ClipVertex<0>; 3];
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.left == 0 {
+            return None;
+        }
+        self.left -= 1;
+        // f has 24 fractional bits; f W in 32.32 is exact.
+        let cx = self.next_f() * self.width as i64 * (1 << 8);
+        let cy = self.next_f() * self.height as i64 * (1 << 8);
+        let theta = (self.next_f() * TWO_PI + (1 << 23)) >> 24;
+        let z = ((self.next_f() * Z_SCALE + (1 << 23)) >> 24) - Z_OFFSET;
+        let (s, c) = sin_cos_of_wide(Fx64::from_bits(theta));
+        let (mut s, mut c) = (s.to_bits(), c.to_bits());
+        let mut out = [ClipVertex::new(DVec4::ZERO, []); 3];
+        for v in &mut out {
+            *v = self.clip(cx + mul(RADIUS, c), cy - mul(RADIUS, s), z);
+            // Rotate by 120 degrees: the next vertex.
+            (c, s) = (mul(c, COS_120) - mul(s, SIN_120), mul(s, COS_120) + mul(c, SIN_120));
+        }
+        Some(out)
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        (self.left, Some(self.left))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn generator_follows_the_notes() {
+        // First xorshift32 state from the seed, by hand: x ^= x << 13 ...
+        let mut x = SEED;
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        let mut t = Triangles::new(320, 240);
+        assert_eq!(t.next_f(), (x >> 8) as i64);
+        assert_eq!(Triangles::new(320, 240).count(), TRIANGLES);
+        // Every triangle is equilateral with circumradius r, centred in the frame.
+        for tri in Triangles::new(320, 240).take(200) {
+            let p = tri
+                .map(|v| ((v.position.x.to_num::<f64>() + 1.0) * 160.0, (1.0 - v.position.y.to_num::<f64>()) * 120.0));
+            let (cx, cy) = ((p[0].0 + p[1].0 + p[2].0) / 3.0, (p[0].1 + p[1].1 + p[2].1) / 3.0);
+            assert!((0.0..320.0).contains(&cx) && (0.0..240.0).contains(&cy));
+            for (x, y) in p {
+                let d = ((x - cx).powi(2) + (y - cy).powi(2)).sqrt();
+                assert!((d - 2.774_527_633_5).abs() < 1e-6, "{d}");
+            }
+            let z = tri[0].position.z.to_num::<f64>();
+            assert!((-0.9..0.9).contains(&z) && tri.iter().all(|v| v.position.z == tri[0].position.z));
+        }
+    }
+}
