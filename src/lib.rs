@@ -79,6 +79,7 @@ extern crate alloc;
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
+pub mod band;
 pub mod canvas;
 pub mod clip;
 pub mod color;
