@@ -17,7 +17,7 @@ use crate::color::{FromColor, Rgb888};
 use crate::geometry::MeshVertex;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::Topology;
-use crate::raster::RasterState;
+use crate::raster::{Interpolation, RasterState};
 use crate::setup::CullMode;
 use crate::shaders::{SolidColor, VertexColor};
 use crate::target::DepthState;
@@ -57,10 +57,13 @@ impl BenchScene {
     }
 }
 
-/// "Less or equal" with depth writes, culling as given.
+/// "Less or equal" with depth writes, culling as given, varyings
+/// interpolated linearly in screen space (Gouraud shading as the notes
+/// define it: intensities interpolated along the scanline; the textured
+/// scenes use perspective-correct interpolation instead).
 #[must_use]
 pub fn state(cull: CullMode) -> RasterState {
-    RasterState::new().with_cull(cull).with_depth(DepthState::LESS_EQUAL_WRITE)
+    RasterState::new().with_cull(cull).with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(Interpolation::Linear)
 }
 
 /// The fill scene ([`fill`]): a full-screen Gouraud quad, no culling.
