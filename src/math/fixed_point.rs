@@ -114,7 +114,9 @@ pub const fn round_shift(v: i64, shift: u32) -> i64 {
     if shift == 0 {
         return v;
     }
-    (v >> (shift - 1)).wrapping_add(1) >> 1
+    // floor((t + 1) / 2) for t = v >> (shift - 1), without overflow.
+    let t = v >> (shift - 1);
+    (t >> 1) + (t & 1)
 }
 
 /// `v / 2^shift` rounded to nearest, ties towards +infinity, for `i128`.
@@ -124,7 +126,8 @@ pub const fn round_shift_i128(v: i128, shift: u32) -> i128 {
     if shift == 0 {
         return v;
     }
-    (v >> (shift - 1)).wrapping_add(1) >> 1
+    let t = v >> (shift - 1);
+    (t >> 1) + (t & 1)
 }
 
 /// `v / 2^shift` rounded to nearest, ties to even (used for snapping).

@@ -8,7 +8,7 @@
 //! projections live in [`transform`](super::transform),
 //! [`camera`](super::camera) and [`projection`](super::projection).
 
-use super::fixed_point::{round_shift_i128, Fx, FX_FRAC_BITS};
+use super::fixed_point::{round_shift_i128, Fx};
 use super::vec::{Vec3, Vec4};
 use super::wide::{div_shift_round, narrow, saturate_i64, widen, DVec4, Fx64, FX64_FRAC_BITS};
 use core::ops::Mul;
@@ -127,11 +127,9 @@ impl Mat4 {
     #[must_use]
     pub fn mul_vec4(&self, v: Vec4) -> DVec4 {
         let [c0, c1, c2, c3] = self.cols;
-        let (x, y, z, w) = (v.x.to_bits() as i128, v.y.to_bits() as i128, v.z.to_bits() as i128, v.w.to_bits() as i128);
-        let row = |a: Fx64, b: Fx64, c: Fx64, d: Fx64| {
-            let acc =
-                a.to_bits() as i128 * x + b.to_bits() as i128 * y + c.to_bits() as i128 * z + d.to_bits() as i128 * w;
-            Fx64::from_bits(saturate_i64(round_shift_i128(acc, FX_FRAC_BITS)))
+        let b = [v.x.to_bits(), v.y.to_bits(), v.z.to_bits(), v.w.to_bits()];
+        let row = |a: Fx64, c: Fx64, d: Fx64, e: Fx64| {
+            Fx64::from_bits(super::wide_mul::dot4_shr16([a.to_bits(), c.to_bits(), d.to_bits(), e.to_bits()], b))
         };
         DVec4::new(
             row(c0.x, c1.x, c2.x, c3.x),

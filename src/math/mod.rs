@@ -17,6 +17,7 @@ pub mod transform;
 pub mod trig;
 pub mod vec;
 pub mod wide;
+pub(crate) mod wide_mul;
 pub mod window;
 
 pub use angle::Angle;

@@ -80,8 +80,7 @@ impl Reciprocal {
     #[inline]
     #[must_use]
     pub fn mul_floor(self, y: i64, extra: u32) -> i64 {
-        let p = y as i128 * self.mantissa as i128;
-        shift_saturate(p, self.shift as i32 - extra as i32, false)
+        super::wide_mul::mul_shift(y, self.mantissa, self.shift as i32 - extra as i32, false)
     }
 
     /// `y / x` scaled by `2^extra`, rounded to nearest (ties towards +inf).
@@ -90,25 +89,7 @@ impl Reciprocal {
     #[inline]
     #[must_use]
     pub fn mul_round(self, y: i64, extra: u32) -> i64 {
-        let p = y as i128 * self.mantissa as i128;
-        shift_saturate(p, self.shift as i32 - extra as i32, true)
-    }
-
-    /// `y / x` scaled by `2^extra` for an `i128` numerator, rounded to
-    /// nearest with ties to even; saturates to the `i64` range.
-    #[inline]
-    #[must_use]
-    pub(crate) fn mul_half_even_i128(self, y: i128, extra: u32) -> i64 {
-        // |y| < 2^90 keeps the product inside i128.
-        let y = y.clamp(-(1i128 << 90), 1i128 << 90);
-        let p = y * self.mantissa as i128;
-        let s = self.shift as i32 - extra as i32;
-        let v = if s > 0 {
-            super::fixed_point::round_shift_half_even_i128(p, s as u32)
-        } else {
-            p.checked_shl((-s) as u32).unwrap_or(p)
-        };
-        v.clamp(i64::MIN as i128, i64::MAX as i128) as i64
+        super::wide_mul::mul_shift(y, self.mantissa, self.shift as i32 - extra as i32, true)
     }
 }
 
@@ -168,35 +149,6 @@ fn recip_newton(d: u32) -> u64 {
         r -= d as i64;
     }
     m
-}
-
-fn shift_saturate(p: i128, s: i32, round: bool) -> i64 {
-    let v = if s > 0 {
-        let s = s as u32;
-        if round {
-            super::fixed_point::round_shift_i128(p, s)
-        } else {
-            p >> s
-        }
-    } else if s > -64 {
-        let s = (-s) as u32;
-        if p.unsigned_abs() >> (126 - s) != 0 {
-            if p < 0 {
-                i128::MIN
-            } else {
-                i128::MAX
-            }
-        } else {
-            p << s
-        }
-    } else if p == 0 {
-        0
-    } else if p < 0 {
-        i128::MIN
-    } else {
-        i128::MAX
-    };
-    v.clamp(i64::MIN as i128, i64::MAX as i128) as i64
 }
 
 #[cfg(test)]
@@ -278,7 +230,6 @@ mod tests {
         assert_eq!(r.mul_floor(10, 0), 3);
         assert_eq!(r.mul_floor(-10, 0), -4);
         assert_eq!(r.mul_round(1, 16), 21845);
-        assert_eq!(r.mul_half_even_i128(3 * 7, 0), 7);
         // Saturation instead of overflow.
         assert_eq!(Reciprocal::ONE.mul_floor(i64::MAX, 10), i64::MAX);
         assert_eq!(Reciprocal::ONE.mul_floor(i64::MIN, 10), i64::MIN);

@@ -7,6 +7,21 @@ use crate::math::Reciprocal;
 use crate::target::{Depth, PixelRect};
 use crate::vertex::ClipVertex;
 
+/// Fractional bits of NDC coordinates in the divide.
+const NDC_BITS: u32 = 40;
+
+/// `v / 2^s` rounded to nearest, ties to even.
+fn round_half_even(v: i64, s: u32) -> i64 {
+    let q = v >> s;
+    let rem = v - (q << s);
+    let half = 1i64 << (s - 1);
+    if rem > half || (rem == half && (q & 1) == 1) {
+        q + 1
+    } else {
+        q
+    }
+}
+
 /// The depth range convention of clip space.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ClipSpace {
@@ -47,10 +62,14 @@ impl Viewport {
         let r = Reciprocal::of(w as u64).unwrap_or(Reciprocal::ONE);
         let half_w = self.rect.width() as i64 * (1 << (SUBPIXEL_BITS - 1)); // width/2 in sub-pixels
         let half_h = self.rect.height() as i64 * (1 << (SUBPIXEL_BITS - 1));
-        // x_ndc * width/2 in sub-pixels = x * half_w / w, rounded half to even.
-        let dx = r.mul_half_even_i128(p.x.to_bits() as i128 * half_w as i128, 0);
-        let dy = r.mul_half_even_i128(p.y.to_bits() as i128 * half_h as i128, 0);
-        // (x and w are both 32.32, so x/w needs no rescaling.)
+        // x_ndc = x / w with 40 fractional bits (x and w are both 32.32),
+        // then x_ndc * width/2 in sub-pixels, rounded half to even.
+        let snap = |c: i64, half: i64| {
+            let ndc = r.mul_floor(c, NDC_BITS);
+            round_half_even(ndc.saturating_mul(half), NDC_BITS)
+        };
+        let dx = snap(p.x.to_bits(), half_w);
+        let dy = snap(p.y.to_bits(), half_h);
         let cx = ((self.rect.x0() as i64) << SUBPIXEL_BITS) + half_w;
         let cy = ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h;
         let clamp = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
