@@ -45,6 +45,9 @@ pub enum Error {
     },
     /// A bounded collection (clip planes, display list, stack...) is full.
     CapacityExceeded,
+    /// A model file (STL, OBJ) is malformed, truncated or out of range; the
+    /// error names the line or byte offset and what was expected there.
+    Parse(crate::geometry::load::ParseError),
 }
 
 impl fmt::Display for Error {
@@ -67,6 +70,7 @@ impl fmt::Display for Error {
                 write!(f, "scratch buffer holds {available} elements, the draw needs {needed}")
             }
             Self::CapacityExceeded => f.write_str("bounded collection is full"),
+            Self::Parse(e) => write!(f, "model file: {e}"),
         }
     }
 }
