@@ -92,10 +92,11 @@ impl Iterator for Stl<'_> {
 
 impl core::iter::FusedIterator for Stl<'_> {}
 
-/// The weld grid `stl_to_mesh` uses: positions within the same cell of
-/// `2^-12` (about 2.4e-4) merge, which joins the corners that STL writers
-/// print with six significant digits (lecture 4's listing has `48.3135`
-/// and `48.3134` for one corner).
+/// The weld tolerance `stl_to_mesh` uses: positions within `2^-12` (about
+/// 2.4e-4) on every axis merge, which joins the corners that STL writers
+/// print with six significant digits (lecture 4's listing has
+/// `(16.6819, 48.3135, 2.2148)` and `(16.6819, 48.3134, 2.2147)` for one
+/// corner).
 pub const STL_WELD: WeldMode = WeldMode::Position { shift: 4 };
 
 /// Loads an STL file (either kind) into an owned, welded mesh with smooth
