@@ -1,0 +1,142 @@
+//! Curves (lecture 12) and surfaces (lecture 13) against the notes and
+//! against f64 evaluations of the same formulas.
+
+use fixel::geometry::curves::{sample, Bezier, Cubic, CubicSpline, Curve, Quadratic};
+use fixel::geometry::surfaces::{polygonise, polygonised_size, BezierPatch, Patch, PointGrid};
+use fixel::geometry::{MeshVertex, MeshWriter};
+use fixel::math::{Fx, Vec3};
+use proptest::prelude::*;
+
+fn v(x: f32, y: f32, z: f32) -> Vec3 {
+    Vec3::from_f32(x, y, z)
+}
+
+fn to_f64(p: Vec3) -> [f64; 3] {
+    [p.x.to_num(), p.y.to_num(), p.z.to_num()]
+}
+
+/// The Bezier curve in f64 by the Bernstein blend.
+fn bezier_f64(control: &[Vec3], mu: f64) -> [f64; 3] {
+    let n = control.len() - 1;
+    let mut out = [0.0; 3];
+    let mut binom = 1.0;
+    for (i, c) in control.iter().enumerate() {
+        let w = binom * mu.powi(i as i32) * (1.0 - mu).powi((n - i) as i32);
+        for (o, x) in out.iter_mut().zip(to_f64(*c)) {
+            *o += w * x;
+        }
+        binom = binom * (n - i) as f64 / (i + 1) as f64;
+    }
+    out
+}
+
+/// The four-point curve drawn in the notes' de Casteljau figures.
+const CONTROL: [[f32; 2]; 4] = [[1.0, 1.0], [2.0, 4.0], [6.0, 4.5], [7.0, 1.5]];
+
+#[test]
+fn de_casteljau_equals_bernstein_at_the_notes_parameters() {
+    let c = CONTROL.map(|[x, y]| v(x, y, 0.0));
+    let b = Bezier::new(&c).unwrap();
+    for mu in [0.25, 0.6, 0.9] {
+        let m = Fx::from_num(mu);
+        assert_eq!(b.de_casteljau(m), b.bernstein(m), "mu = {mu}");
+        let exact = bezier_f64(&c, m.to_num());
+        let got = to_f64(b.de_casteljau(m));
+        for k in 0..3 {
+            assert!((got[k] - exact[k]).abs() <= 1.0 / 65536.0, "mu = {mu}: {got:?} vs {exact:?}");
+        }
+    }
+    // The construction's last level is the point itself.
+    let mut last = Vec3::ZERO;
+    b.construction(Fx::from_num(0.6), |r, pts| {
+        if r == 3 {
+            last = pts[0];
+        }
+    });
+    assert_eq!(last, b.de_casteljau(Fx::from_num(0.6)));
+    // A four-point Bezier is the cubic patch with P'_0 = 3 (P1 - P0), P'_3 = 3 (P3 - P2).
+    let three = Fx::from_num(3);
+    let cubic = Cubic::hermite(c[0], (c[1] - c[0]) * three, c[3], (c[3] - c[2]) * three);
+    for mu in [0.25, 0.6, 0.9] {
+        let m = Fx::from_num(mu);
+        assert!((cubic.point(m) - b.point(m)).length() <= Fx::from_bits(1));
+    }
+}
+
+#[test]
+fn sampled_polyline_runs_from_end_to_end() {
+    let c = CONTROL.map(|[x, y]| v(x, y, 0.0));
+    let b = Bezier::new(&c).unwrap();
+    let mut pts = [Vec3::ZERO; 17];
+    assert_eq!(sample(&b, 16, &mut pts), Ok(17));
+    assert_eq!((pts[0], pts[16]), (c[0], c[3]));
+    assert!(sample(&b, 17, &mut pts).is_err());
+    let q = Quadratic::through(c[0], c[1], c[2]);
+    assert_eq!(sample(&q, 2, &mut pts), Ok(3));
+    assert_eq!(&pts[..3], &c[..3]);
+}
+
+#[test]
+fn polygonised_bezier_patch_sizes() {
+    let mut control = [[Vec3::ZERO; 4]; 4];
+    for (i, row) in control.iter_mut().enumerate() {
+        for (j, p) in row.iter_mut().enumerate() {
+            *p = v(i as f32, j as f32, ((i * j) % 3) as f32 * 0.5);
+        }
+    }
+    let patch = BezierPatch::new(control);
+    let size = polygonised_size(6, 4);
+    let mut verts = vec![MeshVertex::default(); size.vertices];
+    let mut tris = vec![[0u16; 3]; size.triangles];
+    let mut out = MeshWriter::new(&mut verts, &mut tris);
+    assert_eq!(polygonise(&patch, 6, 4, &mut out), Ok(size));
+    let mesh = out.finish();
+    // Corners of the grid are the patch's corners; normals agree with the winding.
+    assert_eq!(mesh.vertices()[0].position, control[0][0]);
+    assert_eq!(mesh.vertices()[size.vertices - 1].position, control[3][3]);
+    for k in 0..mesh.triangle_count() {
+        let n = mesh.face_normal(k).unwrap();
+        assert!(mesh.triangle(k).unwrap().iter().all(|c| c.normal.dot(n) > Fx::ZERO));
+    }
+    let coons_grid: Vec<Vec3> = (0..9).map(|k| v((k / 3) as f32, (k % 3) as f32, 0.0)).collect();
+    let flat = PointGrid::new(&coons_grid, 3, 3).unwrap().cell(1, 1).unwrap();
+    assert_eq!(flat.normal(Fx::from_num(0.5), Fx::from_num(0.5)), Some(Vec3::Z));
+}
+
+fn point() -> impl Strategy<Value = Vec3> {
+    (-200i32..200, -200i32..200, -200i32..200)
+        .prop_map(|(x, y, z)| Vec3::new(Fx::from_bits(x << 12), Fx::from_bits(y << 12), Fx::from_bits(z << 12)))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn bezier_forms_agree_with_each_other_and_f64(control in proptest::collection::vec(point(), 1..10), mu in 0u32..=65536) {
+        let b = Bezier::new(&control).unwrap();
+        let m = Fx::from_bits(mu as i32);
+        let (c, s) = (b.de_casteljau(m), b.bernstein(m));
+        prop_assert!((c - s).length() <= Fx::from_bits(2), "{c:?} {s:?}");
+        let exact = bezier_f64(&control, m.to_num());
+        let got = to_f64(c);
+        for k in 0..3 {
+            prop_assert!((got[k] - exact[k]).abs() <= 2.0 / 65536.0, "{got:?} vs {exact:?}");
+        }
+    }
+
+    #[test]
+    fn spline_interpolates_with_central_difference_slopes(points in proptest::collection::vec(point(), 2..8)) {
+        let s = CubicSpline::new(&points).unwrap();
+        for i in 0..s.patch_count() {
+            let c = s.patch(i).unwrap();
+            prop_assert_eq!(c.point(Fx::ZERO), points[i]);
+            prop_assert_eq!(c.point(Fx::ONE), points[i + 1]);
+            prop_assert_eq!(c.tangent(Fx::ZERO), s.gradient(i));
+            prop_assert_eq!(c.tangent(Fx::ONE), s.gradient(i + 1));
+            if i > 0 && i + 1 < points.len() {
+                let half = (points[i + 1] - points[i - 1]) * Fx::from_num(0.5);
+                prop_assert!((s.gradient(i) - half).length() <= Fx::from_bits(1));
+            }
+        }
+    }
+}
