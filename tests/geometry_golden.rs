@@ -211,6 +211,5 @@ fn bezier_curve_with_de_casteljau_construction() {
     assert!(curve_fragments > 150, "{curve_fragments}");
     assert_eq!(levels[3][0], curve.bernstein(mu));
     strip(&mark(levels[3][0]), [1.0, 0.25, 0.2], &mut fb);
-    drop(fb);
     common::check_golden("geometry_bezier_construction", W, H, &common::to_rgba(&pixels));
 }

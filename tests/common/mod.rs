@@ -19,10 +19,13 @@ pub fn to_rgba<C: Copy>(pixels: &[C]) -> Vec<u8>
 where
     Rgba8888: FromColor<C>,
 {
-    pixels.iter().flat_map(|&c| {
-        let p = Rgba8888::from_color(c);
-        [p.r, p.g, p.b, p.a]
-    }).collect()
+    pixels
+        .iter()
+        .flat_map(|&c| {
+            let p = Rgba8888::from_color(c);
+            [p.r, p.g, p.b, p.a]
+        })
+        .collect()
 }
 
 fn save(path: &PathBuf, w: u32, h: u32, rgba: &[u8]) {
@@ -45,7 +48,11 @@ pub fn check_golden(name: &str, w: u32, h: u32, rgba: &[u8]) {
         Ok(img) => img.to_rgba8(),
         Err(e) => {
             save(&actual_path, w, h, rgba);
-            panic!("{name}: cannot read {} ({e}); actual image written to {}; run with FIXEL_BLESS=1 to create it", golden.display(), actual_path.display());
+            panic!(
+                "{name}: cannot read {} ({e}); actual image written to {}; run with FIXEL_BLESS=1 to create it",
+                golden.display(),
+                actual_path.display()
+            );
         }
     };
     if expected.dimensions() == (w, h) && expected.as_raw().as_slice() == rgba {
