@@ -140,3 +140,46 @@ proptest! {
         }
     }
 }
+
+/// A vertex shader for curve points: position through `mvp`, white.
+struct CurvePoint(fixel::math::Mat4);
+
+impl fixel::vertex::VertexShader<3> for CurvePoint {
+    type Input = Vec3;
+
+    fn shade(&self, p: &Vec3) -> fixel::vertex::ClipVertex<3> {
+        fixel::vertex::ClipVertex::new(self.0.mul_vec4(p.to_point()), [Fx::ONE; 3])
+    }
+}
+
+#[test]
+fn a_3d_spline_draws_as_a_connected_line_strip() {
+    use fixel::prelude::*;
+    // A helix-like spline through six points, seen in perspective.
+    let pts: Vec<Vec3> = (0..6)
+        .map(|k| v([1.0, 0.0, -1.0, 0.0, 1.0, 0.0][k], [0.0, 1.0, 0.0, -1.0, 0.0, 1.0][k], k as f32 * 0.4 - 1.0))
+        .collect();
+    let spline = CubicSpline::new(&pts).unwrap();
+    let mut strip = vec![Vec3::ZERO; 5 * 8 + 1];
+    for i in 0..spline.patch_count() {
+        sample(&spline.patch(i).unwrap(), 8, &mut strip[8 * i..]).unwrap();
+    }
+    assert_eq!(strip[40], pts[5]);
+    let proj = Mat4::try_perspective_rh_gl(
+        fixel::math::Angle::from_degrees(Fx::from_num(50)),
+        fixel::math::aspect_ratio(64, 64),
+        fx(0.5),
+        fx(50.0),
+    )
+    .unwrap();
+    let mvp = proj * Mat4::from_translation(v(0.0, 0.0, -5.0));
+    let mut pixels = vec![Rgb888::BLACK; 64 * 64];
+    let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut pixels, 64, 64).unwrap());
+    let p = Pipeline::new(CurvePoint(mvp), VertexColor::<Rgb888>::new());
+    let stats = p.draw_lines(&mut fb, &strip, LineTopology::LineStrip).unwrap();
+    assert_eq!(stats.primitives, 40);
+    // Joins are drawn once: every fragment lights a pixel of its own.
+    let lit = pixels.iter().filter(|c| **c != Rgb888::BLACK).count() as u32;
+    assert_eq!(lit, stats.fragments);
+    assert!(lit > 60, "{lit}");
+}
