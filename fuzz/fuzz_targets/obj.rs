@@ -8,7 +8,8 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(c) = Obj::counts(data) {
-        let (mut p, mut t, mut n) = (vec![Vec3::ZERO; c.positions], vec![Vec2::ZERO; c.uvs], vec![Vec3::ZERO; c.normals]);
+        let (mut p, mut t, mut n) =
+            (vec![Vec3::ZERO; c.positions], vec![Vec2::ZERO; c.uvs], vec![Vec3::ZERO; c.normals]);
         let read = Obj::new(data, ObjTables { positions: &mut p, uvs: &mut t, normals: &mut n });
         let mut triangles = 0;
         for f in read {

@@ -77,8 +77,9 @@ fn distance2_exact(a: Vec3, b: Vec3) -> u128 {
 
 impl BoundingSphere {
     /// The sphere centred on the points' bounding box with the smallest
-    /// radius reaching the farthest point (within 1.3x of the optimal
-    /// sphere for any set; deterministic). `None` for no points.
+    /// radius reaching the farthest point (at most `sqrt 3` times the
+    /// radius of the smallest enclosing sphere; deterministic). `None` for
+    /// no points.
     ///
     /// Two passes over `points`, no memory.
     #[must_use]

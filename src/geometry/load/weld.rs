@@ -124,7 +124,8 @@ impl<'s> Welder<'s> {
     }
 
     /// The index of a stored vertex matching `v` (see [`WeldMode`]), or
-    /// `v` written as a new vertex.
+    /// `v` written as a new vertex. At most `9 x slots` probes (8 candidate
+    /// cells and the insertion), however the keys collide.
     pub fn insert<I: VertexIndex>(&mut self, v: MeshVertex, out: &mut MeshWriter<'_, I>) -> Result<usize, Error> {
         let n = self.slots.len();
         if n == 0 {
