@@ -108,8 +108,14 @@ fn point() -> impl Strategy<Value = Vec3> {
         .prop_map(|(x, y, z)| Vec3::new(Fx::from_bits(x << 12), Fx::from_bits(y << 12), Fx::from_bits(z << 12)))
 }
 
+/// Proptest cases: `PROPTEST_CASES` if set (for a longer local run), else
+/// the small default that keeps CI fast.
+fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
 
     #[test]
     fn bezier_forms_agree_with_each_other_and_f64(control in proptest::collection::vec(point(), 1..10), mu in 0u32..=65536) {

@@ -205,8 +205,14 @@ fn errors_name_what_was_expected() {
     let _ = StlBinary::new(b"");
 }
 
+/// Proptest cases: `PROPTEST_CASES` if set (for a longer local run), else
+/// the small default that keeps CI fast.
+fn cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
 
     #[test]
     fn random_byte_flips_never_panic(seed in any::<u64>(), flips in 1usize..8) {

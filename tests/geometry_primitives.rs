@@ -118,3 +118,20 @@ fn tables_from_flash() {
     let s = c.bounding_sphere().unwrap();
     assert!(c.vertices().iter().all(|v| s.contains(v.position)));
 }
+
+#[test]
+fn patches_take_any_parameters_without_panicking() {
+    use fixel::geometry::surfaces::Patch;
+    let extremes = [Fx::MIN, Fx::from_num(-1), Fx::ZERO, Fx::ONE, Fx::from_num(7.5), Fx::MAX];
+    let lathe = Lathe { rho: (Fx::MIN, Fx::MAX), y: (Fx::MAX, Fx::MIN) };
+    let torus = Torus { major: Fx::MAX, minor: Fx::MAX };
+    let sphere = UvSphere { radius: Fx::MAX };
+    let plane = PlaneGrid { width: Fx::MAX, depth: Fx::MIN };
+    let tea = teapot::patch(20).unwrap();
+    for &u in &extremes {
+        for &w in &extremes {
+            let _ = (lathe.point(u, w), lathe.normal(u, w), torus.point(u, w), torus.partials(u, w));
+            let _ = (sphere.point(u, w), sphere.normal(u, w), plane.point(u, w), tea.point(u, w), tea.normal(u, w));
+        }
+    }
+}

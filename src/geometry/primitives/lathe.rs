@@ -26,7 +26,8 @@ impl Lathe {
     fn at(&self, nu: Fx) -> (Fx64, Fx64, Fx64, Fx64) {
         let (r0, r1, y0, y1) = (widen(self.rho.0), widen(self.rho.1), widen(self.y.0), widen(self.y.1));
         let t = param(nu);
-        (r0 + mul(r1 - r0, t), y0 + mul(y1 - y0, t), r1 - r0, y1 - y0)
+        // Saturating: nu outside [0, 1] extrapolates without overflow.
+        (r0.saturating_add(mul(r1 - r0, t)), y0.saturating_add(mul(y1 - y0, t)), r1 - r0, y1 - y0)
     }
 }
 
