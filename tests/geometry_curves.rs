@@ -145,6 +145,24 @@ proptest! {
             }
         }
     }
+
+    #[test]
+    fn extreme_control_points_do_not_panic(bits in proptest::collection::vec(any::<i32>(), 12), mu in any::<i32>(), nu in any::<i32>()) {
+        let p: Vec<Vec3> = bits.chunks(3).map(|c| Vec3::new(Fx::from_bits(c[0]), Fx::from_bits(c[1]), Fx::from_bits(c[2]))).collect();
+        let (m, n) = (Fx::from_bits(mu), Fx::from_bits(nu));
+        let b = Bezier::new(&p).unwrap();
+        let _ = (b.de_casteljau(m), b.bernstein(m), b.tangent(m));
+        b.construction(m, |_, _| {});
+        let s = CubicSpline::new(&p).unwrap();
+        let _ = (s.point_at(m), s.patch(1).map(|c| c.point(m)));
+        let _ = Quadratic::through(p[0], p[1], p[2]).point(m);
+        let grid = PointGrid::new(&p, 2, 2).unwrap();
+        let coons = grid.cell(0, 0).unwrap();
+        let _ = (coons.point(m, n), coons.normal(m, n));
+        let patch = BezierPatch::new([[p[0], p[1], p[2], p[3]]; 4]);
+        let _ = (patch.point(m, n), patch.normal(m, n));
+        let _ = fixel::geometry::curves::join_continuity(&b, &s.patch(0).unwrap(), Fx::from_bits(2));
+    }
 }
 
 /// A vertex shader for curve points: position through `mvp`, white.

@@ -17,10 +17,12 @@ pub enum Continuity {
     C1,
 }
 
-/// Whether two vectors agree within `tolerance` in every component.
+/// Whether two vectors agree within `tolerance` in every component
+/// (differences taken in `i64`, so extreme values cannot overflow).
 fn close(a: Vec3, b: Vec3, tolerance: Fx) -> bool {
-    let d = a - b;
-    d.x.abs() <= tolerance && d.y.abs() <= tolerance && d.z.abs() <= tolerance
+    let t = tolerance.to_bits() as i64;
+    let near = |p: Fx, q: Fx| (p.to_bits() as i64 - q.to_bits() as i64).abs() <= t;
+    near(a.x, b.x) && near(a.y, b.y) && near(a.z, b.z)
 }
 
 /// Largest angle between the tangents that still counts as G1:
