@@ -48,6 +48,9 @@ pub enum Error {
     /// A matrix that must be inverted has none (e.g. a model matrix with a
     /// zero scale, whose normals are undefined).
     SingularMatrix,
+    /// A model file (STL, OBJ) is malformed, truncated or out of range; the
+    /// error names the line or byte offset and what was expected there.
+    Parse(crate::geometry::load::ParseError),
 }
 
 impl fmt::Display for Error {
@@ -71,6 +74,7 @@ impl fmt::Display for Error {
             }
             Self::CapacityExceeded => f.write_str("bounded collection is full"),
             Self::SingularMatrix => f.write_str("matrix has no inverse"),
+            Self::Parse(e) => write!(f, "model file: {e}"),
         }
     }
 }
