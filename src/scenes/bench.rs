@@ -63,7 +63,10 @@ impl BenchScene {
 /// scenes use perspective-correct interpolation instead).
 #[must_use]
 pub fn state(cull: CullMode) -> RasterState {
-    RasterState::new().with_cull(cull).with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(Interpolation::Linear)
+    RasterState::new()
+        .with_cull(cull)
+        .with_depth(DepthState::LESS_EQUAL_WRITE)
+        .with_interpolation(Interpolation::Linear)
 }
 
 /// The fill scene ([`fill`]): a full-screen Gouraud quad, no culling.
