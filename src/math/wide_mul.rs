@@ -162,7 +162,7 @@ mod tests {
                 }
             };
             let a = [pick(&mut s), pick(&mut s), pick(&mut s), pick(&mut s)];
-            let b = [rng(&mut s) as i32, (rng(&mut s) as i32) >> 8, i32::MIN, (n as i32).wrapping_mul(77)];
+            let b = [rng(&mut s) as i32, (rng(&mut s) as i32) >> 8, i32::MIN, n.wrapping_mul(77)];
             assert_eq!(dot4_shr16_halves(a, b), dot4_shr16_i128(a, b), "{a:?} {b:?}");
             let y = pick(&mut s);
             let m = match rng(&mut s) % 3 {
