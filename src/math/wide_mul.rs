@@ -152,7 +152,7 @@ mod tests {
     fn halves_equal_i128() {
         let mut s = 0x1234_5678_9ABC_DEF1u64;
         let edge = [0, 1, -1, i64::MAX, i64::MIN, 1 << 32, -(1 << 32), (1 << 32) - 1];
-        for n in 0..200_000 {
+        for n in 0..200_000i32 {
             let pick = |s: &mut u64| -> i64 {
                 let r = rng(s);
                 match r % 4 {
