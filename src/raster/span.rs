@@ -10,16 +10,20 @@
 //! - a right edge (`A < 0`) from the right: `i <= floor(K / 256|A|)`;
 //! - a horizontal edge (`A = 0`) keeps or removes the whole row.
 //!
-//! From one row to the next `K` grows by `256 B`. Measured from the bounding
-//! box's left column `x0`, `K' = K + 256 A x0`, the bound is
-//! `floor(K' / 256|A|)` — and only values within a few columns of the box
-//! matter, so `K'` is clamped to `+-(width + 2) 256|A|` and divided by one
-//! multiplication with the edge's [`Reciprocal`] (relative error < 2^-30,
-//! so the quotient is off by at most one) and one remainder correction. No
-//! division instruction, three reciprocals per triangle, a handful of
-//! integer operations per edge and row, and exactly the result of the
-//! edge-function test of [`TriangleSetup::covers`] (proven by the tests
-//! against it).
+//! A triangle is walked in two halves, split at its middle vertex: above
+//! it the rows are bounded by the edges top–middle and top–bottom, below it
+//! by middle–bottom and top–bottom (within each half the third edge cannot
+//! cut the span: its line meets the triangle only at the halves' boundary).
+//! On row `j` the bound of one edge is `floor(K'(j) / 256|A|)`, measured
+//! from the box's left column (`K' = K + 256 A x0`), and from row to row
+//! `K'` grows by `256 B`: a Bresenham-style walk with an integer quotient and
+//! remainder (`q += dq; r += dr; if r >= den { r -= den; q += 1 }`). The
+//! two divisions per edge that start the walk have small quotients (the
+//! edge crosses its half's rows within the frame, and `|dq|` is the edge's
+//! slope), so each is one multiplication by the edge's [`Reciprocal`] and a
+//! remainder correction: no division instruction, a few additions per edge
+//! and row, and exactly the result of the edge-function test of
+//! [`TriangleSetup::covers`] (proven by the tests against it).
 
 use crate::math::fixed_point::{SUBPIXEL_BITS, SUBPIXEL_HALF};
 use crate::math::Reciprocal;
@@ -37,54 +41,75 @@ pub struct Span {
     pub x1: i32,
 }
 
-/// One edge's column bound for successive rows: `floor(K'(j) / den)`.
-#[derive(Clone, Copy, Debug)]
-struct EdgeWalker {
-    k: i64,
-    dk: i64,
-    den: i64,
-    recip: Reciprocal,
-    limit: i64,
-    left: bool,
-}
-
-impl EdgeWalker {
-    fn new(e: &EdgeFunction, k: i64, x0: i32, width: i64) -> Self {
-        let den = e.a.abs() << SUBPIXEL_BITS;
-        Self {
-            k: k + (e.a << SUBPIXEL_BITS) * x0 as i64,
-            dk: e.b << SUBPIXEL_BITS,
-            den,
-            // den >= 256, so the reciprocal exists.
-            recip: Reciprocal::of(den as u64).unwrap_or(Reciprocal::ONE),
-            limit: (width + 2) * den,
-            left: e.a > 0,
-        }
-    }
-
-    /// `floor(K' / den)` clamped to about `+-(width + 2)`, then the row step.
-    #[inline]
-    fn bound_and_step(&mut self) -> i64 {
-        let k = self.k.clamp(-self.limit, self.limit);
-        let mut q = self.recip.mul_floor(k, 0);
-        let r = k - q * self.den;
+/// `floor(n / den)` for `den > 0` and a quotient below about 2^28 in
+/// magnitude, by one multiplication and a remainder correction.
+#[inline]
+fn floor_div(n: i64, den: i64, recip: Reciprocal) -> (i64, i64) {
+    let mut q = recip.mul_floor(n, 0);
+    let mut r = n.wrapping_sub(q.wrapping_mul(den));
+    // The estimate is within one of the quotient; the loop bound only
+    // guards against inputs outside the documented range.
+    for _ in 0..4 {
         if r < 0 {
             q -= 1;
-        } else if r >= self.den {
+            r += den;
+        } else if r >= den {
             q += 1;
+            r -= den;
+        } else {
+            break;
         }
-        self.k += self.dk;
-        q
     }
+    (q, r)
+}
+
+/// One edge's column bound `floor(K'(j) / den)` on successive rows.
+#[derive(Clone, Copy, Debug)]
+struct EdgeWalk {
+    q: i64,
+    r: i64,
+    den: i64,
+    dq: i64,
+    dr: i64,
+}
+
+impl EdgeWalk {
+    /// The walk of `e` from row `j`, columns measured from `x0`.
+    fn new(e: &EdgeFunction, j: i32, x0: i32) -> Self {
+        let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        let k = e.a * (SUBPIXEL_HALF as i64 + ((x0 as i64) << SUBPIXEL_BITS)) + e.b * y + e.c + e.bias;
+        let den = e.a.abs() << SUBPIXEL_BITS;
+        // den >= 256, so the reciprocal exists.
+        let recip = Reciprocal::of(den as u64).unwrap_or(Reciprocal::ONE);
+        let (q, r) = floor_div(k, den, recip);
+        let (dq, dr) = floor_div(e.b << SUBPIXEL_BITS, den, recip);
+        Self { q, r, den, dq, dr }
+    }
+
+    #[inline(always)]
+    fn step(&mut self) {
+        self.q += self.dq;
+        self.r += self.dr;
+        if self.r >= self.den {
+            self.r -= self.den;
+            self.q += 1;
+        }
+    }
+}
+
+/// The rows `j..end` of one half with its left and right edges.
+#[derive(Clone, Copy, Debug)]
+struct Half {
+    j: i32,
+    end: i32,
+    left: EdgeWalk,
+    right: EdgeWalk,
 }
 
 /// The spans of a triangle, top to bottom, clipped to its bounding box.
 #[derive(Clone, Debug)]
 pub struct Spans {
-    walkers: heapless::Vec<EdgeWalker, 3>,
-    horizontal: Option<EdgeFunction>,
-    j: i32,
-    j1: i32,
+    halves: [Option<Half>; 2],
     x0: i32,
     width: i64,
 }
@@ -102,19 +127,29 @@ impl Spans {
     #[must_use]
     pub fn within<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
         let b = t.bbox().intersect(clip);
-        let y = ((b.y0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
-        let mut walkers = heapless::Vec::new();
-        let mut horizontal = None;
-        let width = b.width() as i64;
-        for e in t.edges() {
-            if e.a == 0 {
-                horizontal = Some(*e);
-            } else {
-                let k = e.a * SUBPIXEL_HALF as i64 + e.b * y + e.c + e.bias;
-                let _ = walkers.push(EdgeWalker::new(e, k, b.x0(), width)); // at most 3 edges
+        let v = t.vertices();
+        // Vertices by y (ties by index, for a fixed order).
+        let mut order = [0usize, 1, 2];
+        order.sort_unstable_by_key(|&k| (v[k].y, k));
+        let [top, mid, bot] = order;
+        // The edge joining vertices a and b is the one opposite the third.
+        let edge = |a: usize, c: usize| &t.edges()[3 - a - c];
+        // First row whose centre is at or below sub-pixel y.
+        let row_at = |y: i32| (y + SUBPIXEL_HALF - 1) >> SUBPIXEL_BITS;
+        let (ytop, ymid, ybot) = (v[top].y, v[mid].y, v[bot].y);
+        let last = ((ybot - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1;
+        let half = |from: i32, to: i32, e1: &EdgeFunction, e2: &EdgeFunction| -> Option<Half> {
+            let (j, end) = (from.max(b.y0()), to.min(b.y1()));
+            if j >= end || b.is_empty() {
+                return None;
             }
-        }
-        Self { walkers, horizontal, j: b.y0(), j1: b.y1(), x0: b.x0(), width }
+            let (l, r) = if e1.a > 0 { (e1, e2) } else { (e2, e1) };
+            Some(Half { j, end, left: EdgeWalk::new(l, j, b.x0()), right: EdgeWalk::new(r, j, b.x0()) })
+        };
+        let split = row_at(ymid);
+        let upper = if ymid > ytop { half(row_at(ytop), split, edge(top, mid), edge(top, bot)) } else { None };
+        let lower = if ybot > ymid { half(split, last, edge(mid, bot), edge(top, bot)) } else { None };
+        Self { halves: [upper, lower], x0: b.x0(), width: b.width() as i64 }
     }
 }
 
@@ -122,29 +157,22 @@ impl Iterator for Spans {
     type Item = Span;
 
     fn next(&mut self) -> Option<Span> {
-        while self.j < self.j1 {
-            let j = self.j;
-            // Columns relative to the box: lo..=hi within 0..width.
-            let (mut lo, mut hi) = (0i64, self.width - 1);
-            for w in &mut self.walkers {
-                let q = w.bound_and_step();
-                if w.left {
-                    lo = lo.max(-q);
-                } else {
-                    hi = hi.min(q);
+        for half in self.halves.iter_mut() {
+            let Some(h) = half else { continue };
+            while h.j < h.end {
+                let j = h.j;
+                // Columns relative to the box: lo..=hi within 0..width.
+                let lo = (-h.left.q).max(0);
+                let hi = h.right.q.min(self.width - 1);
+                h.left.step();
+                h.right.step();
+                h.j += 1;
+                if lo <= hi {
+                    // lo and hi lie within the bounding box, which fits i32.
+                    return Some(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
                 }
             }
-            self.j += 1;
-            if let Some(h) = &self.horizontal {
-                let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
-                if h.b * y + h.c + h.bias < 0 {
-                    continue;
-                }
-            }
-            if lo <= hi {
-                // lo and hi lie within the bounding box, which fits i32.
-                return Some(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
-            }
+            *half = None;
         }
         None
     }
