@@ -1,0 +1,221 @@
+//! [`Surface`]: a 2D array of pixels (colours or depths) in caller memory.
+
+use super::PixelRect;
+use crate::{Error, MAX_TARGET_SIZE};
+
+/// A `width x height` grid of `T` over a caller-supplied slice, placed at a
+/// position in the frame.
+///
+/// Row `y` of the grid starts at `y * stride`. A surface usually covers the
+/// whole frame from `(0, 0)`; a band or tile of a larger frame sets its
+/// origin with [`with_origin`](Self::with_origin), and everything that writes
+/// to it uses frame coordinates, so the same draw calls fill a whole frame or
+/// one band of it.
+///
+/// Colour buffers ([`ColorBuffer`]) and depth buffers ([`DepthBuffer`]) are
+/// both surfaces. Nothing here panics: wrong sizes are errors, accesses
+/// outside the surface are ignored or return `None`.
+#[derive(Debug)]
+pub struct Surface<'a, T> {
+    data: &'a mut [T],
+    stride: usize,
+    rect: PixelRect,
+}
+
+/// A colour buffer: a [`Surface`] of an embedded-graphics colour type such as
+/// `Rgb565`, or fixel's [`Rgba8888`](crate::color::Rgba8888).
+pub type ColorBuffer<'a, C> = Surface<'a, C>;
+
+/// A depth buffer: a [`Surface`] of `u16` or `u32` depths (see
+/// [`DepthFormat`](super::DepthFormat)).
+pub type DepthBuffer<'a, D> = Surface<'a, D>;
+
+impl<'a, T: Copy> Surface<'a, T> {
+    /// A surface of exactly `width * height` elements.
+    ///
+    /// Errors: [`Error::InvalidDimensions`] for a zero size or one above
+    /// [`MAX_TARGET_SIZE`], [`Error::BufferSize`] when the slice length is not
+    /// `width * height`.
+    pub fn new(data: &'a mut [T], width: u32, height: u32) -> Result<Self, Error> {
+        let expected = width as usize * height as usize;
+        if data.len() != expected {
+            check_dims(width, height, width as usize)?;
+            return Err(Error::BufferSize { expected, actual: data.len() });
+        }
+        Self::with_stride(data, width, height, width as usize)
+    }
+
+    /// A surface whose rows are `stride` elements apart (`stride >= width`);
+    /// the slice needs at least `stride * (height - 1) + width` elements.
+    pub fn with_stride(data: &'a mut [T], width: u32, height: u32, stride: usize) -> Result<Self, Error> {
+        check_dims(width, height, stride)?;
+        let expected = stride * (height as usize - 1) + width as usize;
+        if data.len() < expected {
+            return Err(Error::BufferSize { expected, actual: data.len() });
+        }
+        Ok(Self { data, stride, rect: PixelRect::from_origin_size(0, 0, width, height)? })
+    }
+
+    /// Places the surface with its top-left pixel at frame position `(x, y)`,
+    /// e.g. a band of rows `y..y + height` of a taller frame.
+    pub fn with_origin(mut self, x: i32, y: i32) -> Result<Self, Error> {
+        self.rect = PixelRect::from_origin_size(x, y, self.rect.width(), self.rect.height())?;
+        Ok(self)
+    }
+
+    /// Width in pixels.
+    #[must_use]
+    pub fn width(&self) -> u32 {
+        self.rect.width()
+    }
+
+    /// Height in pixels.
+    #[must_use]
+    pub fn height(&self) -> u32 {
+        self.rect.height()
+    }
+
+    /// Elements between the starts of two rows.
+    #[must_use]
+    pub fn stride(&self) -> usize {
+        self.stride
+    }
+
+    /// The frame pixels this surface covers.
+    #[must_use]
+    pub fn rect(&self) -> PixelRect {
+        self.rect
+    }
+
+    /// Sets every pixel to `value`.
+    pub fn clear(&mut self, value: T) {
+        let w = self.width() as usize;
+        for y in 0..self.height() as usize {
+            let start = y * self.stride;
+            if let Some(row) = self.data.get_mut(start..start + w) {
+                row.fill(value);
+            }
+        }
+    }
+
+    /// Sets the pixels of `rect` (frame coordinates, clipped to the surface).
+    pub fn fill_rect(&mut self, rect: &PixelRect, value: T) {
+        let r = rect.intersect(&self.rect);
+        let a = (r.x0() - self.rect.x0()) as usize;
+        let b = (r.x1() - self.rect.x0()) as usize;
+        for y in r.y0()..r.y1() {
+            if let Some(row) = self.row_mut(y).and_then(|row| row.get_mut(a..b)) {
+                row.fill(value);
+            }
+        }
+    }
+
+    /// The pixel at frame position `(x, y)`, or `None` outside the surface.
+    #[must_use]
+    pub fn get(&self, x: i32, y: i32) -> Option<T> {
+        self.index(x, y).map(|i| self.data[i])
+    }
+
+    /// Writes the pixel at frame position `(x, y)`; returns `false` (and
+    /// writes nothing) outside the surface.
+    pub fn set(&mut self, x: i32, y: i32, value: T) -> bool {
+        match self.index(x, y) {
+            Some(i) => {
+                self.data[i] = value;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The pixel at frame position `(x, y)` for writing, or `None` outside.
+    pub fn get_mut(&mut self, x: i32, y: i32) -> Option<&mut T> {
+        self.index(x, y).map(|i| &mut self.data[i])
+    }
+
+    /// Row `y` (frame coordinates), `width` elements, or `None` outside.
+    #[must_use]
+    pub fn row(&self, y: i32) -> Option<&[T]> {
+        let start = self.row_start(y)?;
+        self.data.get(start..start + self.width() as usize)
+    }
+
+    /// Row `y` (frame coordinates) for writing, or `None` outside.
+    pub fn row_mut(&mut self, y: i32) -> Option<&mut [T]> {
+        let start = self.row_start(y)?;
+        let w = self.width() as usize;
+        self.data.get_mut(start..start + w)
+    }
+
+    /// The underlying slice.
+    #[must_use]
+    pub fn as_slice(&self) -> &[T] {
+        self.data
+    }
+
+    /// The underlying slice, mutably.
+    pub fn as_mut_slice(&mut self) -> &mut [T] {
+        self.data
+    }
+
+    /// Gives the slice back.
+    #[must_use]
+    pub fn into_inner(self) -> &'a mut [T] {
+        self.data
+    }
+
+    fn row_start(&self, y: i32) -> Option<usize> {
+        if y < self.rect.y0() || y >= self.rect.y1() {
+            return None;
+        }
+        Some((y - self.rect.y0()) as usize * self.stride)
+    }
+
+    fn index(&self, x: i32, y: i32) -> Option<usize> {
+        if !self.rect.contains(x, y) {
+            return None;
+        }
+        Some((y - self.rect.y0()) as usize * self.stride + (x - self.rect.x0()) as usize)
+    }
+}
+
+fn check_dims(width: u32, height: u32, stride: usize) -> Result<(), Error> {
+    if width == 0 || height == 0 || width > MAX_TARGET_SIZE || height > MAX_TARGET_SIZE || stride < width as usize {
+        return Err(Error::InvalidDimensions);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_are_checked() {
+        let mut d = [0u8; 12];
+        assert!(Surface::new(&mut d, 4, 3).is_ok());
+        assert_eq!(Surface::new(&mut d, 4, 4).err(), Some(Error::BufferSize { expected: 16, actual: 12 }));
+        assert_eq!(Surface::new(&mut d, 0, 4).err(), Some(Error::InvalidDimensions));
+        assert_eq!(Surface::new(&mut d[..0], 5000, 1).err(), Some(Error::InvalidDimensions));
+        assert_eq!(Surface::with_stride(&mut d, 4, 3, 3).err(), Some(Error::InvalidDimensions));
+        assert!(Surface::with_stride(&mut d, 3, 2, 5).is_ok());
+        assert_eq!(Surface::with_stride(&mut d, 3, 3, 5).err(), Some(Error::BufferSize { expected: 13, actual: 12 }));
+    }
+
+    #[test]
+    fn access_in_frame_coordinates() {
+        let mut d = [0u8; 12];
+        let mut s = Surface::with_stride(&mut d, 3, 2, 5).unwrap().with_origin(10, 20).unwrap();
+        assert!(s.set(12, 21, 7));
+        assert!(!s.set(13, 21, 7));
+        assert!(!s.set(9, 20, 7));
+        assert_eq!(s.get(12, 21), Some(7));
+        assert_eq!(s.get(0, 0), None);
+        s.clear(1);
+        s.fill_rect(&PixelRect::new(11, 0, 100, 21).unwrap(), 2);
+        assert_eq!(s.row(20), Some(&[1, 2, 2][..]));
+        assert_eq!(s.row(21), Some(&[1, 1, 1][..]));
+        assert_eq!(s.row(22), None);
+        assert_eq!(d, [1, 2, 2, 0, 0, 1, 1, 1, 0, 0, 0, 0]);
+    }
+}
