@@ -34,17 +34,32 @@ struct Opts {
     growth: bool,
     res: Vec<(u32, u32)>,
     scenes: Vec<Scene>,
+    /// `--profile FORMAT`: draw only fixel in that format (`rgba8888` or
+    /// `rgb565`), first scene and resolution, for `seconds`, for a profiler.
+    profile: Option<String>,
+    seconds: f64,
 }
 
-const USAGE: &str = "cargo bench --bench compare -- [--quick] [--no-growth] [--res WxH]... [--scene NAME]...";
+const USAGE: &str = "cargo bench --bench compare -- [--quick] [--no-growth] [--res WxH]... [--scene NAME]...
+    [--profile rgba8888|rgb565 [--seconds S]]   (loop fixel alone on the first scene and resolution, for perf)";
 
 fn parse_args() -> Result<Opts, String> {
-    let mut o = Opts { quick: false, growth: true, res: Vec::new(), scenes: Vec::new() };
+    let mut o = Opts { quick: false, growth: true, res: Vec::new(), scenes: Vec::new(), profile: None, seconds: 3.0 };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
         match a.as_str() {
             "--quick" => o.quick = true,
             "--no-growth" => o.growth = false,
+            "--profile" => {
+                let f = it.next().ok_or("--profile needs rgba8888 or rgb565")?;
+                if f != "rgba8888" && f != "rgb565" {
+                    return Err(format!("--profile {f}: use rgba8888 or rgb565"));
+                }
+                o.profile = Some(f);
+            }
+            "--seconds" => {
+                o.seconds = it.next().and_then(|v| v.parse().ok()).ok_or("--seconds needs a number")?;
+            }
             "--bench" => {} // cargo bench passes this to harness = false targets
             "--res" => {
                 let v = it.next().ok_or("--res needs WxH")?;
@@ -610,6 +625,21 @@ fn main() {
             std::process::exit(2);
         }
     };
+    if let Some(format) = &opts.profile {
+        let (scene, (w, h)) = (opts.scenes[0], opts.res[0]);
+        let frames = if format == "rgb565" {
+            profile_loop(&mut Fixel::<Rgb565, u16>::new(scene, w, h), opts.seconds)
+        } else {
+            profile_loop(&mut Fixel::<Rgba8888, u32>::new(scene, w, h), opts.seconds)
+        };
+        let per = opts.seconds * 1e3 / frames as f64;
+        println!(
+            "fixel {format} {} {w}x{h}: {frames} frames in {} s, {per:.3} ms per frame",
+            scene.name(),
+            opts.seconds
+        );
+        return;
+    }
     let plan = if opts.quick {
         Plan { rounds: 5, round_ms: 3.0, warmup: 2 }
     } else {
@@ -683,6 +713,18 @@ fn main() {
          well under 100% means other load shared the core, and single cells may be slow; rerun then)",
         load_average()
     );
+}
+
+/// Clears and draws `r` for `seconds`; returns the number of frames.
+fn profile_loop(r: &mut dyn Renderer, seconds: f64) -> u64 {
+    let t0 = std::time::Instant::now();
+    let mut frames = 0;
+    while t0.elapsed().as_secs_f64() < seconds {
+        r.clear();
+        r.draw();
+        frames += 1;
+    }
+    frames
 }
 
 /// CPU time (user + system) this process has used, from /proc/self/stat.
