@@ -3,6 +3,31 @@
 
 use std::time::Instant;
 
+/// What a frame's time is measured with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Clock {
+    /// CPU time of this thread (`CLOCK_THREAD_CPUTIME_ID`, nanosecond
+    /// resolution on Linux): time the thread was descheduled for other
+    /// processes does not count, so a shared machine disturbs it far less.
+    ThreadCpu,
+    /// Wall-clock time (`Instant`).
+    Wall,
+}
+
+/// A reading of `clock` in milliseconds (arbitrary origin).
+fn now_ms(clock: Clock, origin: Instant) -> f64 {
+    match clock {
+        Clock::ThreadCpu => {
+            let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+            // SAFETY: `ts` is a valid, writable timespec; the clock id is a
+            // constant Linux supports; on failure `ts` stays zero.
+            unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+            ts.tv_sec as f64 * 1e3 + ts.tv_nsec as f64 * 1e-6
+        }
+        Clock::Wall => origin.elapsed().as_secs_f64() * 1e3,
+    }
+}
+
 /// What a counting frame found.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Counts {
@@ -33,6 +58,8 @@ pub struct Plan {
     pub round_ms: f64,
     /// Warm-up frames per renderer before the rounds.
     pub warmup: usize,
+    /// The clock frames are timed with.
+    pub clock: Clock,
 }
 
 /// Medians (ms per frame) over all timed frames.
@@ -49,18 +76,14 @@ pub struct Timing {
     pub draw_q3: f64,
 }
 
-fn ms(t0: Instant, t1: Instant) -> f64 {
-    (t1 - t0).as_secs_f64() * 1e3
-}
-
 /// One frame: clear, then draw, timed apart.
-fn frame(r: &mut dyn Renderer) -> (f64, f64) {
-    let t0 = Instant::now();
+fn frame(r: &mut dyn Renderer, clock: Clock, origin: Instant) -> (f64, f64) {
+    let t0 = now_ms(clock, origin);
     r.clear();
-    let t1 = Instant::now();
+    let t1 = now_ms(clock, origin);
     r.draw();
-    let t2 = Instant::now();
-    (ms(t0, t1), ms(t1, t2))
+    let t2 = now_ms(clock, origin);
+    (t1 - t0, t2 - t1)
 }
 
 fn quantile(sorted: &[f64], q: f64) -> f64 {
@@ -83,11 +106,12 @@ fn sorted(mut v: Vec<f64>) -> Vec<f64> {
 /// no renderer always follows the same one.
 pub fn measure(renderers: &mut [&mut dyn Renderer], plan: Plan) -> Vec<Timing> {
     let n = renderers.len();
+    let origin = Instant::now();
     let mut per_round = vec![1usize; n];
     for (r, k) in renderers.iter_mut().zip(per_round.iter_mut()) {
         let mut best = f64::INFINITY;
         for _ in 0..plan.warmup.max(1) {
-            let (c, d) = frame(&mut **r);
+            let (c, d) = frame(&mut **r, plan.clock, origin);
             best = best.min(c + d);
         }
         *k = ((plan.round_ms / best.max(1e-4)) as usize).clamp(1, 400);
@@ -100,7 +124,7 @@ pub fn measure(renderers: &mut [&mut dyn Renderer], plan: Plan) -> Vec<Timing> {
         }
         for i in order {
             for _ in 0..per_round[i] {
-                let (c, d) = frame(&mut *renderers[i]);
+                let (c, d) = frame(&mut *renderers[i], plan.clock, origin);
                 samples[i].0.push(c);
                 samples[i].1.push(d);
                 samples[i].2.push(c + d);

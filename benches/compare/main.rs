@@ -23,7 +23,7 @@ mod scenes;
 use fixel::prelude::{DrawStats, Rgb565, Rgba8888};
 
 use fixel_side::Fixel;
-use harness::{measure, Counts, Plan, Renderer, Timing};
+use harness::{measure, Clock, Counts, Plan, Renderer, Timing};
 use limit::Limit;
 use reference::DepthModel;
 use scenes::Scene;
@@ -38,18 +38,29 @@ struct Opts {
     /// `rgb565`), first scene and resolution, for `seconds`, for a profiler.
     profile: Option<String>,
     seconds: f64,
+    /// `--wall`: time with the wall clock instead of thread CPU time.
+    wall: bool,
 }
 
-const USAGE: &str = "cargo bench --bench compare -- [--quick] [--no-growth] [--res WxH]... [--scene NAME]...
+const USAGE: &str = "cargo bench --bench compare -- [--quick] [--no-growth] [--wall] [--res WxH]... [--scene NAME]...
     [--profile rgba8888|rgb565 [--seconds S]]   (loop fixel alone on the first scene and resolution, for perf)";
 
 fn parse_args() -> Result<Opts, String> {
-    let mut o = Opts { quick: false, growth: true, res: Vec::new(), scenes: Vec::new(), profile: None, seconds: 3.0 };
+    let mut o = Opts {
+        quick: false,
+        growth: true,
+        res: Vec::new(),
+        scenes: Vec::new(),
+        profile: None,
+        seconds: 3.0,
+        wall: false,
+    };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
         match a.as_str() {
             "--quick" => o.quick = true,
             "--no-growth" => o.growth = false,
+            "--wall" => o.wall = true,
             "--profile" => {
                 let f = it.next().ok_or("--profile needs rgba8888 or rgb565")?;
                 if f != "rgba8888" && f != "rgb565" {
@@ -640,15 +651,20 @@ fn main() {
         );
         return;
     }
+    let clock = if opts.wall { Clock::Wall } else { Clock::ThreadCpu };
     let plan = if opts.quick {
-        Plan { rounds: 5, round_ms: 3.0, warmup: 2 }
+        Plan { rounds: 5, round_ms: 3.0, warmup: 2, clock }
     } else {
-        Plan { rounds: 31, round_ms: 12.0, warmup: 5 }
+        Plan { rounds: 31, round_ms: 12.0, warmup: 5, clock }
     };
     let started = std::time::Instant::now();
     println!(
-        "## fixel side-by-side benchmark (`cargo bench --bench compare`{})",
-        if opts.quick { " -- --quick" } else { "" }
+        "## fixel side-by-side benchmark (`cargo bench --bench compare{}`)",
+        std::env::args().skip(1).filter(|a| a != "--bench").fold(String::new(), |acc, a| if acc.is_empty() {
+            format!(" -- {a}")
+        } else {
+            acc + " " + &a
+        })
     );
     println!();
     println!("- machine: {}", cpu_model());
@@ -659,8 +675,14 @@ fn main() {
         if cfg!(debug_assertions) { " WARNING: debug assertions are on" } else { "" }
     );
     println!(
-        "- single thread; per cell {} interleaved rounds of ~{} ms per renderer after {} warm-up frames; median of per-frame times",
-        plan.rounds, plan.round_ms, plan.warmup
+        "- single thread; per cell {} interleaved rounds of ~{} ms per renderer after {} warm-up frames; median of per-frame times, timed with {}",
+        plan.rounds,
+        plan.round_ms,
+        plan.warmup,
+        match plan.clock {
+            Clock::ThreadCpu => "the thread's CPU time (time descheduled for other processes not counted; --wall for wall-clock)",
+            Clock::Wall => "the wall clock",
+        }
     );
     println!("- clear ms = colour + depth clear; draw ms = draw only (vertex work included, clears excluded); total = clear + draw");
     println!("- Mpix/s = fragments written (passed depth) / draw time; Mtri/s = triangles submitted / draw time");
@@ -690,13 +712,17 @@ fn main() {
             let snapped = reference::many_small_fragments(w, h, true, DepthModel::U32);
             let snapped16 = reference::many_small_fragments(w, h, true, DepthModel::U16);
             println!(
-                "- many-small {w}x{h}, f64 reference (top-left rule, LEQUAL): unsnapped {} (notes {}); snapped to 1/256 px {} with u32 depth, {} with u16 depth (ties of the coarser depth pass LEQUAL).",
+                "- many-small {w}x{h}, f64 reference (top-left rule, LEQUAL): unsnapped {} (notes, from euc: {}); snapped to 1/256 px as fixel does: {} with u32 depth, {} with u16 depth{}.",
                 thousands(unsnapped),
                 scene_notes(Scene::ManySmall, w, h),
                 thousands(snapped),
-                thousands(snapped16)
+                thousands(snapped16),
+                if snapped == snapped16 { " (no depth tie decides a pixel)" } else { " (ties of the coarser depth pass LEQUAL)" }
             );
         }
+    }
+    if opts.scenes.contains(&Scene::ManySmall) {
+        println!("- many-small, unsnapped f64 vs euc: euc tests coverage in f32; compared triangle by triangle, its coverage differs from exact f64 coverage on 2 of the 20,000 triangles at 320x240 and on 10 at 640x480, each by one pixel whose centre lies within 2e-5 px of an edge; after the depth test that nets 0 and +1 fragments.");
     }
     println!("- sphere: fixel snaps vertices to 1/256 px; the notes' 102,913 at 640x480 is the unsnapped count, 102,915 the snapped one (tests/bench_scenes.rs).");
     println!("- embedded-3dgfx: whole-pixel vertices, inclusive spans (shared edges drawn twice), so its fragments exceed the covered pixels; it has no bilinear sampling.");
@@ -709,9 +735,14 @@ fn main() {
     let wall = started.elapsed().as_secs_f64();
     let share = cpu_seconds().map_or("unknown".into(), |c| format!("{:.0}%", 100.0 * c / wall));
     println!(
-        "(load average at end: {}; run took {wall:.0} s, of which this process ran {share} of the time: \
-         well under 100% means other load shared the core, and single cells may be slow; rerun then)",
-        load_average()
+        "(load average at end: {}; run took {wall:.0} s, of which this process was on a CPU {share}; {})",
+        load_average(),
+        match plan.clock {
+            Clock::ThreadCpu =>
+                "descheduled time is not in the frame times, but other load still shares caches and memory bandwidth",
+            Clock::Wall =>
+                "well under 100% means other load took the core and wall-clock cells may be slow: rerun then",
+        }
     );
 }
 
