@@ -310,4 +310,10 @@ impl Renderer for E3d {
         let covered = self.zbuf.iter().filter(|z| **z != Z_MAX_VALUE).count() as u64;
         Counts { fragments, covered }
     }
+
+    fn rgb(&self) -> Vec<[u8; 3]> {
+        use embedded_graphics_core::pixelcolor::RgbColor;
+        let up = |v: u8, bits: u32| ((v as u32 * 255 * 2 + (1 << bits) - 1) / (2 * ((1 << bits) - 1))) as u8;
+        self.fb.pixels.iter().map(|c| [up(c.r(), 5), up(c.g(), 6), up(c.b(), 5)]).collect()
+    }
 }

@@ -266,4 +266,8 @@ impl Renderer for Euc {
         let covered = self.depth.as_ref().iter().filter(|d| **d != 1.0).count() as u64;
         Counts { fragments, covered }
     }
+
+    fn rgb(&self) -> Vec<[u8; 3]> {
+        self.color.as_ref().iter().map(|p| [*p as u8, (p >> 8) as u8, (p >> 16) as u8]).collect()
+    }
 }

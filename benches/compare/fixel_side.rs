@@ -25,8 +25,20 @@ use crate::limit::Run;
 use crate::scenes::{self, Scene};
 
 /// The colour formats of the table: what fixel's shaders need of them.
-pub trait Pixel: Copy + Merge<Self> + Merge<Rgb888> + FromColor<Rgb888> + 'static {}
-impl<C: Copy + Merge<C> + Merge<Rgb888> + FromColor<Rgb888> + 'static> Pixel for C {}
+pub trait Pixel: Copy + Merge<Self> + Merge<Rgb888> + FromColor<Rgb888> + 'static {
+    /// As 8-bit RGB (for `--dump`).
+    fn to_rgb8(self) -> [u8; 3];
+}
+
+impl<C: Copy + Merge<C> + Merge<Rgb888> + FromColor<Rgb888> + 'static> Pixel for C
+where
+    Rgb888: FromColor<C>,
+{
+    fn to_rgb8(self) -> [u8; 3] {
+        let c = Rgb888::from_color(self);
+        [c.r(), c.g(), c.b()]
+    }
+}
 
 /// A vertex cache a little above the longest row of any sphere drawn here
 /// (65 vertices for the 64 x 64 tessellation; the standard sphere's rows
@@ -264,6 +276,10 @@ impl<C: Pixel, D: DepthFormat> Renderer for Fixel<C, D> {
         self.draw();
         let covered = self.depth.iter().filter(|d| **d != D::FAR).count() as u64;
         Counts { fragments: self.stats.fragments as u64, covered }
+    }
+
+    fn rgb(&self) -> Vec<[u8; 3]> {
+        self.color.iter().map(|c| c.to_rgb8()).collect()
     }
 }
 

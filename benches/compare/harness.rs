@@ -47,6 +47,8 @@ pub trait Renderer {
     /// counter (fixel's `DrawStats` are always there, so its timed frames
     /// count too).
     fn count(&mut self) -> Counts;
+    /// The colour buffer as 8-bit RGB, row-major (for `--dump`).
+    fn rgb(&self) -> Vec<[u8; 3]>;
 }
 
 /// How many frames, in how many rounds.

@@ -8,6 +8,7 @@
 use fixel::prelude::*;
 use fixel::target::DepthFormat;
 
+use crate::fixel_side::Pixel;
 use crate::harness::{Counts, Renderer};
 
 /// A run of consecutive pixels on one row, with the depth and colour at its
@@ -123,7 +124,7 @@ impl<C: Pack + FromColor<Rgb888>, D: DepthFormat> Limit<C, D> {
     }
 }
 
-impl<C: Pack + FromColor<Rgb888>, D: DepthFormat> Renderer for Limit<C, D> {
+impl<C: Pack + Pixel, D: DepthFormat> Renderer for Limit<C, D> {
     fn clear(&mut self) {
         self.color.fill(self.clear);
         self.depth.fill(D::FAR);
@@ -137,5 +138,9 @@ impl<C: Pack + FromColor<Rgb888>, D: DepthFormat> Renderer for Limit<C, D> {
         self.clear();
         self.draw();
         Counts { fragments: self.fragments, covered: self.depth.iter().filter(|d| **d != D::FAR).count() as u64 }
+    }
+
+    fn rgb(&self) -> Vec<[u8; 3]> {
+        self.color.iter().map(|c| c.to_rgb8()).collect()
     }
 }

@@ -6,9 +6,12 @@
 //! fixel's cost grows with resolution and tessellation.
 //!
 //! ```text
-//! cargo bench --bench compare               # full run, about a minute
-//! cargo bench --bench compare -- --quick    # fewer rounds, no growth tables
+//! cargo bench --bench compare               # full run, under a minute here
+//! cargo bench --bench compare -- --quick    # 5 rounds per cell, no growth tables
 //! cargo bench --bench compare -- --scene fill --res 320x240 --no-growth
+//! cargo bench --bench compare -- --dump target/compare   # also write every frame as PNG
+//! cargo bench --bench compare -- --wall     # wall-clock instead of thread CPU time
+//! perf record target/release/deps/compare-<hash> --profile rgb565 --scene fill --seconds 5
 //! ```
 
 mod e3d_side;
@@ -40,9 +43,12 @@ struct Opts {
     seconds: f64,
     /// `--wall`: time with the wall clock instead of thread CPU time.
     wall: bool,
+    /// `--dump DIR`: write every renderer's counting frame as a PNG.
+    dump: Option<std::path::PathBuf>,
 }
 
-const USAGE: &str = "cargo bench --bench compare -- [--quick] [--no-growth] [--wall] [--res WxH]... [--scene NAME]...
+const USAGE: &str =
+    "cargo bench --bench compare -- [--quick] [--no-growth] [--wall] [--dump DIR] [--res WxH]... [--scene NAME]...
     [--profile rgba8888|rgb565 [--seconds S]]   (loop fixel alone on the first scene and resolution, for perf)";
 
 fn parse_args() -> Result<Opts, String> {
@@ -54,6 +60,7 @@ fn parse_args() -> Result<Opts, String> {
         profile: None,
         seconds: 3.0,
         wall: false,
+        dump: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -61,6 +68,7 @@ fn parse_args() -> Result<Opts, String> {
             "--quick" => o.quick = true,
             "--no-growth" => o.growth = false,
             "--wall" => o.wall = true,
+            "--dump" => o.dump = Some(it.next().ok_or("--dump needs a directory")?.into()),
             "--profile" => {
                 let f = it.next().ok_or("--profile needs rgba8888 or rgb565")?;
                 if f != "rgba8888" && f != "rgb565" {
@@ -330,7 +338,24 @@ fn print_row(scene: Scene, (w, h): (u32, u32), r: &Row) {
     println!("| {} | {w}x{h} | {} | {} | {cells} | {} |", scene.name(), r.renderer, r.format, r.ratio);
 }
 
-fn run_cell(scene: Scene, (w, h): (u32, u32), plan: Plan, notes: &mut Vec<String>) -> CellResult {
+/// Writes a renderer's frame to `dir/NAME-SCENE-WxH.png`.
+fn dump(dir: &std::path::Path, name: &str, scene: Scene, (w, h): (u32, u32), r: &dyn Renderer) {
+    let bytes: Vec<u8> = r.rgb().into_iter().flatten().collect();
+    let path = dir.join(format!("{name}-{}-{w}x{h}.png", scene.name()));
+    if let Err(e) = std::fs::create_dir_all(dir).map_err(|e| e.to_string()).and_then(|_| {
+        image::save_buffer(&path, &bytes, w, h, image::ExtendedColorType::Rgb8).map_err(|e| e.to_string())
+    }) {
+        eprintln!("--dump {}: {e}", path.display());
+    }
+}
+
+fn run_cell(
+    scene: Scene,
+    (w, h): (u32, u32),
+    plan: Plan,
+    dump_dir: Option<&std::path::Path>,
+    notes: &mut Vec<String>,
+) -> CellResult {
     let mut f8 = Fixel::<Rgba8888, u32>::new(scene, w, h);
     let mut f5 = Fixel::<Rgb565, u16>::new(scene, w, h);
     let runs = f8.runs();
@@ -345,6 +370,15 @@ fn run_cell(scene: Scene, (w, h): (u32, u32), plan: Plan, notes: &mut Vec<String
     let c_l5 = l5.count();
     let c_euc = euc.count();
     let c_e3d = e3d.as_mut().map(|r| r.count());
+    if let Some(dir) = dump_dir {
+        dump(dir, "fixel-rgba8888", scene, (w, h), &f8);
+        dump(dir, "fixel-rgb565", scene, (w, h), &f5);
+        dump(dir, "limit-rgb565", scene, (w, h), &l5);
+        dump(dir, "euc", scene, (w, h), &euc);
+        if let Some(r) = &e3d {
+            dump(dir, "embedded-3dgfx", scene, (w, h), r);
+        }
+    }
 
     let timings = {
         let mut list: Vec<&mut dyn Renderer> = vec![&mut f8, &mut f5, &mut l8, &mut l5, &mut euc];
@@ -694,7 +728,7 @@ fn main() {
     let mut results = Vec::new();
     for &res in &opts.res {
         for &scene in &opts.scenes {
-            results.push(run_cell(scene, res, plan, &mut notes));
+            results.push(run_cell(scene, res, plan, opts.dump.as_deref(), &mut notes));
         }
     }
     print_summary(&results);
