@@ -419,9 +419,8 @@ fn run_cell(
             if e != c.fragments {
                 s += " MISMATCH";
                 notes.push(format!(
-                    "MISMATCH: fixel {} {}x{h} {w}: {} fragments, expected {e}",
+                    "MISMATCH: fixel {} {w}x{h}: {} fragments, expected {e}",
                     scene.name(),
-                    w,
                     c.fragments
                 ));
             }
