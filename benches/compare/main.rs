@@ -637,7 +637,7 @@ fn growth_tessellation(plan: Plan) {
     println!("### Growth with tessellation: gouraud-mesh at {w}x{h}, n x n quads (sphere rebuilt from f32), fixel");
     println!();
     println!(
-        "| n | format | triangles | front-facing | vertices shaded | fragments | draw ms | ns / triangle | Mtri/s |"
+        "| n | format | triangles | rasterized (after culling) | vertices shaded | fragments | draw ms | ns / triangle | Mtri/s |"
     );
     println!("|---|---|---|---|---|---|---|---|---|");
     for (format, results) in [(RGBA, &r8), (R565, &r5)] {
