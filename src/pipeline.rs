@@ -234,6 +234,16 @@ impl<VS, FS> Pipeline<VS, FS> {
         C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
+        if topology == Topology::TriangleList {
+            let vp = self.viewport_for(fb)?;
+            let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
+            let mut fragments = 0;
+            let mut stats = self.for_each_setup_list(vertices, &vp, &clip, |t| {
+                fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
+            });
+            stats.fragments = fragments;
+            return Ok(stats);
+        }
         let mut cache = VertexCache::<N, 4>::new();
         self.run(fb, vertices, vertices.len(), |k| k, topology, &mut cache)
     }
@@ -340,6 +350,26 @@ impl<VS, FS> Pipeline<VS, FS> {
         Ok(stats)
     }
 
+    /// [`for_each_setup`](Self::for_each_setup) for a non-indexed triangle
+    /// list, whose vertices are never shared: no cache.
+    pub(crate) fn for_each_setup_list<const N: usize>(
+        &self,
+        vertices: &[VS::Input],
+        vp: &Viewport,
+        clip: &PixelRect,
+        mut emit: impl FnMut(&TriangleSetup<N>),
+    ) -> DrawStats
+    where
+        VS: VertexShader<N>,
+    {
+        let mut stats = DrawStats::default();
+        for t in vertices.chunks_exact(3) {
+            stats.primitives += 1;
+            self.triangle_uncached([&t[0], &t[1], &t[2]], vp, clip, &mut stats, &mut emit);
+        }
+        stats
+    }
+
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn triangle<const N: usize, const S: usize>(
         &self,
@@ -360,6 +390,45 @@ impl<VS, FS> Pipeline<VS, FS> {
             cv[k] = s.clip;
             codes[k] = s.outcode.0;
         }
+        let window = |k: usize, stats: &mut DrawStats| {
+            let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
+            *s.window.get_or_insert_with(|| vp.project(&s.clip))
+        };
+        self.assemble(cv, codes, window, vp, clip, stats, emit);
+    }
+
+    /// A triangle whose vertices are used once (a non-indexed list): no
+    /// cache, the three vertices shaded and projected directly.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn triangle_uncached<const N: usize>(
+        &self,
+        input: [&VS::Input; 3],
+        vp: &Viewport,
+        clip: &PixelRect,
+        stats: &mut DrawStats,
+        emit: &mut impl FnMut(&TriangleSetup<N>),
+    ) where
+        VS: VertexShader<N>,
+    {
+        let cv = input.map(|v| self.vertex.shade(v));
+        stats.vertices_shaded += 3;
+        let codes = cv.map(|v| self.volume.outcode(v.position).0);
+        self.assemble(cv, codes, |k, _: &mut DrawStats| vp.project(&cv[k]), vp, clip, stats, emit);
+    }
+
+    /// Trivial rejection, clipping when needed, projection and setup of one
+    /// triangle; `window(k)` projects vertex `k` (possibly from a cache).
+    #[allow(clippy::too_many_arguments)]
+    fn assemble<const N: usize>(
+        &self,
+        cv: [ClipVertex<N>; 3],
+        codes: [u16; 3],
+        mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
+        vp: &Viewport,
+        clip: &PixelRect,
+        stats: &mut DrawStats,
+        emit: &mut impl FnMut(&TriangleSetup<N>),
+    ) {
         if codes[0] & codes[1] & codes[2] != 0 {
             stats.rejected += 1;
             return;
@@ -370,11 +439,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         };
         let crossing = codes[0] | codes[1] | codes[2];
         if crossing == 0 {
-            let mut wv = [WindowVertex::new(0, 0, crate::target::Depth::FAR, flat); 3];
-            for k in 0..3 {
-                let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
-                wv[k] = *s.window.get_or_insert_with(|| vp.project(&s.clip));
-            }
+            let wv = [window(0, stats), window(1, stats), window(2, stats)];
             self.setup(wv, flat, clip, stats, emit);
             return;
         }

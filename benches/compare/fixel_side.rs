@@ -13,7 +13,7 @@
 
 use std::cell::RefCell;
 
-use fixel::color::Merge;
+use fixel::color::{FromUnitRgb, Merge};
 use fixel::math::Fx64;
 use fixel::prelude::*;
 use fixel::scenes::sphere::{self, LitSphere};
@@ -25,12 +25,12 @@ use crate::limit::Run;
 use crate::scenes::{self, Scene};
 
 /// The colour formats of the table: what fixel's shaders need of them.
-pub trait Pixel: Copy + Merge<Self> + Merge<Rgb888> + FromColor<Rgb888> + 'static {
+pub trait Pixel: Copy + Merge<Self> + Merge<Rgb888> + FromColor<Rgb888> + FromUnitRgb + 'static {
     /// As 8-bit RGB (for `--dump`).
     fn to_rgb8(self) -> [u8; 3];
 }
 
-impl<C: Copy + Merge<C> + Merge<Rgb888> + FromColor<Rgb888> + 'static> Pixel for C
+impl<C: Copy + Merge<C> + Merge<Rgb888> + FromColor<Rgb888> + FromUnitRgb + 'static> Pixel for C
 where
     Rgb888: FromColor<C>,
 {
@@ -101,6 +101,13 @@ fn sphere_state() -> RasterState {
     RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE)
 }
 
+/// Gouraud colour is interpolated linearly in screen space (the notes'
+/// Gouraud shading, and what tgx and embedded-3dgfx do); texture
+/// coordinates stay perspective-correct.
+fn gouraud_state(s: RasterState) -> RasterState {
+    s.with_interpolation(Interpolation::Linear)
+}
+
 /// The other scenes' state: no culling, `LEQUAL` with writes.
 fn flat_state() -> RasterState {
     RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE)
@@ -141,12 +148,14 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
     pub fn new(scene: Scene, w: u32, h: u32) -> Self {
         let lit = LitSphere::new(w, h);
         let draw = match scene {
-            Scene::Fill => {
-                Draw::Fill(Pipeline::new(PassThrough, VertexColor::new()).with_state(flat_state()), fill_quad())
-            }
-            Scene::GouraudMesh => {
-                Draw::Gouraud(Pipeline::new(lit, VertexColor::new()).with_state(sphere_state()), Mesh::Standard)
-            }
+            Scene::Fill => Draw::Fill(
+                Pipeline::new(PassThrough, VertexColor::new()).with_state(gouraud_state(flat_state())),
+                fill_quad(),
+            ),
+            Scene::GouraudMesh => Draw::Gouraud(
+                Pipeline::new(lit, VertexColor::new()).with_state(gouraud_state(sphere_state())),
+                Mesh::Standard,
+            ),
             Scene::TexturedNearest => Draw::Nearest(Pipeline::new(lit, Nearest(checker())).with_state(sphere_state())),
             Scene::TexturedBilinear => {
                 Draw::Bilinear(Pipeline::new(lit, Bilinear(checker())).with_state(sphere_state()))
@@ -165,7 +174,8 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
     /// The gouraud-mesh scene with a sphere of `n` x `n` quads (`n = 32` is
     /// the standard scene, rebuilt from f32 here).
     pub fn tessellated(n: usize, w: u32, h: u32) -> Self {
-        let pipeline = Pipeline::new(LitSphere::new(w, h), VertexColor::new()).with_state(sphere_state());
+        let pipeline =
+            Pipeline::new(LitSphere::new(w, h), VertexColor::new()).with_state(gouraud_state(sphere_state()));
         Self::with_draw(Draw::Gouraud(pipeline, sphere_mesh(n)), w, h)
     }
 

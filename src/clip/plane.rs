@@ -126,13 +126,29 @@ impl ClipVolume {
     }
 
     /// Which planes `p` is outside of.
+    ///
+    /// The built-in planes are plain comparisons (the same signs as
+    /// [`distance`](Self::distance), which the tests check); user planes take
+    /// a dot product each.
     #[inline]
     #[must_use]
     pub fn outcode(&self, p: DVec4) -> Outcode {
-        let mut code = 0u16;
-        for i in 0..self.len() {
-            if self.distance(i, p) < 0 {
-                code |= 1 << i;
+        let (x, y, z, w) = (p.x.to_bits() as i128, p.y.to_bits() as i128, p.z.to_bits() as i128, p.w.to_bits() as i128);
+        let g = GUARD_BAND as i128 * w;
+        let near = match self.space {
+            ClipSpace::NegOneToOne => z < -w,
+            ClipSpace::ZeroToOne => z < 0,
+        };
+        let mut code = (w < (W_MIN.to_bits() as i128) << 16) as u16
+            | (near as u16) << 1
+            | ((z > w) as u16) << 2
+            | ((x < -g) as u16) << 3
+            | ((x > g) as u16) << 4
+            | ((y < -g) as u16) << 5
+            | ((y > g) as u16) << 6;
+        for (k, u) in self.user.iter().enumerate() {
+            if u.distance(p) < 0 {
+                code |= 1 << (BUILTIN_PLANES + k);
             }
         }
         Outcode(code)
@@ -145,6 +161,30 @@ mod tests {
 
     fn p(x: f32, y: f32, z: f32, w: f32) -> DVec4 {
         DVec4::from_vec4(Vec4::from_f32(x, y, z, w))
+    }
+
+    #[test]
+    fn outcode_bits_equal_distance_signs() {
+        let mut s = 0x1357_9BDFu64;
+        let mut rnd = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s as i64 >> 28) as f32 / 1024.0
+        };
+        let mut vol = ClipVolume::new(ClipSpace::NegOneToOne);
+        vol.add_plane(ClipPlane::new(Vec4::from_f32(0.5, -1.0, 0.25, 0.1))).unwrap();
+        for space in [ClipSpace::NegOneToOne, ClipSpace::ZeroToOne] {
+            let mut v = vol.clone();
+            v.space = space;
+            for _ in 0..20_000 {
+                let q = p(rnd(), rnd(), rnd(), rnd());
+                let slow = (0..v.len()).fold(0u16, |c, i| c | ((v.distance(i, q) < 0) as u16) << i);
+                assert_eq!(v.outcode(q).0, slow, "{q:?}");
+            }
+            // On-plane points are inside.
+            assert_eq!(v.outcode(p(2.0, -2.0, 1.0, 1.0)).0 & 0x7F, 0);
+        }
     }
 
     #[test]

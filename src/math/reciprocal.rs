@@ -43,6 +43,11 @@ impl Reciprocal {
             return None;
         }
         let s = x.leading_zeros();
+        if x & (x - 1) == 0 {
+            // A power of two: 1/x = 2^32 / 2^(95 - s), exactly what the
+            // general path computes (d = 2^31, floor(2^63 / d) = 2^32).
+            return Some(Self { mantissa: 1 << 32, shift: 95 - s });
+        }
         let d = ((x << s) >> 32) as u32;
         Some(Self { mantissa: recip_normalised(d), shift: 95 - s })
     }

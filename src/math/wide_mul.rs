@@ -80,8 +80,15 @@ pub(crate) fn mul_shift(y: i64, m: u64, s: i32, round: bool) -> i64 {
 }
 
 /// The reference: exact in `i128`.
+#[inline]
 pub(crate) fn mul_shift_i128(y: i64, m: u64, s: i32, round: bool) -> i64 {
     let p = y as i128 * m as i128;
+    if s >= 32 && m <= 1 << 32 {
+        // |p| < 2^95, so p >> 32 (and any further shift) fits an i64: no
+        // saturation. The rounding bias 2^(s-1) cannot overflow either.
+        let p = if round { p + (1i128 << (s - 1)) } else { p };
+        return (p >> s.min(127)) as i64;
+    }
     let v = if s > 0 {
         let s = s as u32;
         if round {

@@ -75,6 +75,7 @@ struct EdgeWalk {
 
 impl EdgeWalk {
     /// The walk of `e` from row `j`, columns measured from `x0`.
+    #[inline]
     fn new(e: &EdgeFunction, j: i32, x0: i32) -> Self {
         let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
         let k = e.a * (SUBPIXEL_HALF as i64 + ((x0 as i64) << SUBPIXEL_BITS)) + e.b * y + e.c + e.bias;
@@ -97,19 +98,22 @@ impl EdgeWalk {
     }
 }
 
-/// The rows `j..end` of one half with its left and right edges.
-#[derive(Clone, Copy, Debug)]
-struct Half {
-    j: i32,
-    end: i32,
-    left: EdgeWalk,
-    right: EdgeWalk,
-}
-
 /// The spans of a triangle, top to bottom, clipped to its bounding box.
+///
+/// Rows `j..split` are bounded by the upper short edge and the long edge,
+/// rows `split..end` by the lower short edge and the long edge; the long
+/// edge's walk continues across the split.
 #[derive(Clone, Debug)]
 pub struct Spans {
-    halves: [Option<Half>; 2],
+    j: i32,
+    split: i32,
+    end: i32,
+    long: EdgeWalk,
+    short: EdgeWalk,
+    /// The lower short edge, walked from `split` (unused if there is none).
+    lower: EdgeFunction,
+    /// Whether the long edge bounds the rows from the left.
+    long_left: bool,
     x0: i32,
     width: i64,
 }
@@ -129,50 +133,100 @@ impl Spans {
         let b = t.bbox().intersect(clip);
         let v = t.vertices();
         // Vertices by y (ties by index, for a fixed order).
-        let mut order = [0usize, 1, 2];
-        order.sort_unstable_by_key(|&k| (v[k].y, k));
-        let [top, mid, bot] = order;
-        // The edge joining vertices a and b is the one opposite the third.
-        let edge = |a: usize, c: usize| &t.edges()[3 - a - c];
+        let key = |k: usize| (v[k].y, k);
+        let (mut top, mut mid, mut bot) = (0usize, 1usize, 2usize);
+        if key(mid) < key(top) {
+            core::mem::swap(&mut top, &mut mid);
+        }
+        if key(bot) < key(mid) {
+            core::mem::swap(&mut mid, &mut bot);
+        }
+        if key(mid) < key(top) {
+            core::mem::swap(&mut top, &mut mid);
+        }
+        // The edge joining vertices a and c is the one opposite the third.
+        let edges = *t.edges();
+        let (long, upper, lower) = (edges[3 - top - bot], edges[3 - top - mid], edges[3 - mid - bot]);
         // First row whose centre is at or below sub-pixel y.
         let row_at = |y: i32| (y + SUBPIXEL_HALF - 1) >> SUBPIXEL_BITS;
-        let (ytop, ymid, ybot) = (v[top].y, v[mid].y, v[bot].y);
-        let last = ((ybot - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1;
-        let half = |from: i32, to: i32, e1: &EdgeFunction, e2: &EdgeFunction| -> Option<Half> {
-            let (j, end) = (from.max(b.y0()), to.min(b.y1()));
-            if j >= end || b.is_empty() {
-                return None;
-            }
-            let (l, r) = if e1.a > 0 { (e1, e2) } else { (e2, e1) };
-            Some(Half { j, end, left: EdgeWalk::new(l, j, b.x0()), right: EdgeWalk::new(r, j, b.x0()) })
+        let (ymid, ybot) = (v[mid].y, v[bot].y);
+        let j = b.y0();
+        // Rows at or below the middle vertex use the lower edge. A flat
+        // bottom (y_mid = y_bot) is a bottom edge, which excludes its row:
+        // the walk then ends above it.
+        let last = if ybot > ymid { ((ybot - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1 } else { row_at(ybot) };
+        let end = b.y1().min(last);
+        let mut split = if ybot > ymid { row_at(ymid).clamp(j, end) } else { end };
+        let width = b.width() as i64;
+        let (long_walk, short) = if j >= end || b.is_empty() {
+            // Nothing to walk.
+            let none = EdgeWalk { q: 0, r: 0, den: 1, dq: 0, dr: 0 };
+            (none, none)
+        } else {
+            let short = if j < split {
+                EdgeWalk::new(&upper, j, b.x0())
+            } else {
+                // Already below the middle vertex: no switch later.
+                split = end;
+                EdgeWalk::new(&lower, j, b.x0())
+            };
+            (EdgeWalk::new(&long, j, b.x0()), short)
         };
-        let split = row_at(ymid);
-        let upper = if ymid > ytop { half(row_at(ytop), split, edge(top, mid), edge(top, bot)) } else { None };
-        let lower = if ybot > ymid { half(split, last, edge(mid, bot), edge(top, bot)) } else { None };
-        Self { halves: [upper, lower], x0: b.x0(), width: b.width() as i64 }
+        Self { j, split, end, long: long_walk, short, lower, long_left: long.a > 0, x0: b.x0(), width }
+    }
+}
+
+impl Spans {
+    /// Calls `f` for every span, top to bottom: the same spans as the
+    /// iterator, with the walk's state kept in registers.
+    #[inline(always)]
+    pub fn for_each_span(mut self, mut f: impl FnMut(Span)) {
+        let (mut l, mut r) = if self.long_left { (self.long, self.short) } else { (self.short, self.long) };
+        let mut j = self.j;
+        while j < self.end {
+            if j == self.split {
+                let lower = EdgeWalk::new(&self.lower, j, self.x0);
+                if self.long_left {
+                    r = lower;
+                } else {
+                    l = lower;
+                }
+            }
+            let lo = (-l.q).max(0);
+            let hi = r.q.min(self.width - 1);
+            l.step();
+            r.step();
+            if lo <= hi {
+                // lo and hi lie within the bounding box, which fits i32.
+                f(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
+            }
+            j += 1;
+        }
+        self.j = j;
     }
 }
 
 impl Iterator for Spans {
     type Item = Span;
 
+    #[inline]
     fn next(&mut self) -> Option<Span> {
-        for half in self.halves.iter_mut() {
-            let Some(h) = half else { continue };
-            while h.j < h.end {
-                let j = h.j;
-                // Columns relative to the box: lo..=hi within 0..width.
-                let lo = (-h.left.q).max(0);
-                let hi = h.right.q.min(self.width - 1);
-                h.left.step();
-                h.right.step();
-                h.j += 1;
-                if lo <= hi {
-                    // lo and hi lie within the bounding box, which fits i32.
-                    return Some(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
-                }
+        while self.j < self.end {
+            if self.j == self.split && self.j < self.end {
+                self.short = EdgeWalk::new(&self.lower, self.j, self.x0);
             }
-            *half = None;
+            let j = self.j;
+            let (l, r) = if self.long_left { (&self.long, &self.short) } else { (&self.short, &self.long) };
+            // Columns relative to the box: lo..=hi within 0..width.
+            let lo = (-l.q).max(0);
+            let hi = r.q.min(self.width - 1);
+            self.long.step();
+            self.short.step();
+            self.j += 1;
+            if lo <= hi {
+                // lo and hi lie within the bounding box, which fits i32.
+                return Some(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
+            }
         }
         None
     }
@@ -193,6 +247,9 @@ mod tests {
     pub(crate) fn check_against_reference(t: &TriangleSetup<0>) {
         let b = t.bbox();
         let mut covered = std::vec![false; (b.width() * b.height()) as usize];
+        let mut by_callback = std::vec::Vec::new();
+        Spans::new(t).for_each_span(|s| by_callback.push(s));
+        assert_eq!(by_callback, Spans::new(t).collect::<std::vec::Vec<_>>());
         for s in Spans::new(t) {
             assert!(s.x0 < s.x1 && s.x0 >= b.x0() && s.x1 <= b.x1());
             for x in s.x0..s.x1 {

@@ -152,6 +152,35 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
+    let ds = state.depth;
+    let has_depth = fb.depth().is_some();
+    match (has_depth, ds.func, ds.write) {
+        (true, DepthFunc::Less, true) => fill_spans::<N, V, C, D, FS, LessWrite>(varyings, t, fb, shader, state),
+        (true, DepthFunc::LessEqual, true) => {
+            fill_spans::<N, V, C, D, FS, LessEqualWrite>(varyings, t, fb, shader, state)
+        }
+        _ => fill_spans::<N, V, C, D, FS, AnyTest>(varyings, t, fb, shader, state),
+    }
+}
+
+/// The span loop for one depth-test type: each span's start values from the
+/// barycentrics, then [`depth_span`] (or the plain loop without a depth
+/// buffer).
+#[inline(always)]
+fn fill_spans<const N: usize, V, C, D, FS, T>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    T: DepthTest,
+{
     let depth_plane = DepthPlane::new(t);
     let bary = t.barycentrics();
     let derivatives = WithBarycentrics { bary, varyings };
@@ -162,41 +191,37 @@ where
     let (ds, blend) = (state.depth, state.blend);
     let dz = depth_plane.dx();
     let mut written = 0u32;
-    for span in Spans::within(t, &clip) {
+    Spans::within(t, &clip).for_each_span(|span| {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
-        let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { continue };
+        let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { return };
         let l = bary.at(span.x0, span.y);
         let mut z = depth_plane.start(l);
         let mut acc = varyings.start(l);
-        let mut x = span.x0;
-        let shade = |acc: &V::Acc, x: i32, z: crate::target::Depth| -> Option<FS::Color> {
-            shader.shade(&Fragment::with_source(x, span.y, z, front_facing, varyings.value(acc), &derivatives))
-        };
+        let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
             Some(drow) => {
                 let drow = &mut drow[..crow.len()];
-                let cx =
-                    SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
-                written += match (ds.func, ds.write) {
-                    (DepthFunc::Less, true) => depth_span::<_, _, _, _, _, LessWrite>(&cx, crow, drow, z, dz, acc, ds),
-                    (DepthFunc::LessEqual, true) => {
-                        depth_span::<_, _, _, _, _, LessEqualWrite>(&cx, crow, drow, z, dz, acc, ds)
-                    }
-                    _ => depth_span::<_, _, _, _, _, AnyTest>(&cx, crow, drow, z, dz, acc, ds),
-                };
+                written += depth_span::<_, _, _, _, _, T>(&cx, crow, drow, z, dz, acc, ds);
             }
             None => {
-                for c in crow.iter_mut() {
-                    if let Some(col) = shade(&acc, x, DepthPlane::value(z)) {
+                for (k, c) in crow.iter_mut().enumerate() {
+                    let frag = Fragment::with_source(
+                        cx.x + k as i32,
+                        cx.y,
+                        DepthPlane::value(z),
+                        front_facing,
+                        varyings.value(&acc),
+                        &derivatives,
+                    );
+                    if let Some(col) = shader.shade(&frag) {
                         C::merge(c, col, blend);
                         written += 1;
                     }
                     z = z.wrapping_add(dz);
                     varyings.step(&mut acc);
-                    x += 1;
                 }
             }
         }
-    }
+    });
     written
 }
