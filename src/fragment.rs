@@ -63,6 +63,22 @@ impl<'a, const N: usize> Fragment<'a, N> {
         let (interp, cursor) = self.source.as_ref()?;
         Some(interp.derivatives(cursor, i))
     }
+
+    /// The derivatives `(dv/dx, dv/dy)` of varying `i` interpolated
+    /// linearly in screen space across the whole triangle: the same for
+    /// every fragment of a triangle (the cheap, per-triangle approximation
+    /// of [`derivatives`](Self::derivatives), used for per-triangle texture
+    /// level-of-detail; exact in [`Interpolation::Linear`](crate::raster::Interpolation::Linear)
+    /// mode). Four products, no division. `None` for fragments of lines and
+    /// points, or when `i >= N`.
+    #[must_use]
+    pub fn affine_derivatives(&self, i: usize) -> Option<(Fx, Fx)> {
+        if i >= N {
+            return None;
+        }
+        let (interp, _) = self.source.as_ref()?;
+        Some(interp.affine_derivatives(i))
+    }
 }
 
 /// A fragment shader: colours a [`Fragment`], or discards it with `None`.

@@ -78,3 +78,148 @@ fn existing_modes_are_unchanged() {
         );
     }
 }
+
+#[test]
+fn subdivided_every_pixel_is_perspective() {
+    for every in [0, 1] {
+        let mode = Interpolation::Subdivided { every };
+        assert_eq!(
+            sphere_fingerprint(320, 240, mode, AllVaryings),
+            sphere_fingerprint(320, 240, Interpolation::Perspective, AllVaryings)
+        );
+        assert_eq!(
+            sphere_fingerprint(320, 240, mode, UvDerivatives),
+            sphere_fingerprint(320, 240, Interpolation::Perspective, UvDerivatives)
+        );
+    }
+}
+
+/// Records every shaded fragment: (x, y, varyings).
+struct Capture(std::cell::RefCell<Vec<(i32, i32, [Fx; 2])>>);
+
+impl FragmentShader<2> for Capture {
+    type Color = u8;
+    fn shade(&self, f: &Fragment<'_, 2>) -> Option<u8> {
+        self.0.borrow_mut().push((f.x, f.y, f.varyings));
+        Some(1)
+    }
+}
+
+struct Tri {
+    p: [(f64, f64); 3],
+    w: [f64; 3],
+    v: [[f64; 2]; 3],
+}
+
+impl Tri {
+    fn vertices(&self) -> [WindowVertex<2>; 3] {
+        std::array::from_fn(|k| {
+            let (x, y) = self.p[k];
+            WindowVertex::new(
+                (x * 256.0) as i32,
+                (y * 256.0) as i32,
+                fixel::target::Depth(0),
+                [Fx::from_num(self.v[k][0]), Fx::from_num(self.v[k][1])],
+            )
+            .with_w(Fx::from_num(self.w[k]))
+        })
+    }
+
+    /// `(Q, Q_x, v_j, v_j,x)` at pixel centre (x, y) in f64 (raw Fx units for v).
+    fn exact(&self, x: f64, y: f64, j: usize) -> (f64, f64, f64, f64) {
+        let snap = |v: f64| (v * 256.0).trunc() / 256.0;
+        let [(x0, y0), (x1, y1), (x2, y2)] = self.p.map(|(a, b)| (snap(a), snap(b)));
+        let area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+        let l1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / area;
+        let l2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / area;
+        let (l1x, l2x) = ((y2 - y0) / area, -(y1 - y0) / area);
+        let l = [1.0 - l1 - l2, l1, l2];
+        let lx = [-l1x - l2x, l1x, l2x];
+        let q: f64 = (0..3).map(|k| l[k] / self.w[k]).sum();
+        let qx: f64 = (0..3).map(|k| lx[k] / self.w[k]).sum();
+        let raw = |k: usize| Fx::from_num(self.v[k][j]).to_bits() as f64;
+        let b: f64 = (0..3).map(|k| l[k] * raw(k) / self.w[k]).sum();
+        let bx: f64 = (0..3).map(|k| lx[k] * raw(k) / self.w[k]).sum();
+        (q, qx, b / q, (bx * q - b * qx) / (q * q))
+    }
+}
+
+fn rasterize(t: &Tri, mode: Interpolation) -> Vec<(i32, i32, [Fx; 2])> {
+    let mut px = vec![0u8; 256 * 256];
+    let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, 256, 256).unwrap());
+    let shader = Capture(Default::default());
+    fixel::raster::draw_triangle(&mut fb, t.vertices(), &shader, &RasterState::new().with_interpolation(mode));
+    shader.0.into_inner()
+}
+
+/// The documented bound: within a run of at most `every` pixels,
+/// `|v_sub - v_persp| <= every^2 / 4 * max|w_x / w| * max|v_x| + 2 steps`
+/// (both maxima are attained at the run's ends: `Q` is affine and the
+/// numerator of `v_x` is constant along a row). Run starts are exact.
+#[test]
+fn subdivided_error_stays_within_the_documented_bound() {
+    let mut s = 0x2545_f491u32;
+    let mut rnd = move |lo: f64, hi: f64| {
+        s ^= s << 13;
+        s ^= s >> 17;
+        s ^= s << 5;
+        lo + (hi - lo) * (s as f64 / u32::MAX as f64)
+    };
+    let (mut checked, mut worst_ratio, mut nonzero) = (0u64, 0.0f64, 0u64);
+    for _ in 0..100 {
+        let t = Tri {
+            p: [
+                (rnd(0.0, 255.0), rnd(0.0, 255.0)),
+                (rnd(0.0, 255.0), rnd(0.0, 255.0)),
+                (rnd(0.0, 255.0), rnd(0.0, 255.0)),
+            ],
+            w: [rnd(0.2, 8.0), rnd(0.2, 8.0), rnd(0.2, 8.0)],
+            v: [
+                [rnd(-64.0, 64.0), rnd(-2.0, 2.0)],
+                [rnd(-64.0, 64.0), rnd(-2.0, 2.0)],
+                [rnd(-64.0, 64.0), rnd(-2.0, 2.0)],
+            ],
+        };
+        for every in [4u16, 16, 32] {
+            let exact = rasterize(&t, Interpolation::Perspective);
+            let sub = rasterize(&t, Interpolation::Subdivided { every });
+            assert_eq!(exact.len(), sub.len());
+            let mut k = 0;
+            while k < sub.len() {
+                // One span: consecutive fragments on one row.
+                let mut end = k + 1;
+                while end < sub.len() && sub[end].1 == sub[k].1 && sub[end].0 == sub[end - 1].0 + 1 {
+                    end += 1;
+                }
+                let mut run = k;
+                while run < end {
+                    let run_end = (run + every as usize).min(end - 1);
+                    for j in 0..2 {
+                        let at = |i: usize| t.exact(sub[i].0 as f64 + 0.5, sub[i].1 as f64 + 0.5, j);
+                        let (a, b) = (at(run), at(run_end));
+                        let rel_w = (a.1 / a.0).abs().max((b.1 / b.0).abs());
+                        let slope = a.3.abs().max(b.3.abs());
+                        let bound = (every as f64).powi(2) / 4.0 * rel_w * slope + 2.0;
+                        for i in run..=run_end {
+                            let d = (sub[i].2[j].to_bits() as f64 - exact[i].2[j].to_bits() as f64).abs();
+                            if i == run || i == end - 1 {
+                                assert_eq!(sub[i], exact[i], "run start / span end must be exact");
+                            }
+                            assert!(d <= bound, "pixel {:?}: error {d} above bound {bound}", sub[i]);
+                            worst_ratio = worst_ratio.max((d - 2.0).max(0.0) / (bound - 2.0).max(1e-9));
+                            nonzero += (d > 0.0) as u64;
+                            checked += 1;
+                        }
+                    }
+                    run = run_end.max(run + 1);
+                    if run == end - 1 && run_end == end - 1 {
+                        break;
+                    }
+                }
+                k = end;
+            }
+        }
+    }
+    assert!(checked > 30_000 && nonzero > 1000, "{checked} values checked, {nonzero} differ");
+    eprintln!("worst error / bound: {worst_ratio:.3} over {checked} values");
+}

@@ -16,6 +16,25 @@
 //! varying is `a_0 + lambda'_1 (a_1 - a_0) + lambda'_2 (a_2 - a_0)`. This
 //! is the same quotient as `(a/w) / (1/w)`, with every intermediate bounded
 //! by the vertex values.
+//!
+//! The span-subdivided mode ([`Interpolation::Subdivided`]) does that
+//! divide only at the first pixel of every run of `every` pixels and at
+//! the span's last pixel, and steps the barycentrics `lambda'_k` linearly in
+//! between (the classic software-renderer trade, lecture 8's
+//! perspective-correct interpolation "every N pixels"). Both ends of a run
+//! are exact, so the error is that of linear interpolation of the
+//! hyperbola `f = B / Q` between two exact samples `n <= every` pixels
+//! apart: `|err| <= n^2 / 8 max |f''|`, and with `f'' = -2 (Q'/Q) f'`
+//! (`B`, `Q` affine in x, `Q = 1/w`),
+//!
+//! ```text
+//! |v_subdivided - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 1 step)
+//! ```
+//!
+//! over the run, where `w_x / w` is the relative change of clip `w` from one
+//! pixel to the next and `v_x` the perspective-correct varying's change per
+//! pixel. Pixels at the start of a run are bit-identical to
+//! [`Interpolation::Perspective`], so `every = 1` is exactly that mode.
 
 use crate::math::fixed_point::saturate_i32;
 use crate::math::{Fx, Reciprocal};
@@ -29,6 +48,26 @@ pub enum Interpolation {
     /// Perspective-correct: linear in eye space (the default).
     #[default]
     Perspective,
+    /// Perspective-correct at the first pixel of every run of `every`
+    /// pixels of a span and at the span's last pixel, linear in screen space
+    /// in between: one division per `every` pixels instead of one per pixel.
+    ///
+    /// Error bound (linear interpolation of the hyperbola `B/Q` between
+    /// two exact samples at most `every` pixels apart, lecture 8):
+    ///
+    /// ```text
+    /// |v - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 1 step)
+    /// ```
+    ///
+    /// with the maxima over the run, `w_x / w` the relative change of clip
+    /// `w` per pixel and `v_x` the varying's change per pixel. Run starts
+    /// and span ends are bit-identical to [`Interpolation::Perspective`];
+    /// `every` of 0 or 1 is that mode; 8 or 16 are the usual choices.
+    /// Derivatives are those of the exact perspective-correct varyings.
+    Subdivided {
+        /// Pixels between exact divides (1..=65535).
+        every: u16,
+    },
     /// Linear in screen space (`noperspective`); cheaper, and the notes'
     /// affine texture distortion.
     Linear,
@@ -37,6 +76,11 @@ pub enum Interpolation {
 }
 
 const HALF: i64 = 1 << (BARY_BITS - 1);
+
+/// Extra fractional bits of the stepped barycentrics of the subdivided mode
+/// (on top of [`BARY_BITS`]), so `every` steps of a rounded increment stay
+/// far below one step of the result.
+const STEP_BITS: u32 = 16;
 
 /// Accumulator to raw value, rounded to nearest.
 #[inline(always)]
@@ -57,6 +101,10 @@ pub(crate) struct Interpolants<const N: usize> {
     d1: [i64; N],
     d2: [i64; N],
     flat: [Fx; N],
+    /// Barycentric steps per pixel in x and y (0.30), for the affine
+    /// derivatives.
+    bary_dx: (i64, i64),
+    bary_dy: (i64, i64),
 }
 
 /// The per-span part: accumulators at the current pixel.
@@ -66,6 +114,13 @@ pub(crate) struct Cursor<const N: usize> {
     z: i64,
     acc: [i64; N],
     persp: [i64; 3],
+    /// Subdivided mode: the run's linearly stepped `(lambda'_1, lambda'_2)`
+    /// in `BARY_BITS + STEP_BITS` fractional bits, their step, the pixels
+    /// left in the run and in the span after the current one.
+    run: [i64; 2],
+    run_dx: [i64; 2],
+    run_left: u32,
+    span_left: u32,
 }
 
 impl<const N: usize> Interpolants<N> {
@@ -77,30 +132,64 @@ impl<const N: usize> Interpolants<N> {
         let mut planes = [zero; N];
         let mut persp = [zero; 3];
         let (mut a0, mut d1, mut d2) = ([0; N], [0; N], [0; N]);
+        for i in 0..N {
+            a0[i] = raw(0, i);
+            d1[i] = raw(1, i) - a0[i];
+            d2[i] = raw(2, i) - a0[i];
+        }
         match mode {
             Interpolation::Linear => {
                 for (i, p) in planes.iter_mut().enumerate() {
                     *p = t.plane([raw(0, i), raw(1, i), raw(2, i)]);
                 }
             }
-            Interpolation::Perspective if N > 0 => {
+            Interpolation::Perspective | Interpolation::Subdivided { .. } if N > 0 => {
                 let q = t.inv_w_normalised();
                 persp = [t.plane([0, q[1], 0]), t.plane([0, 0, q[2]]), t.plane(q)];
-                for i in 0..N {
-                    a0[i] = raw(0, i);
-                    d1[i] = raw(1, i) - a0[i];
-                    d2[i] = raw(2, i) - a0[i];
-                }
             }
             _ => {}
         }
-        Self { mode, depth, planes, persp, a0, d1, d2, flat: *t.flat_varyings() }
+        let b = t.barycentrics();
+        Self {
+            mode,
+            depth,
+            planes,
+            persp,
+            a0,
+            d1,
+            d2,
+            flat: *t.flat_varyings(),
+            bary_dx: b.step_x(),
+            bary_dy: b.step_y(),
+        }
     }
 
-    /// The accumulators at barycentrics `l` (the start of a span).
+    /// `(d/dx, d/dy)` of varying `i` interpolated linearly in screen space
+    /// through the three vertex values: constant over the triangle, the
+    /// per-triangle approximation of [`derivatives`](Self::derivatives)
+    /// (equal to it in [`Interpolation::Linear`] mode). Four products.
+    pub fn affine_derivatives(&self, i: usize) -> (Fx, Fx) {
+        let (d1, d2) = (self.d1[i], self.d2[i]);
+        let slope = |(s1, s2): (i64, i64)| {
+            let v = s1.saturating_mul(d1).saturating_add(s2.saturating_mul(d2));
+            Fx::from_bits(saturate_i32(value(v)))
+        };
+        (slope(self.bary_dx), slope(self.bary_dy))
+    }
+
+    /// The accumulators at barycentrics `l`, the start of a span of `len`
+    /// pixels.
     #[inline]
-    pub fn start(&self, l: (i64, i64)) -> Cursor<N> {
-        let mut c = Cursor { z: self.depth.at(l), acc: [0; N], persp: [0; 3] };
+    pub fn start(&self, l: (i64, i64), len: u32) -> Cursor<N> {
+        let mut c = Cursor {
+            z: self.depth.at(l),
+            acc: [0; N],
+            persp: [0; 3],
+            run: [0; 2],
+            run_dx: [0; 2],
+            run_left: 0,
+            span_left: len.saturating_sub(1),
+        };
         match self.mode {
             Interpolation::Linear => {
                 for (a, p) in c.acc.iter_mut().zip(self.planes.iter()) {
@@ -112,9 +201,48 @@ impl<const N: usize> Interpolants<N> {
                     *a = p.at(l);
                 }
             }
+            Interpolation::Subdivided { every } if N > 0 => {
+                for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
+                    *a = p.at(l);
+                }
+                self.begin_run(&mut c, every);
+            }
             _ => {}
         }
         c
+    }
+
+    /// The exact perspective-correct `(lambda'_1, lambda'_2)` (0.30) for
+    /// the accumulators `b1, b2, q`: one reciprocal, two products.
+    #[inline(always)]
+    fn perspective_barycentrics(p: &[i64; 3]) -> (i64, i64) {
+        let q = (p[2] >> BARY_BITS).max(1);
+        let r = Reciprocal::of(q as u64).unwrap_or(Reciprocal::ONE);
+        let one = 1i64 << BARY_BITS;
+        let l1 = r.mul_floor(p[0] >> BARY_BITS, BARY_BITS).clamp(0, one);
+        let l2 = r.mul_floor(p[1] >> BARY_BITS, BARY_BITS).clamp(0, one);
+        (l1, l2)
+    }
+
+    /// Subdivided mode: starts a run at the cursor's pixel, exact there and
+    /// at its end `min(every, span_left)` pixels on (never past the span, so
+    /// both samples are inside the triangle).
+    fn begin_run(&self, c: &mut Cursor<N>, every: u16) {
+        let (l1, l2) = Self::perspective_barycentrics(&c.persp);
+        c.run = [l1 << STEP_BITS, l2 << STEP_BITS];
+        let n = c.span_left.min(every.max(1) as u32);
+        c.run_left = n;
+        if n == 0 {
+            c.run_dx = [0; 2];
+            return;
+        }
+        let mut end = c.persp;
+        for (e, p) in end.iter_mut().zip(self.persp.iter()) {
+            *e = e.wrapping_add(p.dx.wrapping_mul(n as i64));
+        }
+        let (e1, e2) = Self::perspective_barycentrics(&end);
+        // |e - l| <= 2^30, so the shifted difference fits easily.
+        c.run_dx = [((e1 - l1) << STEP_BITS) / n as i64, ((e2 - l2) << STEP_BITS) / n as i64];
     }
 
     /// Advances the cursor by one pixel in x.
@@ -130,6 +258,21 @@ impl<const N: usize> Interpolants<N> {
             Interpolation::Perspective if N > 0 => {
                 for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
                     *a = a.wrapping_add(p.dx);
+                }
+            }
+            Interpolation::Subdivided { every } if N > 0 => {
+                // The exact accumulators are stepped too: they give the next
+                // run's start and the derivatives.
+                for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
+                    *a = a.wrapping_add(p.dx);
+                }
+                c.span_left = c.span_left.saturating_sub(1);
+                c.run_left = c.run_left.saturating_sub(1);
+                if c.run_left == 0 {
+                    self.begin_run(c, every);
+                } else {
+                    c.run[0] = c.run[0].wrapping_add(c.run_dx[0]);
+                    c.run[1] = c.run[1].wrapping_add(c.run_dx[1]);
                 }
             }
             _ => {}
@@ -148,7 +291,7 @@ impl<const N: usize> Interpolants<N> {
         match self.mode {
             Interpolation::Flat => (Fx::ZERO, Fx::ZERO),
             Interpolation::Linear => (to_fx(self.planes[i].dx), to_fx(self.planes[i].dy)),
-            Interpolation::Perspective => {
+            Interpolation::Perspective | Interpolation::Subdivided { .. } => {
                 // lambda'_k = B_k / Q with B_k, Q linear:
                 // d lambda'_k = (dB_k Q - B_k dQ) / Q^2, then
                 // dv = d1 d lambda'_1 + d2 d lambda'_2.
@@ -176,18 +319,27 @@ impl<const N: usize> Interpolants<N> {
             Interpolation::Flat => self.flat,
             Interpolation::Linear => c.acc.map(|a| Fx::from_bits(saturate_i32(value(a)))),
             Interpolation::Perspective => {
-                let q = (c.persp[2] >> BARY_BITS).max(1);
-                let r = Reciprocal::of(q as u64).unwrap_or(Reciprocal::ONE);
+                let (l1, l2) = Self::perspective_barycentrics(&c.persp);
+                self.varyings_at(l1, l2)
+            }
+            Interpolation::Subdivided { .. } => {
                 let one = 1i64 << BARY_BITS;
-                let l1 = r.mul_floor(c.persp[0] >> BARY_BITS, BARY_BITS).clamp(0, one);
-                let l2 = r.mul_floor(c.persp[1] >> BARY_BITS, BARY_BITS).clamp(0, one);
-                let mut out = [Fx::ZERO; N];
-                for (i, o) in out.iter_mut().enumerate() {
-                    let off = l1.wrapping_mul(self.d1[i]).wrapping_add(l2.wrapping_mul(self.d2[i]));
-                    *o = Fx::from_bits(saturate_i32(self.a0[i] + value(off)));
-                }
-                out
+                let l1 = (c.run[0] >> STEP_BITS).clamp(0, one);
+                let l2 = (c.run[1] >> STEP_BITS).clamp(0, one);
+                self.varyings_at(l1, l2)
             }
         }
+    }
+
+    /// The varyings `a_0 + l1 (a_1 - a_0) + l2 (a_2 - a_0)` for
+    /// barycentrics in 0.30.
+    #[inline(always)]
+    fn varyings_at(&self, l1: i64, l2: i64) -> [Fx; N] {
+        let mut out = [Fx::ZERO; N];
+        for (i, o) in out.iter_mut().enumerate() {
+            let off = l1.wrapping_mul(self.d1[i]).wrapping_add(l2.wrapping_mul(self.d2[i]));
+            *o = Fx::from_bits(saturate_i32(self.a0[i] + value(off)));
+        }
+        out
     }
 }

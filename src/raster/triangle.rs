@@ -37,7 +37,7 @@ where
     for span in Spans::within(t, &clip) {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
         let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { continue };
-        let mut cur = interp.start(bary.at(span.x0, span.y));
+        let mut cur = interp.start(bary.at(span.x0, span.y), (span.x1 - span.x0) as u32);
         let mut x = span.x0;
         let blend = state.blend;
         let shade = |cur: &Cursor<N>, x: i32, depth| -> Option<FS::Color> {
