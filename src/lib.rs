@@ -20,6 +20,7 @@ pub mod scenes;
 pub mod setup;
 pub mod shaders;
 pub mod target;
+pub mod texture;
 pub mod vertex;
 
 pub use error::Error;

@@ -88,10 +88,21 @@ fn value(acc: i64) -> i64 {
     acc.wrapping_add(HALF) >> BARY_BITS
 }
 
+/// [`Interpolation`] without its payload, for the per-pixel `match`es.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Perspective,
+    Subdivided,
+    Linear,
+    Flat,
+}
+
 /// The per-triangle part: the planes the mode needs.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Interpolants<const N: usize> {
-    mode: Interpolation,
+    kind: Kind,
+    /// Subdivided mode: pixels between exact divides.
+    every: u16,
     depth: LinearPlane,
     /// Linear mode: one plane per varying. Perspective: `b1`, `b2`, `q` in
     /// the first three (other entries unused).
@@ -150,8 +161,15 @@ impl<const N: usize> Interpolants<N> {
             _ => {}
         }
         let b = t.barycentrics();
+        let (kind, every) = match mode {
+            Interpolation::Perspective => (Kind::Perspective, 1),
+            Interpolation::Subdivided { every } => (Kind::Subdivided, every),
+            Interpolation::Linear => (Kind::Linear, 1),
+            Interpolation::Flat => (Kind::Flat, 1),
+        };
         Self {
-            mode,
+            kind,
+            every,
             depth,
             planes,
             persp,
@@ -179,7 +197,7 @@ impl<const N: usize> Interpolants<N> {
 
     /// The accumulators at barycentrics `l`, the start of a span of `len`
     /// pixels.
-    #[inline]
+    #[inline(always)]
     pub fn start(&self, l: (i64, i64), len: u32) -> Cursor<N> {
         let mut c = Cursor {
             z: self.depth.at(l),
@@ -190,22 +208,22 @@ impl<const N: usize> Interpolants<N> {
             run_left: 0,
             span_left: len.saturating_sub(1),
         };
-        match self.mode {
-            Interpolation::Linear => {
+        match self.kind {
+            Kind::Linear => {
                 for (a, p) in c.acc.iter_mut().zip(self.planes.iter()) {
                     *a = p.at(l);
                 }
             }
-            Interpolation::Perspective if N > 0 => {
+            Kind::Perspective if N > 0 => {
                 for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
                     *a = p.at(l);
                 }
             }
-            Interpolation::Subdivided { every } if N > 0 => {
+            Kind::Subdivided if N > 0 => {
                 for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
                     *a = p.at(l);
                 }
-                self.begin_run(&mut c, every);
+                self.begin_run(&mut c);
             }
             _ => {}
         }
@@ -227,10 +245,11 @@ impl<const N: usize> Interpolants<N> {
     /// Subdivided mode: starts a run at the cursor's pixel, exact there and
     /// at its end `min(every, span_left)` pixels on (never past the span, so
     /// both samples are inside the triangle).
-    fn begin_run(&self, c: &mut Cursor<N>, every: u16) {
+    #[inline(never)]
+    fn begin_run(&self, c: &mut Cursor<N>) {
         let (l1, l2) = Self::perspective_barycentrics(&c.persp);
         c.run = [l1 << STEP_BITS, l2 << STEP_BITS];
-        let n = c.span_left.min(every.max(1) as u32);
+        let n = c.span_left.min(self.every.max(1) as u32);
         c.run_left = n;
         if n == 0 {
             c.run_dx = [0; 2];
@@ -249,18 +268,18 @@ impl<const N: usize> Interpolants<N> {
     #[inline(always)]
     pub fn step(&self, c: &mut Cursor<N>) {
         c.z = c.z.wrapping_add(self.depth.dx);
-        match self.mode {
-            Interpolation::Linear => {
+        match self.kind {
+            Kind::Linear => {
                 for (a, p) in c.acc.iter_mut().zip(self.planes.iter()) {
                     *a = a.wrapping_add(p.dx);
                 }
             }
-            Interpolation::Perspective if N > 0 => {
+            Kind::Perspective if N > 0 => {
                 for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
                     *a = a.wrapping_add(p.dx);
                 }
             }
-            Interpolation::Subdivided { every } if N > 0 => {
+            Kind::Subdivided if N > 0 => {
                 // The exact accumulators are stepped too: they give the next
                 // run's start and the derivatives.
                 for (a, p) in c.persp.iter_mut().zip(self.persp.iter()) {
@@ -269,7 +288,7 @@ impl<const N: usize> Interpolants<N> {
                 c.span_left = c.span_left.saturating_sub(1);
                 c.run_left = c.run_left.saturating_sub(1);
                 if c.run_left == 0 {
-                    self.begin_run(c, every);
+                    self.begin_run(c);
                 } else {
                     c.run[0] = c.run[0].wrapping_add(c.run_dx[0]);
                     c.run[1] = c.run[1].wrapping_add(c.run_dx[1]);
@@ -288,10 +307,10 @@ impl<const N: usize> Interpolants<N> {
     /// `(d/dx, d/dy)` of varying `i` at the cursor, per pixel.
     pub fn derivatives(&self, c: &Cursor<N>, i: usize) -> (Fx, Fx) {
         let to_fx = |v: i64| Fx::from_bits(saturate_i32(value(v)));
-        match self.mode {
-            Interpolation::Flat => (Fx::ZERO, Fx::ZERO),
-            Interpolation::Linear => (to_fx(self.planes[i].dx), to_fx(self.planes[i].dy)),
-            Interpolation::Perspective | Interpolation::Subdivided { .. } => {
+        match self.kind {
+            Kind::Flat => (Fx::ZERO, Fx::ZERO),
+            Kind::Linear => (to_fx(self.planes[i].dx), to_fx(self.planes[i].dy)),
+            Kind::Perspective | Kind::Subdivided => {
                 // lambda'_k = B_k / Q with B_k, Q linear:
                 // d lambda'_k = (dB_k Q - B_k dQ) / Q^2, then
                 // dv = d1 d lambda'_1 + d2 d lambda'_2.
@@ -315,14 +334,14 @@ impl<const N: usize> Interpolants<N> {
     /// The varyings at the cursor.
     #[inline(always)]
     pub fn varyings(&self, c: &Cursor<N>) -> [Fx; N] {
-        match self.mode {
-            Interpolation::Flat => self.flat,
-            Interpolation::Linear => c.acc.map(|a| Fx::from_bits(saturate_i32(value(a)))),
-            Interpolation::Perspective => {
+        match self.kind {
+            Kind::Flat => self.flat,
+            Kind::Linear => c.acc.map(|a| Fx::from_bits(saturate_i32(value(a)))),
+            Kind::Perspective => {
                 let (l1, l2) = Self::perspective_barycentrics(&c.persp);
                 self.varyings_at(l1, l2)
             }
-            Interpolation::Subdivided { .. } => {
+            Kind::Subdivided => {
                 let one = 1i64 << BARY_BITS;
                 let l1 = (c.run[0] >> STEP_BITS).clamp(0, one);
                 let l2 = (c.run[1] >> STEP_BITS).clamp(0, one);

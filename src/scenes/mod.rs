@@ -6,4 +6,5 @@
 //! conventions, a UV sphere of 32 x 32 quads seen through
 //! `gluPerspective(60 deg, W/H, 0.1, 100)`, and so on; see each item.
 
+pub mod checker;
 pub mod sphere;

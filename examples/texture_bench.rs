@@ -1,0 +1,138 @@
+//! Throughput of the textured benchmark scenes (bench-scene notes):
+//! gouraud-mesh for reference, textured-nearest and textured-bilinear, each
+//! with per-pixel perspective division and with the span-subdivided mode.
+//!
+//! `cargo run --release --example texture_bench [frames] [runs]`: the
+//! median of `runs` runs of `frames` frames each, milliseconds per frame
+//! (clear + draw; the clear is also timed alone) and Mpix/s = fragments /
+//! time.
+//!
+//! `... texture_bench once SCENE [frames]` draws one 320x240 scene
+//! (`gouraud`, `nearest`, `bilinear`, with `-sub16` for the subdivided
+//! mode) `frames` times and nothing else, for instruction counts under
+//! `valgrind --tool=callgrind` on a loaded machine where wall-clock time is
+//! noise.
+
+use fixel::prelude::*;
+use fixel::scenes::{checker, sphere};
+use fixel::texture::{MipChain, Sampler, Texture};
+use std::hint::black_box;
+use std::time::Instant;
+
+struct Target {
+    w: u32,
+    h: u32,
+    color: Vec<Rgba8888>,
+    depth: Vec<u32>,
+}
+
+impl Target {
+    fn new(w: u32, h: u32) -> Self {
+        Self { w, h, color: vec![Rgba8888::TRANSPARENT; (w * h) as usize], depth: vec![u32::MAX; (w * h) as usize] }
+    }
+
+    fn framebuffer(&mut self) -> Framebuffer<'_, Rgba8888, u32> {
+        Framebuffer::new(
+            ColorBuffer::new(&mut self.color, self.w, self.h).unwrap(),
+            DepthBuffer::new(&mut self.depth, self.w, self.h).unwrap(),
+        )
+        .unwrap()
+    }
+}
+
+/// Median milliseconds per frame of `draw` over `runs` runs of `frames`.
+fn time(frames: u32, runs: usize, mut draw: impl FnMut() -> u32) -> (f64, u32) {
+    let mut fragments = draw(); // warm-up
+    let mut per_frame: Vec<f64> = (0..runs)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..frames {
+                fragments = black_box(draw());
+            }
+            t.elapsed().as_secs_f64() * 1e3 / frames as f64
+        })
+        .collect();
+    per_frame.sort_by(f64::total_cmp);
+    (per_frame[runs / 2], fragments)
+}
+
+fn sphere_draw<'t, FS: FragmentShader<6, Color = Rgba8888> + 't>(
+    t: &'t mut Target,
+    shader: FS,
+    mode: Interpolation,
+) -> impl FnMut() -> u32 + 't {
+    let state =
+        RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(mode);
+    let p = Pipeline::new(sphere::LitSphere::new(t.w, t.h), shader).with_state(state);
+    move || {
+        let mut fb = t.framebuffer();
+        fb.clear(Rgba8888::opaque(0x20, 0x20, 0x20));
+        let mut cache = VertexCache::<6, 64>::new();
+        p.draw_indexed_cached(&mut fb, &sphere::VERTICES, sphere::index_list(), Topology::TriangleList, &mut cache)
+            .map_or(0, |s| s.fragments)
+    }
+}
+
+fn once(scene: &str, frames: u32, texture: &MipChain<'_, fixel::texture::Typed<Rgba8888>>) {
+    let mut t = Target::new(320, 240);
+    let mode =
+        if scene.ends_with("-sub16") { Interpolation::Subdivided { every: 16 } } else { Interpolation::Perspective };
+    let mut n = 0;
+    match scene.trim_end_matches("-sub16") {
+        "gouraud" => {
+            let mut d = sphere_draw(&mut t, VertexColor::<Rgba8888>::new(), mode);
+            (0..frames).for_each(|_| n = d());
+        }
+        "nearest" => {
+            let mut d = sphere_draw(&mut t, checker::sphere_shader(texture.clone(), Sampler::NEAREST), mode);
+            (0..frames).for_each(|_| n = d());
+        }
+        "bilinear" => {
+            let mut d = sphere_draw(&mut t, checker::sphere_shader(texture.clone(), Sampler::BILINEAR), mode);
+            (0..frames).for_each(|_| n = d());
+        }
+        other => eprintln!("unknown scene {other}"),
+    }
+    println!("{scene}: {frames} frames, {n} fragments each");
+}
+
+fn main() {
+    let all: Vec<String> = std::env::args().skip(1).collect();
+    let args: Vec<u32> = all.iter().filter_map(|a| a.parse().ok()).collect();
+    let frames = args.first().copied().unwrap_or(200);
+    let runs = args.get(1).copied().unwrap_or(9) as usize;
+    let mut texels = vec![Rgba8888::TRANSPARENT; (checker::SIZE * checker::SIZE) as usize];
+    checker::fill(&mut texels).unwrap();
+    let texture = MipChain::single(Texture::from_colors(&texels, checker::SIZE, checker::SIZE).unwrap());
+    if all.first().map(String::as_str) == Some("once") {
+        let scene = all.get(1).map_or("nearest", String::as_str);
+        once(scene, all.get(2).and_then(|f| f.parse().ok()).unwrap_or(20), &texture);
+        return;
+    }
+
+    println!("{frames} frames x {runs} runs, median; draw includes the clear (timed alone below)");
+    println!("{:<20} {:<22} {:>9} {:>10} {:>8}", "scene", "interpolation", "size", "ms/frame", "Mpix/s");
+    for (w, h) in [(320, 240), (640, 480)] {
+        let mut t = Target::new(w, h);
+        let (clear, _) = time(frames, runs, || {
+            t.framebuffer().clear(Rgba8888::opaque(0x20, 0x20, 0x20));
+            0
+        });
+        println!("{:<20} {:<22} {:>9} {:>10.4}", "clear", "-", format!("{w}x{h}"), clear);
+        for mode in [Interpolation::Perspective, Interpolation::Subdivided { every: 16 }] {
+            let name = format!("{mode:?}").replace(" every:", "").replace(['{', '}', ' '], "");
+            let row = |scene: &str, (ms, n): (f64, u32)| {
+                println!(
+                    "{scene:<20} {name:<22} {:>9} {ms:>10.4} {:>8.1}  ({n} fragments)",
+                    format!("{w}x{h}"),
+                    n as f64 / ms / 1e3
+                )
+            };
+            row("gouraud-mesh", time(frames, runs, sphere_draw(&mut t, VertexColor::<Rgba8888>::new(), mode)));
+            let nearest = checker::sphere_shader(texture.clone(), Sampler::NEAREST);
+            row("textured-nearest", time(frames, runs, sphere_draw(&mut t, nearest, mode)));
+            let bilinear = checker::sphere_shader(texture.clone(), Sampler::BILINEAR);
+            row("textured-bilinear", time(frames, runs, sphere_draw(&mut t, bilinear, mode)));
+        }
+    }
+}

@@ -1,0 +1,144 @@
+//! Texture-mapping shaders (lecture 8): a vertex shader that passes a
+//! mesh's `u, v` on, and a fragment shader that samples a texture at the
+//! interpolated `u, v` and combines the texel with the lit colour.
+
+use crate::color::{unorm8, Rgba8888};
+use crate::fragment::{Fragment, FragmentShader};
+use crate::geometry::MeshVertex;
+use crate::math::{Fx, Mat4, Vec4};
+use crate::texture::lod::{fragment_lod, LodMode};
+use crate::texture::{Combine, MipChain, Sampler, TexelFormat};
+use crate::vertex::{ClipVertex, VertexShader};
+
+/// Where the lit colour a texel is combined with comes from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum LitColor {
+    /// Opaque white (modulate then leaves the texel as it is).
+    #[default]
+    White,
+    /// A grey level in varying `i`, 0..=1 (e.g. a Gouraud intensity).
+    Intensity(usize),
+    /// Red, green, blue in varyings `i, i+1, i+2`, 0..=1, opaque.
+    Rgb(usize),
+    /// Red, green, blue, alpha in varyings `i..i+4`, 0..=1.
+    Rgba(usize),
+}
+
+impl LitColor {
+    /// The colour at a fragment (missing varyings read as zero).
+    #[inline(always)]
+    #[must_use]
+    pub fn at<const N: usize>(self, f: &Fragment<'_, N>) -> Rgba8888 {
+        let ch = |i: usize| f.varyings.get(i).map_or(0, |v| unorm8(*v));
+        match self {
+            Self::White => Rgba8888::WHITE,
+            Self::Intensity(i) => {
+                let g = ch(i);
+                Rgba8888::opaque(g, g, g)
+            }
+            Self::Rgb(i) => Rgba8888::opaque(ch(i), ch(i + 1), ch(i + 2)),
+            Self::Rgba(i) => Rgba8888::new(ch(i), ch(i + 1), ch(i + 2), ch(i + 3)),
+        }
+    }
+}
+
+/// Samples a texture at the `u, v` in varyings `uv, uv + 1` and combines
+/// the texel with the lit colour; the output's alpha (texel alpha with
+/// [`Combine::Replace`] or [`Combine::Modulate`]) is ready for blending.
+///
+/// The level of detail is computed only when the sampler needs it
+/// ([`Sampler::needs_lod`]), from per-pixel or per-triangle derivatives as
+/// `lod` says; fragments without derivatives (lines) use level 0.
+#[derive(Clone, Debug)]
+pub struct TextureShader<'a, F: TexelFormat> {
+    /// The texture and its mip levels.
+    pub texture: MipChain<'a, F>,
+    /// Addressing, filters, level-of-detail rules.
+    pub sampler: Sampler,
+    /// How the texel and the lit colour combine.
+    pub combine: Combine,
+    /// The varying holding `u` (`v` follows it).
+    pub uv: usize,
+    /// Where the lit colour comes from.
+    pub lit: LitColor,
+    /// Per-pixel or per-triangle level of detail.
+    pub lod: LodMode,
+}
+
+impl<'a, F: TexelFormat> TextureShader<'a, F> {
+    /// Samples `texture` with `sampler` at varyings 0 and 1, modulated by
+    /// white (the texel as it is), per-pixel level of detail.
+    #[must_use]
+    pub fn new(texture: MipChain<'a, F>, sampler: Sampler) -> Self {
+        Self { texture, sampler, combine: Combine::Modulate, uv: 0, lit: LitColor::White, lod: LodMode::PerPixel }
+    }
+
+    /// With `u, v` in varyings `i, i + 1`.
+    #[must_use]
+    pub fn with_uv(mut self, i: usize) -> Self {
+        self.uv = i;
+        self
+    }
+
+    /// With the lit colour from `lit`.
+    #[must_use]
+    pub fn with_lit(mut self, lit: LitColor) -> Self {
+        self.lit = lit;
+        self
+    }
+
+    /// With a combination mode.
+    #[must_use]
+    pub fn with_combine(mut self, combine: Combine) -> Self {
+        self.combine = combine;
+        self
+    }
+
+    /// With a level-of-detail mode.
+    #[must_use]
+    pub fn with_lod(mut self, lod: LodMode) -> Self {
+        self.lod = lod;
+        self
+    }
+
+    /// The texel at a fragment (before combining).
+    #[inline(always)]
+    #[must_use]
+    pub fn texel<const N: usize>(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
+        let (&u, &v) = (f.varyings.get(self.uv)?, f.varyings.get(self.uv + 1)?);
+        if !self.sampler.needs_lod() {
+            return Some(self.sampler.sample_level(self.texture.base(), self.sampler.mag, u, v));
+        }
+        let base = self.texture.base();
+        let lod = fragment_lod(f, self.uv, base.width(), base.height(), self.lod).unwrap_or(Fx::ZERO);
+        Some(self.sampler.sample(&self.texture, u, v, lod))
+    }
+}
+
+impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> {
+    type Color = Rgba8888;
+
+    #[inline(always)]
+    fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
+        let t = self.texel(f)?;
+        Some(self.combine.apply(t, self.lit.at(f)))
+    }
+}
+
+/// A vertex shader for textured meshes: `mvp * position` and the vertex's
+/// `u, v` as varyings 0 and 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TexturedMesh {
+    /// Model-view-projection transform.
+    pub mvp: Mat4,
+}
+
+impl VertexShader<2> for TexturedMesh {
+    type Input = MeshVertex;
+
+    #[inline]
+    fn shade(&self, v: &MeshVertex) -> ClipVertex<2> {
+        let p = v.position;
+        ClipVertex::new(self.mvp.mul_vec4(Vec4::new(p.x, p.y, p.z, Fx::ONE)), [v.uv.x, v.uv.y])
+    }
+}
