@@ -2,8 +2,9 @@
 //! (fingerprints of whole frames taken before it), and the span-subdivided
 //! perspective mode keeps its documented error bound.
 
+mod texture_scenes;
+
 use fixel::prelude::*;
-use fixel::scenes::sphere;
 
 /// Writes varyings 0..6 of the lit sphere (colour, uv, intensity) into an
 /// Rgba8888 pixel, 8 bits each (u and v wrapped), so every varying shows.
@@ -41,19 +42,8 @@ fn sphere_fingerprint<FS: FragmentShader<6, Color = Rgba8888>>(
     mode: Interpolation,
     shader: FS,
 ) -> (u64, u32) {
-    let mut color = vec![Rgba8888::opaque(0x20, 0x20, 0x20); (w * h) as usize];
-    let mut depth = vec![u32::MAX; (w * h) as usize];
-    let mut fb =
-        Framebuffer::new(ColorBuffer::new(&mut color, w, h).unwrap(), DepthBuffer::new(&mut depth, w, h).unwrap())
-            .unwrap();
-    let state =
-        RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(mode);
-    let p = Pipeline::new(sphere::LitSphere::new(w, h), shader).with_state(state);
-    let mut cache = VertexCache::<6, 64>::new();
-    let stats = p
-        .draw_indexed_cached(&mut fb, &sphere::VERTICES, sphere::index_list(), Topology::TriangleList, &mut cache)
-        .unwrap();
-    let bytes = color.iter().flat_map(|c| [c.r, c.g, c.b, c.a]).chain(depth.iter().flat_map(|d| d.to_le_bytes()));
+    let (frame, stats) = texture_scenes::bench_sphere(w, h, mode, shader);
+    let bytes = frame.rgba().into_iter().chain(frame.depth.iter().flat_map(|d| d.to_le_bytes()));
     (fnv1a(bytes), stats.fragments)
 }
 

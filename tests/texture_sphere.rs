@@ -3,6 +3,7 @@
 //! counts (the same as gouraud-mesh: see tests/bench_scenes.rs for 102,915).
 
 mod common;
+mod texture_scenes;
 
 use fixel::prelude::*;
 use fixel::scenes::{checker, sphere};
@@ -17,19 +18,8 @@ fn checker_texels() -> Vec<Rgba8888> {
 fn draw(w: u32, h: u32, sampler: Sampler, mode: Interpolation) -> (Vec<Rgba8888>, DrawStats) {
     let texels = checker_texels();
     let texture = MipChain::single(Texture::from_colors(&texels, checker::SIZE, checker::SIZE).unwrap());
-    let mut color = vec![Rgba8888::opaque(0x20, 0x20, 0x20); (w * h) as usize];
-    let mut depth = vec![u32::MAX; (w * h) as usize];
-    let mut fb =
-        Framebuffer::new(ColorBuffer::new(&mut color, w, h).unwrap(), DepthBuffer::new(&mut depth, w, h).unwrap())
-            .unwrap();
-    let state =
-        RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(mode);
-    let p = Pipeline::new(sphere::LitSphere::new(w, h), checker::sphere_shader(texture, sampler)).with_state(state);
-    let mut cache = VertexCache::<6, 64>::new();
-    let stats = p
-        .draw_indexed_cached(&mut fb, &sphere::VERTICES, sphere::index_list(), Topology::TriangleList, &mut cache)
-        .unwrap();
-    (color, stats)
+    let (frame, stats) = texture_scenes::bench_sphere(w, h, mode, checker::sphere_shader(texture, sampler));
+    (frame.color, stats)
 }
 
 #[test]

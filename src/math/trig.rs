@@ -1,4 +1,4 @@
-//! Sine, cosine and tangent in fixed point.
+//! Sine, cosine, tangent and arctangent in fixed point.
 //!
 //! fixel builds rotation and projection matrices from angles without any
 //! floating point, so the same angle gives the same matrix bits on a
@@ -126,9 +126,122 @@ pub fn to_radians(degrees: Fx) -> Fx {
     Fx::from_bits(v as i32)
 }
 
+/// `atan(2^-i)` in 2.30 radians, the CORDIC rotation angles.
+const ATAN_POW2_Q30: [i64; 31] = [
+    843_314_857,
+    497_837_829,
+    263_043_837,
+    133_525_159,
+    67_021_687,
+    33_543_516,
+    16_775_851,
+    8_388_437,
+    4_194_283,
+    2_097_149,
+    1_048_576,
+    524_288,
+    262_144,
+    131_072,
+    65_536,
+    32_768,
+    16_384,
+    8_192,
+    4_096,
+    2_048,
+    1_024,
+    512,
+    256,
+    128,
+    64,
+    32,
+    16,
+    8,
+    4,
+    2,
+    1,
+];
+
+/// pi in 2.30 fixed point.
+const PI_Q30: i64 = 3_373_259_426;
+
+/// The angle of the vector `(x, y)` (any common scale, |x|, |y| < 2^62) in
+/// 2.30 radians, in (-pi, pi]; 0 for the zero vector.
+///
+/// CORDIC vectoring: the vector is scaled so its larger coordinate has 31
+/// bits, turned into the right half-plane by a half turn if needed, then
+/// rotated towards the x axis by `+-atan(2^-i)`, `i = 0..31`, summing the
+/// angles. Error about 2^-27 rad.
+#[must_use]
+pub const fn atan2_q30(y: i64, x: i64) -> i64 {
+    if x == 0 && y == 0 {
+        return 0;
+    }
+    let m = if x.unsigned_abs() > y.unsigned_abs() { x.unsigned_abs() } else { y.unsigned_abs() };
+    // Bring the larger magnitude into [2^30, 2^31): CORDIC's gain (1.65)
+    // and the sum of two coordinates then stay below 2^33.
+    let lz = m.leading_zeros() as i32;
+    let (mut x, mut y) = if lz >= 33 { (x << (lz - 33), y << (lz - 33)) } else { (x >> (33 - lz), y >> (33 - lz)) };
+    let mut angle = 0i64;
+    if x < 0 {
+        angle = if y >= 0 { PI_Q30 } else { -PI_Q30 };
+        x = -x;
+        y = -y;
+    }
+    let mut i = 0;
+    while i < ATAN_POW2_Q30.len() {
+        let (dx, dy) = (y >> i, x >> i);
+        if y > 0 {
+            x += dx;
+            y -= dy;
+            angle += ATAN_POW2_Q30[i];
+        } else if y < 0 {
+            x -= dx;
+            y += dy;
+            angle -= ATAN_POW2_Q30[i];
+        }
+        i += 1;
+    }
+    angle
+}
+
+/// `atan2(y, x)`: the angle of the vector `(x, y)` in radians, in
+/// (-pi, pi], within one step of exact; 0 for `(0, 0)`.
+#[must_use]
+pub const fn atan2(y: Fx, x: Fx) -> Fx {
+    let a = atan2_q30(y.to_bits() as i64, x.to_bits() as i64);
+    Fx::from_bits(((a + (1 << 13)) >> 14) as i32)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn atan2_within_one_step_of_f64() {
+        let step = 1.0 / 65536.0;
+        let mut s = 0x1357_9bdfu32;
+        for k in 0..40_000 {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            let y = (s as i32) >> (k % 24);
+            let x = (s.rotate_left(11) as i32) >> ((k / 3) % 24);
+            let got = atan2(Fx::from_bits(y), Fx::from_bits(x)).to_num::<f64>();
+            let exact = (y as f64).atan2(x as f64);
+            let d = (got - exact).abs();
+            // -pi and pi are the same direction; (-pi, pi] picks pi.
+            assert!(
+                d <= step || (d - 2.0 * core::f64::consts::PI).abs() <= step,
+                "atan2({y}, {x}) = {got}, not {exact}"
+            );
+        }
+        let f = Fx::from_num;
+        assert_eq!(atan2(f(0.0), f(0.0)), Fx::ZERO);
+        assert_eq!(atan2(f(0.0), f(-3.0)), PI);
+        assert_eq!(atan2(f(-1.0), f(0.0)), -FRAC_PI_2);
+        assert_eq!(atan2(f(1.0), f(1.0)), FRAC_PI_4);
+        assert_eq!(atan2(Fx::MIN, Fx::MIN), Fx::from_num(-3.0 * core::f64::consts::FRAC_PI_4));
+    }
 
     #[test]
     fn constants_match_f64() {

@@ -18,6 +18,11 @@
 //! | [`lod`] | level of detail from screen-space derivatives |
 //! | [`sampler`] | [`Sampler`]: the above as one sampling state |
 //! | [`combine`] | texture and illumination: replace, modulate, decal |
+//! | [`procedural`], [`noise`] | `F(p) -> colour` textures: checker, stripes, value noise |
+//! | [`parametrize`] | planar, cylindrical, spherical and box mappings that give a mesh `u, v` |
+//! | [`cube`] | cube faces of a direction (box mapping, cube maps) |
+//! | [`environment`] | sphere and cube environment maps, indexed by the reflected view |
+//! | [`bump`] | height maps: bump mapping of normals, displacement of vertices, tangents |
 //!
 //! Texture coordinates: `u` across, `v` down the texel rows (`v = 0` is
 //! the first row of the slice), texel `(x, y)` covers
@@ -40,11 +45,17 @@
 //! ```
 
 pub mod address;
+pub mod bump;
 pub mod combine;
+pub mod cube;
+pub mod environment;
 pub mod filter;
 pub mod format;
 pub mod lod;
 pub mod mipmap;
+pub mod noise;
+pub mod parametrize;
+pub mod procedural;
 pub mod sampler;
 pub mod view;
 

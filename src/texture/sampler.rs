@@ -184,6 +184,17 @@ impl Sampler {
 
     #[inline(always)]
     fn bilinear<F: TexelFormat>(&self, t: &Texture<'_, F>, u: Fx, v: Fx) -> Rgba8888 {
+        let (texels, a, b) = self.bilinear_taps(t, u, v);
+        bilinear(texels, a, b)
+    }
+
+    /// The four texels of a bilinear sample `[c00, c10, c01, c11]`, each
+    /// through the addressing modes (or the border colour), and the weights
+    /// `a`, `b` of the right and lower neighbours in 1/256 (see
+    /// [`filter`](super::filter)), for filters that weigh them differently.
+    #[inline(always)]
+    #[must_use]
+    pub fn bilinear_taps<F: TexelFormat>(&self, t: &Texture<'_, F>, u: Fx, v: Fx) -> ([Rgba8888; 4], u32, u32) {
         let (au, av) = (t.axis_u(), t.axis_v());
         let (i0, a) = linear_texels(u, au.size());
         let (j0, b) = linear_texels(v, av.size());
@@ -193,7 +204,7 @@ impl Sampler {
             (Some(x), Some(y)) => t.fetch(x, y),
             _ => self.border,
         };
-        bilinear([at(x0, y0), at(x1, y0), at(x0, y1), at(x1, y1)], a, b)
+        ([at(x0, y0), at(x1, y0), at(x0, y1), at(x1, y1)], a, b)
     }
 }
 
