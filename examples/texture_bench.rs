@@ -7,15 +7,23 @@
 //! (clear + draw; the clear is also timed alone) and Mpix/s = fragments /
 //! time.
 //!
+//! Then the checkerboard floor of the texture goldens without mipmaps, with
+//! the nearest mip level, and trilinear with per-pixel and per-triangle
+//! level of detail.
+//!
 //! `... texture_bench once SCENE [frames]` draws one 320x240 scene
 //! (`gouraud`, `nearest`, `bilinear`, with `-sub16` for the subdivided
-//! mode) `frames` times and nothing else, for instruction counts under
-//! `valgrind --tool=callgrind` on a loaded machine where wall-clock time is
-//! noise.
+//! mode; `floor-nomip`, `floor-nearest-mip`, `floor-trilinear`,
+//! `floor-trilinear-triangle`) `frames` times and nothing else, for
+//! instruction counts under `valgrind --tool=callgrind` on a loaded
+//! machine where wall-clock time is noise.
 
+use fixel::math::{Angle, Mat4, Vec2, Vec3};
 use fixel::prelude::*;
 use fixel::scenes::{checker, sphere};
-use fixel::texture::{MipChain, Sampler, Texture};
+use fixel::shaders::{TextureShader, TexturedMesh};
+use fixel::texture::lod::LodMode;
+use fixel::texture::{mipmap, MipChain, Sampler, Texture, Typed};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -73,7 +81,66 @@ fn sphere_draw<'t, FS: FragmentShader<6, Color = Rgba8888> + 't>(
     }
 }
 
-fn once(scene: &str, frames: u32, texture: &MipChain<'_, fixel::texture::Typed<Rgba8888>>) {
+/// The floor of the texture goldens: 16 x 16 quads over x in -60..60,
+/// z in 2..-200, uv = (x, z) / 4, seen from (0, 1, 2) towards (0, 0.8, -10).
+fn floor_draw<'t>(
+    t: &'t mut Target,
+    chain: MipChain<'t, Typed<Rgba8888>>,
+    sampler: Sampler,
+    lod: LodMode,
+) -> impl FnMut() -> u32 + 't {
+    let n = 16;
+    let mut vertices = Vec::new();
+    for i in 0..=n {
+        let z = -200.0 + 202.0 * i as f32 / n as f32;
+        for j in 0..=n {
+            let x = -60.0 + 120.0 * j as f32 / n as f32;
+            vertices.push(MeshVertex::new(Vec3::from_f32(x, 0.0, z), Vec3::Y, Vec2::from_f32(x / 4.0, z / 4.0)));
+        }
+    }
+    let mut indices = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            let (a, b, c, d) = (i * (n + 1) + j, i * (n + 1) + j + 1, (i + 1) * (n + 1) + j, (i + 1) * (n + 1) + j + 1);
+            indices.extend([a, c, b, b, c, d].map(|k| k as u16));
+        }
+    }
+    let projection = Mat4::try_perspective_rh_gl(
+        Angle::from_degrees(fx(60.0)),
+        fixel::math::aspect_ratio(t.w, t.h),
+        fx(0.1),
+        fx(400.0),
+    )
+    .unwrap();
+    let view = Mat4::try_look_at_rh(Vec3::from_f32(0.0, 1.0, 2.0), Vec3::from_f32(0.0, 0.8, -10.0), Vec3::Y).unwrap();
+    let p = Pipeline::new(TexturedMesh { mvp: projection * view }, TextureShader::new(chain, sampler).with_lod(lod))
+        .with_state(RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE));
+    move || {
+        let mut fb = t.framebuffer();
+        fb.clear(Rgba8888::opaque(110, 160, 220));
+        let mut cache = VertexCache::<2, 32>::new();
+        p.draw_indexed_cached(&mut fb, &vertices, &indices, Topology::TriangleList, &mut cache)
+            .map_or(0, |s| s.fragments)
+    }
+}
+
+/// The floor's 64 x 64 checker (8-texel squares) with its mip levels.
+fn floor_texture() -> (Vec<Rgba8888>, Vec<Rgba8888>) {
+    let base: Vec<Rgba8888> = (0..64 * 64u32)
+        .map(|k| {
+            if ((k % 64 / 8) ^ (k / 64 / 8)) & 1 == 0 {
+                Rgba8888::opaque(240, 240, 240)
+            } else {
+                Rgba8888::opaque(30, 30, 30)
+            }
+        })
+        .collect();
+    let mut levels = vec![Rgba8888::TRANSPARENT; mipmap::levels_len(64, 64)];
+    mipmap::build_levels(&Texture::from_colors(&base, 64, 64).unwrap(), &mut levels).unwrap();
+    (base, levels)
+}
+
+fn once(scene: &str, frames: u32, texture: &MipChain<'_, Typed<Rgba8888>>) {
     let mut t = Target::new(320, 240);
     let mode =
         if scene.ends_with("-sub16") { Interpolation::Subdivided { every: 16 } } else { Interpolation::Perspective };
@@ -89,6 +156,18 @@ fn once(scene: &str, frames: u32, texture: &MipChain<'_, fixel::texture::Typed<R
         }
         "bilinear" => {
             let mut d = sphere_draw(&mut t, checker::sphere_shader(texture.clone(), Sampler::BILINEAR), mode);
+            (0..frames).for_each(|_| n = d());
+        }
+        floor if floor.starts_with("floor-") => {
+            let (base, levels) = floor_texture();
+            let chain = MipChain::new(Texture::from_colors(&base, 64, 64).unwrap(), &levels).unwrap();
+            let (sampler, lod) = match floor {
+                "floor-nomip" => (Sampler::BILINEAR, LodMode::PerPixel),
+                "floor-nearest-mip" => (Sampler::NEAREST_MIP, LodMode::PerPixel),
+                "floor-trilinear-triangle" => (Sampler::TRILINEAR, LodMode::PerTriangle),
+                _ => (Sampler::TRILINEAR, LodMode::PerPixel),
+            };
+            let mut d = floor_draw(&mut t, chain, sampler, lod);
             (0..frames).for_each(|_| n = d());
         }
         other => eprintln!("unknown scene {other}"),
@@ -134,5 +213,19 @@ fn main() {
             let bilinear = checker::sphere_shader(texture.clone(), Sampler::BILINEAR);
             row("textured-bilinear", time(frames, runs, sphere_draw(&mut t, bilinear, mode)));
         }
+    }
+
+    println!("\nfloor (320x240, 16x16 quads to the horizon, 64x64 checker, perspective-correct)");
+    let (base, levels) = floor_texture();
+    let chain = MipChain::new(Texture::from_colors(&base, 64, 64).unwrap(), &levels).unwrap();
+    let mut t = Target::new(320, 240);
+    for (name, sampler, lod) in [
+        ("bilinear, no mips", Sampler::BILINEAR, LodMode::PerPixel),
+        ("nearest mip, LOD per pixel", Sampler::NEAREST_MIP, LodMode::PerPixel),
+        ("trilinear, LOD per pixel", Sampler::TRILINEAR, LodMode::PerPixel),
+        ("trilinear, LOD per triangle", Sampler::TRILINEAR, LodMode::PerTriangle),
+    ] {
+        let (ms, n) = time(frames, runs, floor_draw(&mut t, chain.clone(), sampler, lod));
+        println!("{name:<32} {ms:>10.4} ms {:>8.1} Mpix/s  ({n} fragments)", n as f64 / ms / 1e3);
     }
 }

@@ -23,7 +23,7 @@ pub struct Fragment<'a, const N: usize> {
     /// The varyings interpolated at the pixel centre as the pipeline's
     /// [`Interpolation`](crate::raster::Interpolation) mode says.
     pub varyings: [Fx; N],
-    source: Option<(&'a Interpolants<N>, Cursor<N>)>,
+    source: Option<(&'a Interpolants<N>, &'a Cursor<N>)>,
 }
 
 impl<const N: usize> Fragment<'static, N> {
@@ -43,25 +43,36 @@ impl<'a, const N: usize> Fragment<'a, N> {
         front_facing: bool,
         varyings: [Fx; N],
         interp: &'a Interpolants<N>,
-        cursor: Cursor<N>,
+        cursor: &'a Cursor<N>,
     ) -> Self {
         Self { x, y, depth, front_facing, varyings, source: Some((interp, cursor)) }
     }
 
     /// The screen-space derivatives `(dv/dx, dv/dy)` of varying `i` at this
-    /// pixel, per pixel, exact for the interpolation mode in use (for
-    /// perspective-correct varyings they vary across the triangle). `None`
-    /// for fragments of lines and points, or when `i >= N`.
+    /// pixel, per pixel, for the interpolation mode in use (for
+    /// perspective-correct varyings they vary across the triangle: the
+    /// quotient rule with the pixel's reciprocal of `1/w`, within a step or
+    /// two of the exact value). `None` for fragments of lines and points, or
+    /// when `i >= N`.
     ///
     /// Computed on demand, so shaders that do not ask pay nothing; used for
     /// texture level-of-detail.
     #[must_use]
     pub fn derivatives(&self, i: usize) -> Option<(Fx, Fx)> {
-        if i >= N {
+        self.derivatives_of([i]).map(|[d]| d)
+    }
+
+    /// [`derivatives`](Self::derivatives) of several varyings at once (e.g.
+    /// `[u, v]` for a texture's level of detail): the perspective divide and
+    /// the barycentric derivatives are computed once for all of them. `None`
+    /// for fragments of lines and points, or when an index is `>= N`.
+    #[must_use]
+    pub fn derivatives_of<const K: usize>(&self, varyings: [usize; K]) -> Option<[(Fx, Fx); K]> {
+        if varyings.iter().any(|&i| i >= N) {
             return None;
         }
         let (interp, cursor) = self.source.as_ref()?;
-        Some(interp.derivatives(cursor, i))
+        Some(interp.derivatives(cursor, varyings))
     }
 
     /// The derivatives `(dv/dx, dv/dy)` of varying `i` interpolated

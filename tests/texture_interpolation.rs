@@ -48,15 +48,21 @@ fn sphere_fingerprint<FS: FragmentShader<6, Color = Rgba8888>>(
 }
 
 /// Fingerprints taken from the pipeline before the span-subdivided mode
-/// was added (commit dae6bb4): the varyings and the per-pixel derivatives of
-/// the three existing modes must stay bit-identical.
+/// was added (commit dae6bb4): the varyings of the three existing modes
+/// must stay bit-identical, and so must the derivatives of Linear and Flat.
+///
+/// The perspective derivatives were fingerprinted again after they changed
+/// from an exact long division (about 1000 instructions per call, 80% of a
+/// trilinear frame) to the per-pixel reciprocal the varyings use; they stay
+/// within the bound `raster::interpolate`'s tests check against the exact
+/// quotient rule (at most 1 step apart over half a million samples).
 #[test]
 fn existing_modes_are_unchanged() {
     let cases = [
-        (Interpolation::Perspective, 320, 240, 0xe80b_577c_ee25_5a78, 0xbc95_61f0_87a5_84ce),
+        (Interpolation::Perspective, 320, 240, 0xe80b_577c_ee25_5a78, 0x4b75_b87f_f7ee_9083),
         (Interpolation::Linear, 320, 240, 0x29d3_b94e_6800_6800, 0x193c_be3e_3670_75e3),
         (Interpolation::Flat, 320, 240, 0x02ae_55af_1738_974f, 0xa85f_923f_27d4_d1c1),
-        (Interpolation::Perspective, 640, 480, 0x4169_b80c_5920_12a5, 0xb0d0_b8ec_9b9a_04b1),
+        (Interpolation::Perspective, 640, 480, 0x4169_b80c_5920_12a5, 0x8fd3_9d7f_dcb0_e11f),
     ];
     for (mode, w, h, varyings, derivatives) in cases {
         let expected_fragments = if w == 320 { 25_709 } else { 102_915 };

@@ -304,29 +304,45 @@ impl<const N: usize> Interpolants<N> {
         Depth(value(c.z).clamp(0, u32::MAX as i64) as u32)
     }
 
-    /// `(d/dx, d/dy)` of varying `i` at the cursor, per pixel.
-    pub fn derivatives(&self, c: &Cursor<N>, i: usize) -> (Fx, Fx) {
+    /// `(d/dx, d/dy)` of varyings `idx` at the cursor, per pixel (indices
+    /// must be below `N`). The perspective modes share one reciprocal and
+    /// the barycentric derivatives between all the varyings asked for.
+    pub fn derivatives<const K: usize>(&self, c: &Cursor<N>, idx: [usize; K]) -> [(Fx, Fx); K] {
         let to_fx = |v: i64| Fx::from_bits(saturate_i32(value(v)));
         match self.kind {
-            Kind::Flat => (Fx::ZERO, Fx::ZERO),
-            Kind::Linear => (to_fx(self.planes[i].dx), to_fx(self.planes[i].dy)),
+            Kind::Flat => [(Fx::ZERO, Fx::ZERO); K],
+            Kind::Linear => idx.map(|i| (to_fx(self.planes[i].dx), to_fx(self.planes[i].dy))),
             Kind::Perspective | Kind::Subdivided => {
                 // lambda'_k = B_k / Q with B_k, Q linear:
-                // d lambda'_k = (dB_k Q - B_k dQ) / Q^2, then
-                // dv = d1 d lambda'_1 + d2 d lambda'_2.
-                let q = c.persp[2].max(1) as i128;
-                let d = |k: usize, dx: bool| -> i64 {
-                    let (db, dq) =
-                        if dx { (self.persp[k].dx, self.persp[2].dx) } else { (self.persp[k].dy, self.persp[2].dy) };
-                    let num = db as i128 * q - c.persp[k] as i128 * dq as i128;
-                    crate::math::wide::div_shift_round(num, q * q, BARY_BITS).map_or(0, crate::math::wide::saturate_i64)
+                // d lambda'_k = (dB_k Q - B_k dQ) / Q^2 = (dB_k - lambda'_k dQ) / Q,
+                // with 1/Q the reciprocal the varyings use (relative error
+                // below 2^-30), then dv = d1 d lambda'_1 + d2 d lambda'_2.
+                let q = (c.persp[2] >> BARY_BITS).max(1);
+                let r = Reciprocal::of(q as u64).unwrap_or(Reciprocal::ONE);
+                // y / q = y m / 2^s with s in [32, 95]: |y| <= 2^63 and m <= 2^32
+                // keep the product inside i128.
+                let (m, sh) = (r.mantissa() as i128, r.shift());
+                let one = 1i128 << BARY_BITS;
+                let sat = crate::math::wide::saturate_i64;
+                // lambda'_k (0.30, floored as for the varyings).
+                let l0 = (((c.persp[0] >> BARY_BITS) as i128 * m) >> (sh - BARY_BITS)).clamp(0, one);
+                let l1 = (((c.persp[1] >> BARY_BITS) as i128 * m) >> (sh - BARY_BITS)).clamp(0, one);
+                let d = |db: i64, dq: i64, l: i128| -> i128 {
+                    let num = sat(db as i128 - ((l * dq as i128) >> BARY_BITS)) as i128;
+                    sat((num * m + (1 << (sh - 1))) >> sh) as i128
                 };
-                let dv = |dx: bool| {
-                    let v =
-                        (d(0, dx) as i128 * self.d1[i] as i128 + d(1, dx) as i128 * self.d2[i] as i128) >> BARY_BITS;
-                    Fx::from_bits(saturate_i32(crate::math::wide::saturate_i64(v)))
+                let (p0, p1, pq) = (&self.persp[0], &self.persp[1], &self.persp[2]);
+                let dx = [d(p0.dx, pq.dx, l0), d(p1.dx, pq.dx, l1)];
+                let dy = [d(p0.dy, pq.dy, l0), d(p1.dy, pq.dy, l1)];
+                let dv = |i: usize, d: [i128; 2]| {
+                    let v = (d[0] * self.d1[i] as i128 + d[1] * self.d2[i] as i128) >> BARY_BITS;
+                    Fx::from_bits(saturate_i32(sat(v)))
                 };
-                (dv(true), dv(false))
+                let mut out = [(Fx::ZERO, Fx::ZERO); K];
+                for (o, &i) in out.iter_mut().zip(idx.iter()) {
+                    *o = (dv(i, dx), dv(i, dy));
+                }
+                out
             }
         }
     }
@@ -360,5 +376,75 @@ impl<const N: usize> Interpolants<N> {
             *o = Fx::from_bits(saturate_i32(self.a0[i] + value(off)));
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::Spans;
+    use crate::setup::{CullMode, FrontFace, WindowVertex};
+    use crate::target::PixelRect;
+
+    /// The quotient rule evaluated exactly (`i128` long division), the
+    /// reference for the reciprocal form used per pixel.
+    fn exact(it: &Interpolants<2>, c: &Cursor<2>, i: usize) -> (i64, i64) {
+        let q = c.persp[2].max(1) as i128;
+        let d = |k: usize, dx: bool| -> i64 {
+            let (db, dq) = if dx { (it.persp[k].dx, it.persp[2].dx) } else { (it.persp[k].dy, it.persp[2].dy) };
+            let num = db as i128 * q - c.persp[k] as i128 * dq as i128;
+            crate::math::wide::div_shift_round(num, q * q, BARY_BITS).map_or(0, crate::math::wide::saturate_i64)
+        };
+        let dv = |dx: bool| {
+            ((d(0, dx) as i128 * it.d1[i] as i128 + d(1, dx) as i128 * it.d2[i] as i128) >> BARY_BITS) as i64
+        };
+        (dv(true), dv(false))
+    }
+
+    #[test]
+    fn perspective_derivatives_match_the_exact_quotient_rule() {
+        let clip = PixelRect::new(0, 0, 256, 256).unwrap();
+        let mut s = 0x0bad_5eedu32;
+        let mut rnd = move |n: u32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s % n
+        };
+        let (mut worst, mut checked) = (0i64, 0u32);
+        for _ in 0..60 {
+            let w: [i32; 3] = core::array::from_fn(|_| rnd(40 << 16) as i32 + (1 << 13)); // 0.125 .. 40
+            let ratio = (w[0].max(w[1]).max(w[2]) / w[0].min(w[1]).min(w[2])) as i64 + 1;
+            let v: [WindowVertex<2>; 3] = core::array::from_fn(|k| {
+                let uv = [Fx::from_bits(rnd(1 << 23) as i32 - (1 << 22)), Fx::from_bits(rnd(1 << 17) as i32)];
+                let p = WindowVertex::new(rnd(256 * 256) as i32, rnd(256 * 256) as i32, crate::target::Depth(0), uv);
+                p.with_w(Fx::from_bits(w[k]))
+            });
+            let Some(t) = TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let it = Interpolants::new(&t, Interpolation::Perspective);
+            for span in Spans::new(&t) {
+                let mut c = it.start(t.barycentrics().at(span.x0, span.y), (span.x1 - span.x0) as u32);
+                for _ in span.x0..span.x1 {
+                    for i in 0..2 {
+                        let [(fx_, fy_)] = it.derivatives(&c, [i]);
+                        let (ex, ey) = exact(&it, &c, i);
+                        let err =
+                            |f: Fx, e: i64| (f.to_bits() as i64 - e.clamp(i32::MIN as i64, i32::MAX as i64)).abs();
+                        // One step of rounding plus the relative error of 1/Q: Q
+                        // loses its bits below 2^-30 (as for the varyings), and
+                        // Q >= 2^29 / (w_max / w_min) inside the triangle.
+                        let tol = |e: i64| 1 + e.abs() * ratio / (1 << 28);
+                        assert!(err(fx_, ex) <= tol(ex) && err(fy_, ey) <= tol(ey), "{fx_} {fy_} vs {ex} {ey}");
+                        worst = worst.max(err(fx_, ex)).max(err(fy_, ey));
+                        checked += 1;
+                    }
+                    it.step(&mut c);
+                }
+            }
+        }
+        assert!(checked > 50_000, "{checked}");
+        std::eprintln!("worst derivative difference: {worst} steps over {checked}");
     }
 }

@@ -41,7 +41,7 @@ where
         let mut x = span.x0;
         let blend = state.blend;
         let shade = |cur: &Cursor<N>, x: i32, depth| -> Option<FS::Color> {
-            let frag = Fragment::with_source(x, span.y, depth, front_facing, interp.varyings(cur), &interp, *cur);
+            let frag = Fragment::with_source(x, span.y, depth, front_facing, interp.varyings(cur), &interp, cur);
             shader.shade(&frag)
         };
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {

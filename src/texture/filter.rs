@@ -67,17 +67,22 @@ pub fn linear_texels(u: Fx, size: u32) -> (i32, u32) {
 
 /// The bilinear blend of `[c00, c10, c01, c11]` (`c10` is the right
 /// neighbour, `c01` the one below) with weights `a` (x) and `b` (y) in
-/// 1/256, each channel rounded to nearest.
+/// 1/256: each channel `round(sum w_ij c_ij / 2^16)` with
+/// `w = (256 - a)(256 - b), a (256 - b), (256 - a) b, a b` (summing to
+/// 2^16), rounded once.
 #[inline(always)]
 #[must_use]
 pub fn bilinear(c: [Rgba8888; 4], a: u32, b: u32) -> Rgba8888 {
     let (ia, ib) = (WEIGHT_ONE - a, WEIGHT_ONE - b);
     let w = [ia * ib, a * ib, ia * b, a * b];
-    let ch = |f: fn(&Rgba8888) -> u8| -> u8 {
-        let s = w[0] * f(&c[0]) as u32 + w[1] * f(&c[1]) as u32 + w[2] * f(&c[2]) as u32 + w[3] * f(&c[3]) as u32;
-        ((s + (1 << 15)) >> 16) as u8
+    let ch = |k: usize| -> u8 {
+        let mut s = 1u32 << 15;
+        for (t, w) in c.iter().zip(w) {
+            s += w * [t.r, t.g, t.b, t.a][k] as u32;
+        }
+        (s >> 16) as u8
     };
-    Rgba8888::new(ch(|c| c.r), ch(|c| c.g), ch(|c| c.b), ch(|c| c.a))
+    Rgba8888::new(ch(0), ch(1), ch(2), ch(3))
 }
 
 /// `c0 (1 - t) + c1 t` with `t` in 1/256, each channel rounded to nearest

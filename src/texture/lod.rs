@@ -17,7 +17,7 @@
 //!
 //! The derivatives come from the fragment ([`LodMode`]):
 //! [`LodMode::PerPixel`] (the default) uses
-//! [`Fragment::derivatives`], exact at every pixel for the interpolation
+//! [`Fragment::derivatives_of`], exact at every pixel for the interpolation
 //! mode; [`LodMode::PerTriangle`] uses [`Fragment::affine_derivatives`],
 //! one constant footprint per triangle (cheaper, and wrong where a
 //! triangle spans a large change of depth, such as a floor to the
@@ -38,7 +38,7 @@ pub const MIN_LOD: Fx = Fx::from_bits(-16 << 16);
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum LodMode {
     /// Per pixel, from the exact derivatives of the interpolated texture
-    /// coordinates ([`Fragment::derivatives`]).
+    /// coordinates ([`Fragment::derivatives_of`]).
     #[default]
     PerPixel,
     /// Per triangle, from the derivatives of the screen-linear
@@ -78,7 +78,10 @@ pub fn fragment_lod<const N: usize>(
     mode: LodMode,
 ) -> Option<Fx> {
     let (du, dv) = match mode {
-        LodMode::PerPixel => (f.derivatives(uv)?, f.derivatives(uv + 1)?),
+        LodMode::PerPixel => {
+            let [du, dv] = f.derivatives_of([uv, uv + 1])?;
+            (du, dv)
+        }
         LodMode::PerTriangle => (f.affine_derivatives(uv)?, f.affine_derivatives(uv + 1)?),
     };
     Some(lod_from_derivatives(du, dv, width, height))
