@@ -152,3 +152,29 @@ fn textures_from_static_memory() {
     let p = Texture::with_format(&INDICES, fixel::texture::Indexed8::new(&PALETTE), 2, 2).unwrap();
     assert_eq!((p.texel(0, 0), p.texel(1, 1)), (Some(A), Some(Rgba8888::BLACK)));
 }
+
+/// Texture alpha reaches the colour buffer as the fragment's alpha (what
+/// a blend mode will consume): replace keeps the texel's alpha, modulate
+/// multiplies it by the lit alpha, decal keeps the lit alpha.
+#[test]
+fn texture_alpha_is_the_fragment_alpha() {
+    use fixel::shaders::{LitColor, TextureShader};
+    use fixel::texture::{Combine, MipChain};
+    let texels = [Rgba8888::new(255, 0, 0, 64); 4];
+    let chain = MipChain::single(Texture::from_colors(&texels, 2, 2).unwrap());
+    // Varyings: u, v, then the lit colour: white with alpha 0.5.
+    let c = |x: f32, y: f32| {
+        ClipVertex::from_vec4(Vec4::from_f32(x, y, 0.0, 1.0), [fx(0.5), fx(0.5), fx(1.0), fx(1.0), fx(1.0), fx(0.5)])
+    };
+    let quad = [c(-1.0, -1.0), c(1.0, -1.0), c(1.0, 1.0), c(-1.0, -1.0), c(1.0, 1.0), c(-1.0, 1.0)];
+    // Replace: 64; modulate: 64 * 128 / 255 = 32.1; decal: the lit 128.
+    for (combine, expected) in [(Combine::Replace, 64), (Combine::Modulate, 32), (Combine::Decal, 128)] {
+        let mut px = [Rgba8888::TRANSPARENT; 16];
+        let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, 4, 4).unwrap());
+        let shader =
+            TextureShader::new(chain.clone(), Sampler::NEAREST).with_combine(combine).with_lit(LitColor::Rgba(2));
+        let p = Pipeline::new(PassThrough, shader);
+        assert_eq!(p.draw(&mut fb, &quad, Topology::TriangleList).unwrap().fragments, 16);
+        assert!(px.iter().all(|c| c.a == expected), "{combine:?}: {:?}", px[0]);
+    }
+}

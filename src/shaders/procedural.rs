@@ -65,7 +65,8 @@ impl<P: Procedural, const N: usize> FragmentShader<N> for ProceduralShader<P> {
     #[inline]
     fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
         let v = |i: usize| f.varyings.get(i).copied();
-        let p = Vec3::new(v(self.point)?, v(self.point + 1)?, v(self.point + 2)?);
+        let i = self.point;
+        let p = Vec3::new(v(i)?, v(i.saturating_add(1))?, v(i.saturating_add(2))?);
         Some(self.combine.apply(self.texture.color(p), self.lit.at(f)))
     }
 }

@@ -30,14 +30,15 @@ impl LitColor {
     #[must_use]
     pub fn at<const N: usize>(self, f: &Fragment<'_, N>) -> Rgba8888 {
         let ch = |i: usize| f.varyings.get(i).map_or(0, |v| unorm8(*v));
+        let next = |i: usize, k: usize| i.saturating_add(k);
         match self {
             Self::White => Rgba8888::WHITE,
             Self::Intensity(i) => {
                 let g = ch(i);
                 Rgba8888::opaque(g, g, g)
             }
-            Self::Rgb(i) => Rgba8888::opaque(ch(i), ch(i + 1), ch(i + 2)),
-            Self::Rgba(i) => Rgba8888::new(ch(i), ch(i + 1), ch(i + 2), ch(i + 3)),
+            Self::Rgb(i) => Rgba8888::opaque(ch(i), ch(next(i, 1)), ch(next(i, 2))),
+            Self::Rgba(i) => Rgba8888::new(ch(i), ch(next(i, 1)), ch(next(i, 2)), ch(next(i, 3))),
         }
     }
 }
@@ -105,7 +106,7 @@ impl<'a, F: TexelFormat> TextureShader<'a, F> {
     #[inline(always)]
     #[must_use]
     pub fn texel<const N: usize>(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
-        let (&u, &v) = (f.varyings.get(self.uv)?, f.varyings.get(self.uv + 1)?);
+        let (&u, &v) = (f.varyings.get(self.uv)?, f.varyings.get(self.uv.saturating_add(1))?);
         if !self.sampler.needs_lod() {
             return Some(self.sampler.sample_level(self.texture.base(), self.sampler.mag, u, v));
         }

@@ -137,13 +137,13 @@ pub fn tangents<I: Index>(vertices: &[MeshVertex], indices: &[I], out: &mut [Tan
         let [p0, p1, p2] = k.map(|i| vertices[i]);
         let (e1, e2) = (p1.position - p0.position, p2.position - p0.position);
         let (d1, d2) = (p1.uv - p0.uv, p2.uv - p0.uv);
-        let det = wide(d1.x, d2.y) - wide(d2.x, d1.y);
+        let det = wide(d1.x, d2.y).saturating_sub(wide(d2.x, d1.y));
         if det == 0 {
             continue;
         }
         let sign = det.signum();
         let combine = |a: Vec3, ka: Fx, b: Vec3, kb: Fx| {
-            let c = |x: Fx, y: Fx| Fx64::from_bits(sign * (wide(x, ka) - wide(y, kb)));
+            let c = |x: Fx, y: Fx| Fx64::from_bits(wide(x, ka).saturating_sub(wide(y, kb)).saturating_mul(sign));
             DVec3::new(c(a.x, b.x), c(a.y, b.y), c(a.z, b.z))
         };
         let Some(t) = combine(e1, d2.y, e2, d1.y).try_normalize() else { continue };

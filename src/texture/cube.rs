@@ -65,7 +65,7 @@ impl CubeFace {
     /// The face `d` points at (its major axis).
     #[must_use]
     pub fn of(d: Vec3) -> Self {
-        let (x, y, z) = (d.x.abs(), d.y.abs(), d.z.abs());
+        let (x, y, z) = (d.x.to_bits().unsigned_abs(), d.y.to_bits().unsigned_abs(), d.z.to_bits().unsigned_abs());
         if x >= y && x >= z {
             if d.x >= Fx::ZERO {
                 Self::PosX
@@ -117,10 +117,10 @@ impl CubeFace {
     pub fn direction(self, s: Fx, t: Fx) -> Vec3 {
         let mut c = [Fx::ZERO; 3];
         let [m, sa, ta] = self.axes();
-        let put = |c: &mut [Fx; 3], (i, sign): SignedAxis, v: Fx| c[i] = if sign > 0 { v } else { -v };
+        let put = |c: &mut [Fx; 3], (i, sign): SignedAxis, v: Fx| c[i] = if sign > 0 { v } else { v.saturating_neg() };
         put(&mut c, m, Fx::ONE);
-        put(&mut c, sa, Fx::from_bits((2 * s.to_bits()).saturating_sub(1 << 16)));
-        put(&mut c, ta, Fx::from_bits((2 * t.to_bits()).saturating_sub(1 << 16)));
+        put(&mut c, sa, Fx::from_bits(s.to_bits().saturating_mul(2).saturating_sub(1 << 16)));
+        put(&mut c, ta, Fx::from_bits(t.to_bits().saturating_mul(2).saturating_sub(1 << 16)));
         Vec3::new(c[0], c[1], c[2])
     }
 }

@@ -55,8 +55,9 @@ pub fn sphere_map_uv(r: Vec3) -> (Fx, Fx) {
 /// `n = (x, y, sqrt(1 - x^2 - y^2))`, `r = 2 n_z n - (0, 0, 1)`.
 #[must_use]
 pub fn sphere_map_direction(u: Fx, v: Fx) -> Option<Vec3> {
-    let x = 2 * u.to_bits() as i64 - (1 << 16);
-    let y = (1 << 16) - 2 * v.to_bits() as i64;
+    let (u, v) = (u.to_bits().clamp(0, 1 << 16) as i64, v.to_bits().clamp(0, 1 << 16) as i64);
+    let x = 2 * u - (1 << 16);
+    let y = (1 << 16) - 2 * v;
     let rest = (1i64 << 32) - x * x - y * y;
     if rest < 0 {
         return None;

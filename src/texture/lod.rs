@@ -79,10 +79,10 @@ pub fn fragment_lod<const N: usize>(
 ) -> Option<Fx> {
     let (du, dv) = match mode {
         LodMode::PerPixel => {
-            let [du, dv] = f.derivatives_of([uv, uv + 1])?;
+            let [du, dv] = f.derivatives_of([uv, uv.saturating_add(1)])?;
             (du, dv)
         }
-        LodMode::PerTriangle => (f.affine_derivatives(uv)?, f.affine_derivatives(uv + 1)?),
+        LodMode::PerTriangle => (f.affine_derivatives(uv)?, f.affine_derivatives(uv.saturating_add(1))?),
     };
     Some(lod_from_derivatives(du, dv, width, height))
 }

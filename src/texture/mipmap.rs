@@ -207,6 +207,16 @@ mod tests {
         assert_eq!(levels_len(8, 2), 4 + 2 + 1);
     }
 
+    #[cfg(feature = "alloc")]
+    #[test]
+    fn the_alloc_builder_equals_the_slice_builder() {
+        let d: std::vec::Vec<Rgba8888> = (0..48u32).map(|k| Rgba8888::new(k as u8 * 5, 7, 9, 255)).collect();
+        let base = Texture::from_colors(&d, 8, 6).unwrap();
+        let mut out = std::vec![Rgba8888::TRANSPARENT; levels_len(8, 6)];
+        build_levels(&base, &mut out).unwrap();
+        assert_eq!(build_levels_vec(&base), out);
+    }
+
     #[test]
     fn odd_sizes_cover_every_base_texel_once() {
         // 5 x 3 base with one "hot" texel: each level keeps its exact share.

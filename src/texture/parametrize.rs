@@ -83,11 +83,11 @@ impl Planar {
             let k = checked_div(Fx::ONE, size)?;
             let mut c = [Fx::ZERO; 4];
             if flip {
-                c[axis] = -k;
+                c[axis] = k.saturating_neg();
                 c[3] = crate::math::fixed_point::mul(hi[axis], k);
             } else {
                 c[axis] = k;
-                c[3] = -crate::math::fixed_point::mul(lo[axis], k);
+                c[3] = crate::math::fixed_point::mul(lo[axis], k).saturating_neg();
             }
             Some(Vec4::new(c[0], c[1], c[2], c[3]))
         };
@@ -133,7 +133,7 @@ impl Parametrization for Spherical {
     fn uv(&self, p: Vec3, _: Vec3) -> Vec2 {
         let d = p - self.centre;
         let (x, z) = (d.x.to_bits() as i64, d.z.to_bits() as i64);
-        let r = isqrt_u64((x * x + z * z) as u64) as i64; // |(x, z)| in raw units
+        let r = isqrt_u64(x.unsigned_abs().pow(2) + z.unsigned_abs().pow(2)) as i64; // |(x, z)|, raw; < 2^63 as |x|, |z| <= 2^31
         let theta = atan2_q30(r, d.y.to_bits() as i64); // in [0, pi]
         Vec2::new(longitude(d.x, d.z), Fx::from_bits(angle_to_fx(theta, INV_PI_Q32)))
     }

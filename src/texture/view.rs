@@ -61,7 +61,7 @@ impl<'a, F: TexelFormat> Texture<'a, F> {
     /// not exactly what the size needs.
     pub fn with_format(data: &'a [F::Element], format: F, width: u32, height: u32) -> Result<Self, Error> {
         check_dims(width, height, width as usize)?;
-        let expected = width as usize * height as usize * F::ELEMENTS;
+        let expected = (width as usize * height as usize).checked_mul(F::ELEMENTS).ok_or(Error::InvalidDimensions)?;
         if data.len() != expected {
             return Err(Error::BufferSize { expected, actual: data.len() });
         }
@@ -79,7 +79,11 @@ impl<'a, F: TexelFormat> Texture<'a, F> {
         stride: usize,
     ) -> Result<Self, Error> {
         check_dims(width, height, stride)?;
-        let expected = (stride * (height as usize - 1) + width as usize) * F::ELEMENTS;
+        let expected = stride
+            .checked_mul(height as usize - 1)
+            .and_then(|n| n.checked_add(width as usize))
+            .and_then(|n| n.checked_mul(F::ELEMENTS))
+            .ok_or(Error::InvalidDimensions)?;
         if data.len() < expected {
             return Err(Error::BufferSize { expected, actual: data.len() });
         }
