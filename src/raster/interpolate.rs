@@ -20,20 +20,21 @@
 //! The span-subdivided mode ([`Interpolation::Subdivided`]) does that
 //! divide only at the first pixel of every run of `every` pixels and at
 //! the span's last pixel, and steps the barycentrics `lambda'_k` linearly in
-//! between (the classic software-renderer trade, lecture 8's
-//! perspective-correct interpolation "every N pixels"). Both ends of a run
+//! between (the classic software-renderer trade-off; the divide itself is
+//! lecture 8's perspective-correct interpolation). Both ends of a run
 //! are exact, so the error is that of linear interpolation of the
 //! hyperbola `f = B / Q` between two exact samples `n <= every` pixels
 //! apart: `|err| <= n^2 / 8 max |f''|`, and with `f'' = -2 (Q'/Q) f'`
 //! (`B`, `Q` affine in x, `Q = 1/w`),
 //!
 //! ```text
-//! |v_subdivided - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 1 step)
+//! |v_subdivided - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 2 steps)
 //! ```
 //!
 //! over the run, where `w_x / w` is the relative change of clip `w` from one
 //! pixel to the next and `v_x` the perspective-correct varying's change per
-//! pixel. Pixels at the start of a run are bit-identical to
+//! pixel; the 2 steps are the rounding of either result. Pixels at the
+//! start of a run (and at the end of a span) are bit-identical to
 //! [`Interpolation::Perspective`], so `every = 1` is exactly that mode.
 
 use crate::math::fixed_point::saturate_i32;
@@ -56,7 +57,7 @@ pub enum Interpolation {
     /// two exact samples at most `every` pixels apart, lecture 8):
     ///
     /// ```text
-    /// |v - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 1 step)
+    /// |v - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 2 steps)
     /// ```
     ///
     /// with the maxima over the run, `w_x / w` the relative change of clip
