@@ -61,18 +61,47 @@ impl<'a, const N: usize> Fragment<'a, N> {
     }
 
     /// The screen-space derivatives `(dv/dx, dv/dy)` of varying `i` at this
-    /// pixel, per pixel, exact for the interpolation mode in use (for
-    /// perspective-correct varyings they vary across the triangle). `None`
-    /// for fragments of lines and points, or when `i >= N`.
+    /// pixel, per pixel, for the interpolation mode in use (for
+    /// perspective-correct varyings they vary across the triangle: the
+    /// quotient rule with the pixel's reciprocal of `1/w`, within a step or
+    /// two of the exact value). `None` for fragments of lines and points, or
+    /// when `i >= N`.
     ///
     /// Computed on demand, so shaders that do not ask pay nothing; used for
     /// texture level-of-detail.
     #[must_use]
     pub fn derivatives(&self, i: usize) -> Option<(Fx, Fx)> {
+        self.derivatives_of([i]).map(|[d]| d)
+    }
+
+    /// [`derivatives`](Self::derivatives) of several varyings at once (e.g.
+    /// `[u, v]` for a texture's level of detail): the perspective divide and
+    /// the barycentric derivatives are computed once for all of them. `None`
+    /// for fragments of lines and points, or when an index is `>= N`.
+    #[must_use]
+    pub fn derivatives_of<const K: usize>(&self, varyings: [usize; K]) -> Option<[(Fx, Fx); K]> {
+        if varyings.iter().any(|&i| i >= N) {
+            return None;
+        }
+        let mut out = [(Fx::ZERO, Fx::ZERO); K];
+        self.source?.at_all(self.x, self.y, &varyings, &mut out);
+        Some(out)
+    }
+
+    /// The derivatives `(dv/dx, dv/dy)` of varying `i` interpolated
+    /// linearly in screen space across the whole triangle: the same for
+    /// every fragment of a triangle (the cheap, per-triangle approximation
+    /// of [`derivatives`](Self::derivatives), used for per-triangle texture
+    /// level-of-detail; equal to it in
+    /// [`Interpolation::Linear`](crate::raster::Interpolation::Linear)
+    /// mode, zero in the flat one). Four products, no division. `None` for
+    /// fragments of lines and points, or when `i >= N`.
+    #[must_use]
+    pub fn affine_derivatives(&self, i: usize) -> Option<(Fx, Fx)> {
         if i >= N {
             return None;
         }
-        Some(self.source?.at(self.x, self.y, i))
+        Some(self.source?.affine(i))
     }
 }
 

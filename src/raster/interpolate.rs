@@ -33,6 +33,25 @@
 //!   quotient as `(a/w) / (1/w)`, with every intermediate bounded by the
 //!   vertex values.
 //!
+//! - **Span-subdivided perspective** ([`SubdividedVaryings`]) does that
+//!   divide only at the first pixel of every run of `every` pixels and at
+//!   the span's last pixel, and steps `lambda'_k` linearly in between (the
+//!   classic software-renderer trade-off). Both ends of a run are exact, so
+//!   the error is that of linear interpolation of the hyperbola `f = B / Q`
+//!   between two exact samples `n <= every` pixels apart: `|err| <= n^2 / 8
+//!   max |f''|`, and with `f'' = -2 (Q'/Q) f'` (`B`, `Q` affine in x,
+//!   `Q = 1/w`),
+//!
+//!   ```text
+//!   |v_subdivided - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 2 steps)
+//!   ```
+//!
+//!   over the run, where `w_x / w` is the relative change of clip `w` from
+//!   one pixel to the next and `v_x` the perspective-correct varying's
+//!   change per pixel; the 2 steps are the rounding of either result.
+//!   Pixels at the start of a run (and at the end of a span) are
+//!   bit-identical to the perspective mode.
+//!
 //! Each mode is a type implementing [`Varyings`], so the span loop is
 //! compiled once per mode with nothing but that mode's work in it.
 
@@ -47,6 +66,26 @@ pub enum Interpolation {
     /// Perspective-correct: linear in eye space (the default).
     #[default]
     Perspective,
+    /// Perspective-correct at the first pixel of every run of `every`
+    /// pixels of a span and at the span's last pixel, linear in screen space
+    /// in between: one division per `every` pixels instead of one per pixel.
+    ///
+    /// Error bound (linear interpolation of the hyperbola `B/Q` between
+    /// two exact samples at most `every` pixels apart, lecture 8):
+    ///
+    /// ```text
+    /// |v - v_perspective| <= every^2 / 4 * max |w_x / w| * max |v_x|  (+ 2 steps)
+    /// ```
+    ///
+    /// with the maxima over the run, `w_x / w` the relative change of clip
+    /// `w` per pixel and `v_x` the varying's change per pixel. Run starts
+    /// and span ends are bit-identical to [`Interpolation::Perspective`];
+    /// `every` of 0 or 1 is that mode; 8 or 16 are the usual choices.
+    /// Derivatives are those of the exact perspective-correct varyings.
+    Subdivided {
+        /// Pixels between exact divides (1..=65535).
+        every: u16,
+    },
     /// Linear in screen space (`noperspective`); cheaper, and the notes'
     /// affine texture distortion.
     Linear,
@@ -95,31 +134,55 @@ impl DepthPlane {
 }
 
 /// One interpolation mode: how varyings are set up per triangle, started
-/// per span, stepped per pixel and read.
+/// per span, stepped per pixel and read. Each mode's planes come from an
+/// inherent `new(&TriangleSetup)`.
 pub(crate) trait Varyings<const N: usize>: Sized {
     /// The per-pixel state.
     type Acc: Copy;
-    /// The mode's planes for triangle `t`.
-    fn new(t: &TriangleSetup<N>) -> Self;
     /// The state at barycentrics `l`.
     fn start(&self, l: (i64, i64)) -> Self::Acc;
+    /// The state at barycentrics `l`, the first pixel of a span of `len`
+    /// pixels (modes that look ahead along the span use `len`; the others
+    /// are [`start`](Self::start)).
+    #[inline(always)]
+    fn start_span(&self, l: (i64, i64), len: u32) -> Self::Acc {
+        let _ = len;
+        self.start(l)
+    }
     /// One pixel to the right.
     fn step(&self, acc: &mut Self::Acc);
     /// The varyings.
     fn value(&self, acc: &Self::Acc) -> [Fx; N];
     /// `(d/dx, d/dy)` of varying `i` at barycentrics `l`, per pixel.
     fn derivatives(&self, l: (i64, i64), i: usize) -> (Fx, Fx);
+    /// [`derivatives`](Self::derivatives) of the varyings `idx` into `out`
+    /// (as many as the shorter of the two); modes with a per-pixel divide
+    /// share it between them.
+    fn derivatives_of(&self, l: (i64, i64), idx: &[usize], out: &mut [(Fx, Fx)]) {
+        for (o, &i) in out.iter_mut().zip(idx) {
+            *o = self.derivatives(l, i);
+        }
+    }
+    /// `(d/dx, d/dy)` of varying `i` interpolated linearly in screen space
+    /// through the three vertex values: one value per triangle (equal to
+    /// [`derivatives`](Self::derivatives) in the linear mode, zero in the
+    /// flat one).
+    fn affine_derivatives(&self, bary: &Barycentrics, i: usize) -> (Fx, Fx);
 }
 
 /// Flat shading: the provoking vertex's varyings everywhere.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FlatVaryings<const N: usize>([Fx; N]);
 
-impl<const N: usize> Varyings<N> for FlatVaryings<N> {
-    type Acc = ();
-    fn new(t: &TriangleSetup<N>) -> Self {
+impl<const N: usize> FlatVaryings<N> {
+    /// The provoking vertex's varyings of `t`.
+    pub fn new(t: &TriangleSetup<N>) -> Self {
         Self(*t.flat_varyings())
     }
+}
+
+impl<const N: usize> Varyings<N> for FlatVaryings<N> {
+    type Acc = ();
     #[inline(always)]
     fn start(&self, _: (i64, i64)) {}
     #[inline(always)]
@@ -129,6 +192,9 @@ impl<const N: usize> Varyings<N> for FlatVaryings<N> {
         self.0
     }
     fn derivatives(&self, _: (i64, i64), _: usize) -> (Fx, Fx) {
+        (Fx::ZERO, Fx::ZERO)
+    }
+    fn affine_derivatives(&self, _: &Barycentrics, _: usize) -> (Fx, Fx) {
         (Fx::ZERO, Fx::ZERO)
     }
 }
@@ -146,10 +212,9 @@ pub(crate) struct LinearVaryings<const N: usize> {
     dx: [i32; N],
 }
 
-impl<const N: usize> Varyings<N> for LinearVaryings<N> {
-    type Acc = [i32; N];
-
-    fn new(t: &TriangleSetup<N>) -> Self {
+impl<const N: usize> LinearVaryings<N> {
+    /// The planes of `t`'s varyings and their shared exponent.
+    pub fn new(t: &TriangleSetup<N>) -> Self {
         let v = t.vertices();
         let zero = t.plane([0; 3]);
         let mut planes = [zero; N];
@@ -168,6 +233,10 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         }
         Self { planes, down, out: 30 - down, dx }
     }
+}
+
+impl<const N: usize> Varyings<N> for LinearVaryings<N> {
+    type Acc = [i32; N];
 
     #[inline(always)]
     fn start(&self, l: (i64, i64)) -> [i32; N] {
@@ -194,6 +263,10 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
     fn derivatives(&self, _: (i64, i64), i: usize) -> (Fx, Fx) {
         self.planes.get(i).map_or((Fx::ZERO, Fx::ZERO), |p| (to_fx(p.dx), to_fx(p.dy)))
     }
+
+    fn affine_derivatives(&self, _: &Barycentrics, i: usize) -> (Fx, Fx) {
+        self.derivatives((0, 0), i)
+    }
 }
 
 /// Perspective-correct varyings via perspective-correct barycentrics.
@@ -207,29 +280,8 @@ pub(crate) struct PerspectiveVaryings<const N: usize> {
 }
 
 impl<const N: usize> PerspectiveVaryings<N> {
-    /// `(lambda'_1, lambda'_2)` in 0.30 from the accumulators.
-    #[inline(always)]
-    fn lambdas(acc: &[i64; 3]) -> (i64, i64) {
-        let q = (acc[2] >> BARY_BITS).max(1) as u64;
-        let r = Reciprocal::of(q).unwrap_or(Reciprocal::ONE);
-        // b < 2^31 and the mantissa <= 2^32: the product fits a u64.
-        let s = r.shift() - BARY_BITS;
-        let div = |b: i64| -> i64 {
-            let b = (b >> BARY_BITS).max(0) as u64;
-            if s >= 64 {
-                0
-            } else {
-                ((b * r.mantissa()) >> s) as i64
-            }
-        };
-        (div(acc[0]), div(acc[1]))
-    }
-}
-
-impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
-    type Acc = [i64; 3];
-
-    fn new(t: &TriangleSetup<N>) -> Self {
+    /// The `b1`, `b2`, `q` planes of `t` and its vertex values.
+    pub fn new(t: &TriangleSetup<N>) -> Self {
         let v = t.vertices();
         let q = t.inv_w_normalised();
         let planes = [t.plane([0, q[1], 0]), t.plane([0, 0, q[2]]), t.plane(q)];
@@ -242,6 +294,75 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
         }
         Self { planes, a0, d1, d2 }
     }
+
+    /// The reciprocal of `q` (0.30) for accumulators `acc`.
+    #[inline(always)]
+    fn reciprocal(acc: &[i64; 3]) -> Reciprocal {
+        let q = (acc[2] >> BARY_BITS).max(1) as u64;
+        Reciprocal::of(q).unwrap_or(Reciprocal::ONE)
+    }
+
+    /// `(lambda'_1, lambda'_2)` in 0.30 from the accumulators.
+    #[inline(always)]
+    fn lambdas(acc: &[i64; 3]) -> (i64, i64) {
+        let r = Self::reciprocal(acc);
+        // b < 2^31 and the mantissa <= 2^32: the product fits a u64.
+        let s = r.shift() - BARY_BITS;
+        let div = |b: i64| -> i64 {
+            let b = (b >> BARY_BITS).max(0) as u64;
+            if s >= 64 {
+                0
+            } else {
+                ((b * r.mantissa()) >> s) as i64
+            }
+        };
+        (div(acc[0]), div(acc[1]))
+    }
+
+    /// The varyings `a_0 + l1 (a_1 - a_0) + l2 (a_2 - a_0)` for
+    /// perspective-correct barycentrics `l1, l2` in 0.30.
+    #[inline(always)]
+    fn at_lambdas(&self, l1: i64, l2: i64) -> [Fx; N] {
+        let mut out = [Fx::ZERO; N];
+        for (i, o) in out.iter_mut().enumerate() {
+            let off = l1.wrapping_mul(self.d1[i]).wrapping_add(l2.wrapping_mul(self.d2[i]));
+            let v = self.a0[i] + ((off + HALF) >> BARY_BITS);
+            *o = Fx::from_bits(v.clamp(i32::MIN as i64, i32::MAX as i64) as i32);
+        }
+        out
+    }
+
+    /// `(d lambda'_1, d lambda'_2)` in x and in y (0.30) at accumulators
+    /// `acc`: with `lambda'_k = B_k / Q` and `B_k`, `Q` linear, the quotient
+    /// rule `d lambda'_k = (dB_k Q - B_k dQ) / Q^2 = (dB_k - lambda'_k dQ) / Q`,
+    /// the `1/Q` being the reciprocal the varyings use (relative error below
+    /// 2^-30): one reciprocal and eight products for all the varyings.
+    fn lambda_derivatives(&self, acc: &[i64; 3]) -> [[i128; 2]; 2] {
+        let r = Self::reciprocal(acc);
+        // y / q = y m / 2^s with s in [32, 95]: |y| <= 2^63 and m <= 2^32
+        // keep every product inside i128.
+        let (m, sh) = (r.mantissa() as i128, r.shift());
+        let sat = crate::math::wide::saturate_i64;
+        let lam = |b: i64| (((b >> BARY_BITS) as i128 * m) >> (sh - BARY_BITS)).clamp(0, ONE as i128);
+        let l = [lam(acc[0]), lam(acc[1])];
+        let d = |db: i64, dq: i64, l: i128| -> i128 {
+            let num = sat(db as i128 - ((l * dq as i128) >> BARY_BITS)) as i128;
+            sat((num * m + (1 << (sh - 1))) >> sh) as i128
+        };
+        let [p1, p2, pq] = &self.planes;
+        [[d(p1.dx, pq.dx, l[0]), d(p2.dx, pq.dx, l[1])], [d(p1.dy, pq.dy, l[0]), d(p2.dy, pq.dy, l[1])]]
+    }
+
+    /// Varying `i`'s derivative from the barycentric ones:
+    /// `dv = d1 d lambda'_1 + d2 d lambda'_2`.
+    fn chain(&self, i: usize, d: [i128; 2]) -> Fx {
+        let v = (d[0] * self.d1[i] as i128 + d[1] * self.d2[i] as i128) >> BARY_BITS;
+        Fx::from_bits(crate::math::fixed_point::saturate_i32(crate::math::wide::saturate_i64(v)))
+    }
+}
+
+impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
+    type Acc = [i64; 3];
 
     #[inline(always)]
     fn start(&self, l: (i64, i64)) -> [i64; 3] {
@@ -257,46 +378,164 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
 
     #[inline(always)]
     fn value(&self, acc: &[i64; 3]) -> [Fx; N] {
-        let mut out = [Fx::ZERO; N];
         if N == 0 {
-            return out;
+            return [Fx::ZERO; N];
         }
         let (l1, l2) = Self::lambdas(acc);
-        for (i, o) in out.iter_mut().enumerate() {
-            let off = l1.wrapping_mul(self.d1[i]).wrapping_add(l2.wrapping_mul(self.d2[i]));
-            let v = self.a0[i] + ((off + HALF) >> BARY_BITS);
-            *o = Fx::from_bits(v.clamp(i32::MIN as i64, i32::MAX as i64) as i32);
-        }
-        out
+        self.at_lambdas(l1, l2)
     }
 
     fn derivatives(&self, l: (i64, i64), i: usize) -> (Fx, Fx) {
+        let mut out = [(Fx::ZERO, Fx::ZERO)];
+        self.derivatives_of(l, &[i], &mut out);
+        out[0]
+    }
+
+    fn derivatives_of(&self, l: (i64, i64), idx: &[usize], out: &mut [(Fx, Fx)]) {
+        let [dx, dy] = self.lambda_derivatives(&self.start(l));
+        for (o, &i) in out.iter_mut().zip(idx) {
+            *o = if i < N { (self.chain(i, dx), self.chain(i, dy)) } else { (Fx::ZERO, Fx::ZERO) };
+        }
+    }
+
+    fn affine_derivatives(&self, bary: &Barycentrics, i: usize) -> (Fx, Fx) {
         if i >= N {
             return (Fx::ZERO, Fx::ZERO);
         }
-        // lambda'_k = B_k / Q with B_k, Q linear:
-        // d lambda'_k = (dB_k Q - B_k dQ) / Q^2, then
-        // dv = d1 d lambda'_1 + d2 d lambda'_2.
-        let b = [self.planes[0].at(l), self.planes[1].at(l)];
-        let q = self.planes[2].at(l).max(1) as i128;
-        let d = |k: usize, dx: bool| -> i64 {
-            let p = &self.planes;
-            let (db, dq) = if dx { (p[k].dx, p[2].dx) } else { (p[k].dy, p[2].dy) };
-            let num = db as i128 * q - b[k] as i128 * dq as i128;
-            crate::math::wide::div_shift_round(num, q * q, BARY_BITS).map_or(0, crate::math::wide::saturate_i64)
+        let slope = |(s1, s2): (i64, i64)| {
+            let v = s1.saturating_mul(self.d1[i]).saturating_add(s2.saturating_mul(self.d2[i]));
+            to_fx(v)
         };
-        let dv = |dx: bool| {
-            let v = (d(0, dx) as i128 * self.d1[i] as i128 + d(1, dx) as i128 * self.d2[i] as i128) >> BARY_BITS;
-            Fx::from_bits(crate::math::fixed_point::saturate_i32(crate::math::wide::saturate_i64(v)))
+        (slope(bary.step_x()), slope(bary.step_y()))
+    }
+}
+
+/// Extra fractional bits of the stepped barycentrics of the subdivided mode
+/// (on top of [`BARY_BITS`]), so `every` steps of a rounded increment stay
+/// far below one step of the result.
+const STEP_BITS: u32 = 16;
+
+/// Span-subdivided perspective-correct varyings: exact at run starts and
+/// span ends, barycentrics stepped linearly between.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SubdividedVaryings<const N: usize> {
+    exact: PerspectiveVaryings<N>,
+    every: u32,
+}
+
+/// The per-pixel state of [`SubdividedVaryings`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RunAcc {
+    /// The exact accumulators, stepped every pixel: they give the next
+    /// run's start.
+    exact: [i64; 3],
+    /// The run's linearly stepped `(lambda'_1, lambda'_2)` in
+    /// `BARY_BITS + STEP_BITS` fractional bits, and their step.
+    run: [i64; 2],
+    run_dx: [i64; 2],
+    /// Pixels left in the run and in the span after the current one.
+    run_left: u32,
+    span_left: u32,
+}
+
+impl<const N: usize> SubdividedVaryings<N> {
+    /// The planes of `t`, divided exactly every `every` pixels (0 counts as
+    /// 1).
+    pub fn new(t: &TriangleSetup<N>, every: u16) -> Self {
+        Self { exact: PerspectiveVaryings::new(t), every: every.max(1) as u32 }
+    }
+
+    /// Starts a run at the cursor's pixel, exact there and at its end
+    /// `min(every, span_left)` pixels on (never past the span, so both
+    /// samples are inside the triangle).
+    #[inline(never)]
+    fn begin_run(&self, c: &mut RunAcc) {
+        let (l1, l2) = PerspectiveVaryings::<N>::lambdas(&c.exact);
+        c.run = [l1 << STEP_BITS, l2 << STEP_BITS];
+        let n = c.span_left.min(self.every);
+        c.run_left = n;
+        if n == 0 {
+            c.run_dx = [0; 2];
+            return;
+        }
+        let mut end = c.exact;
+        for (e, p) in end.iter_mut().zip(self.exact.planes.iter()) {
+            *e = e.wrapping_add(p.dx.wrapping_mul(n as i64));
+        }
+        let (e1, e2) = PerspectiveVaryings::<N>::lambdas(&end);
+        // |e - l| <= 2^31, so the shifted difference fits easily.
+        c.run_dx = [((e1 - l1) << STEP_BITS) / n as i64, ((e2 - l2) << STEP_BITS) / n as i64];
+    }
+}
+
+impl<const N: usize> Varyings<N> for SubdividedVaryings<N> {
+    type Acc = RunAcc;
+
+    #[inline(always)]
+    fn start(&self, l: (i64, i64)) -> RunAcc {
+        // Without the span's length every pixel is a run's last: exact.
+        self.start_span(l, 0)
+    }
+
+    #[inline(always)]
+    fn start_span(&self, l: (i64, i64), len: u32) -> RunAcc {
+        let mut c = RunAcc {
+            exact: self.exact.start(l),
+            run: [0; 2],
+            run_dx: [0; 2],
+            run_left: 0,
+            span_left: len.saturating_sub(1),
         };
-        (dv(true), dv(false))
+        if N > 0 {
+            self.begin_run(&mut c);
+        }
+        c
+    }
+
+    #[inline(always)]
+    fn step(&self, c: &mut RunAcc) {
+        if N == 0 {
+            return;
+        }
+        self.exact.step(&mut c.exact);
+        c.span_left = c.span_left.saturating_sub(1);
+        c.run_left = c.run_left.saturating_sub(1);
+        if c.run_left == 0 {
+            self.begin_run(c);
+        } else {
+            c.run[0] = c.run[0].wrapping_add(c.run_dx[0]);
+            c.run[1] = c.run[1].wrapping_add(c.run_dx[1]);
+        }
+    }
+
+    #[inline(always)]
+    fn value(&self, c: &RunAcc) -> [Fx; N] {
+        if N == 0 {
+            return [Fx::ZERO; N];
+        }
+        self.exact.at_lambdas(c.run[0] >> STEP_BITS, c.run[1] >> STEP_BITS)
+    }
+
+    fn derivatives(&self, l: (i64, i64), i: usize) -> (Fx, Fx) {
+        self.exact.derivatives(l, i)
+    }
+
+    fn derivatives_of(&self, l: (i64, i64), idx: &[usize], out: &mut [(Fx, Fx)]) {
+        self.exact.derivatives_of(l, idx, out);
+    }
+
+    fn affine_derivatives(&self, bary: &Barycentrics, i: usize) -> (Fx, Fx) {
+        self.exact.affine_derivatives(bary, i)
     }
 }
 
 /// Derivatives of a triangle's varyings at any pixel, for fragments.
 pub(crate) trait Derivatives<const N: usize> {
-    /// `(d/dx, d/dy)` of varying `i` at pixel `(x, y)`.
-    fn at(&self, x: i32, y: i32, i: usize) -> (Fx, Fx);
+    /// `(d/dx, d/dy)` of the varyings `idx` at pixel `(x, y)` into `out`.
+    fn at_all(&self, x: i32, y: i32, idx: &[usize], out: &mut [(Fx, Fx)]);
+    /// `(d/dx, d/dy)` of varying `i` interpolated linearly in screen space,
+    /// one value per triangle.
+    fn affine(&self, i: usize) -> (Fx, Fx);
 }
 
 /// A mode's planes with the triangle's barycentrics.
@@ -306,7 +545,113 @@ pub(crate) struct WithBarycentrics<'a, V> {
 }
 
 impl<const N: usize, V: Varyings<N>> Derivatives<N> for WithBarycentrics<'_, V> {
-    fn at(&self, x: i32, y: i32, i: usize) -> (Fx, Fx) {
-        self.varyings.derivatives(self.bary.at(x, y), i)
+    fn at_all(&self, x: i32, y: i32, idx: &[usize], out: &mut [(Fx, Fx)]) {
+        self.varyings.derivatives_of(self.bary.at(x, y), idx, out);
+    }
+    fn affine(&self, i: usize) -> (Fx, Fx) {
+        self.varyings.affine_derivatives(self.bary, i)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::Spans;
+    use crate::setup::{CullMode, FrontFace, WindowVertex};
+    use crate::target::PixelRect;
+
+    fn xorshift(mut s: u32) -> impl FnMut(u32) -> u32 {
+        move |n| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s % n
+        }
+    }
+
+    /// Random perspective triangles with two varyings, `w` in 0.125..40.
+    fn triangles(seed: u32, count: usize) -> impl Iterator<Item = (TriangleSetup<2>, i64)> {
+        let clip = PixelRect::new(0, 0, 256, 256).unwrap();
+        let mut rnd = xorshift(seed);
+        (0..count).filter_map(move |_| {
+            let w: [i32; 3] = core::array::from_fn(|_| rnd(40 << 16) as i32 + (1 << 13));
+            let ratio = (w[0].max(w[1]).max(w[2]) / w[0].min(w[1]).min(w[2])) as i64 + 1;
+            let v: [WindowVertex<2>; 3] = core::array::from_fn(|k| {
+                let uv = [Fx::from_bits(rnd(1 << 23) as i32 - (1 << 22)), Fx::from_bits(rnd(1 << 17) as i32)];
+                let p = WindowVertex::new(rnd(256 * 256) as i32, rnd(256 * 256) as i32, Depth(0), uv);
+                p.with_w(Fx::from_bits(w[k]))
+            });
+            TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip).map(|t| (t, ratio))
+        })
+    }
+
+    /// The quotient rule evaluated exactly (`i128` long division), the
+    /// reference for the reciprocal form used per pixel.
+    fn exact(p: &PerspectiveVaryings<2>, acc: &[i64; 3], i: usize) -> (i64, i64) {
+        let q = acc[2].max(1) as i128;
+        let d = |k: usize, dx: bool| -> i64 {
+            let pl = &p.planes;
+            let (db, dq) = if dx { (pl[k].dx, pl[2].dx) } else { (pl[k].dy, pl[2].dy) };
+            let num = db as i128 * q - acc[k] as i128 * dq as i128;
+            crate::math::wide::div_shift_round(num, q * q, BARY_BITS).map_or(0, crate::math::wide::saturate_i64)
+        };
+        let dv =
+            |dx: bool| ((d(0, dx) as i128 * p.d1[i] as i128 + d(1, dx) as i128 * p.d2[i] as i128) >> BARY_BITS) as i64;
+        (dv(true), dv(false))
+    }
+
+    #[test]
+    fn perspective_derivatives_match_the_exact_quotient_rule() {
+        let (mut worst, mut checked) = (0i64, 0u32);
+        for (t, ratio) in triangles(0x0bad_5eed, 60) {
+            let p = PerspectiveVaryings::new(&t);
+            let bary = t.barycentrics();
+            Spans::new(&t).for_each_span(|span| {
+                for x in span.x0..span.x1 {
+                    let l = bary.at(x, span.y);
+                    let acc = p.start(l);
+                    let mut both = [(Fx::ZERO, Fx::ZERO); 2];
+                    p.derivatives_of(l, &[0, 1], &mut both);
+                    for (i, &(fx_, fy_)) in both.iter().enumerate() {
+                        assert_eq!(p.derivatives(l, i), (fx_, fy_));
+                        let (ex, ey) = exact(&p, &acc, i);
+                        let err =
+                            |f: Fx, e: i64| (f.to_bits() as i64 - e.clamp(i32::MIN as i64, i32::MAX as i64)).abs();
+                        // One step of rounding plus the relative error of 1/Q: Q
+                        // loses its bits below 2^-30 (as for the varyings), and
+                        // Q >= 2^29 / (w_max / w_min) inside the triangle.
+                        let tol = |e: i64| 1 + e.abs() * ratio / (1 << 28);
+                        assert!(err(fx_, ex) <= tol(ex) && err(fy_, ey) <= tol(ey), "{fx_} {fy_} vs {ex} {ey}");
+                        worst = worst.max(err(fx_, ex)).max(err(fy_, ey));
+                        checked += 1;
+                    }
+                }
+            });
+        }
+        assert!(checked > 50_000, "{checked}");
+        std::eprintln!("worst derivative difference: {worst} steps over {checked}");
+    }
+
+    #[test]
+    fn subdivided_is_exact_at_run_starts_and_span_ends() {
+        for every in [1u16, 2, 7, 16] {
+            for (t, _) in triangles(0x5eed_0001 ^ every as u32, 40) {
+                let p = PerspectiveVaryings::new(&t);
+                let s = SubdividedVaryings::new(&t, every);
+                let bary = t.barycentrics();
+                Spans::new(&t).for_each_span(|span| {
+                    let len = (span.x1 - span.x0) as u32;
+                    let l = bary.at(span.x0, span.y);
+                    let (mut a, mut b) = (p.start(l), s.start_span(l, len));
+                    for k in 0..len {
+                        if k % every as u32 == 0 || k + 1 == len {
+                            assert_eq!(p.value(&a), s.value(&b), "every {every}, pixel {k} of {len}");
+                        }
+                        p.step(&mut a);
+                        s.step(&mut b);
+                    }
+                });
+            }
+        }
     }
 }

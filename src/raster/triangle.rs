@@ -2,8 +2,8 @@
 //! colour and depth writes.
 
 use super::interpolate::{
-    DepthPlane, Derivatives, FlatVaryings, Interpolation, LinearVaryings, PerspectiveVaryings, Varyings,
-    WithBarycentrics,
+    DepthPlane, Derivatives, FlatVaryings, Interpolation, LinearVaryings, PerspectiveVaryings, SubdividedVaryings,
+    Varyings, WithBarycentrics,
 };
 use super::span::Spans;
 use super::RasterState;
@@ -29,7 +29,12 @@ where
     FS: FragmentShader<N>,
 {
     match state.interpolation {
-        Interpolation::Perspective if N > 0 => fill_with(&PerspectiveVaryings::new(t), t, fb, shader, state),
+        Interpolation::Perspective | Interpolation::Subdivided { every: 0 | 1 } if N > 0 => {
+            fill_with(&PerspectiveVaryings::new(t), t, fb, shader, state)
+        }
+        Interpolation::Subdivided { every } if N > 0 => {
+            fill_with(&SubdividedVaryings::new(t, every), t, fb, shader, state)
+        }
         Interpolation::Linear => fill_with(&LinearVaryings::new(t), t, fb, shader, state),
         _ => fill_with(&FlatVaryings::new(t), t, fb, shader, state),
     }
@@ -196,7 +201,7 @@ where
         let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { return };
         let l = bary.at(span.x0, span.y);
         let mut z = depth_plane.start(l);
-        let mut acc = varyings.start(l);
+        let mut acc = varyings.start_span(l, (span.x1 - span.x0) as u32);
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
             Some(drow) => {

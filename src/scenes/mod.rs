@@ -8,6 +8,7 @@
 //! [`mod@bench`] draws them into a framebuffer, a display list or a band.
 
 pub mod bench;
+pub mod checker;
 pub mod fill;
 pub mod lambert;
 pub mod many_small;
