@@ -94,6 +94,7 @@ pub mod painter;
 pub mod pipeline;
 pub mod primitive;
 pub mod raster;
+pub mod raytrace;
 pub mod scenes;
 pub mod setup;
 pub mod shaders;

@@ -101,14 +101,37 @@ impl<const L: usize> Lights<L> {
     /// converted to a colour format.
     #[must_use]
     pub fn illuminate(&self, m: &Material, p: Vec3, n: Vec3, eye: Vec3) -> RgbFx {
+        self.illuminate_shadowed(m, p, n, eye, |_, _, _| Fx::ONE)
+    }
+
+    /// [`illuminate`](Self::illuminate) with a shadow factor per light:
+    /// `L = k_a + sum_j s_j (k_d (n . l_j) + k_s (v . r_j)^q) E_j`
+    /// (lecture 10, "How do we add shadows?"). `visibility(j, light,
+    /// incidence)` returns `s_j` in `[0, 1]` (clamped): 0 or 1 for a shadow
+    /// ray, a fraction for an area light sampled by several. It is called
+    /// only for lights in front of the surface (`n . l > 0`), so a shadow
+    /// ray is cast only where it can matter.
+    #[must_use]
+    pub fn illuminate_shadowed(
+        &self,
+        m: &Material,
+        p: Vec3,
+        n: Vec3,
+        eye: Vec3,
+        mut visibility: impl FnMut(usize, &Light, &super::Incidence) -> Fx,
+    ) -> RgbFx {
         let v = normalize(eye - p).unwrap_or(n);
         let wide = |c: Fx| (c.to_bits() as i64) << 16;
         let mut acc = m.ambient.to_array().map(wide);
         let shiny = m.specular != RgbFx::BLACK;
-        for light in self.lights.iter() {
+        for (j, light) in self.lights.iter().enumerate() {
             let Some(inc) = light.incidence(p) else { continue };
             let ndl = n.dot_wide(inc.l).min(1 << 32);
             if ndl <= 0 {
+                continue;
+            }
+            let shadow = visibility(j, light, &inc).clamp(Fx::ZERO, Fx::ONE);
+            if shadow == Fx::ZERO {
                 continue;
             }
             let s = if shiny {
@@ -126,7 +149,10 @@ impl<const L: usize> Lights<L> {
             for c in 0..3 {
                 // k_d (n.l) + k_s s: 16.16 times 0.32 gives 48 fractional bits.
                 let term = kd[c].to_bits() as i64 * ndl + ks[c].to_bits() as i64 * s;
-                let term = round_shift(term, 32); // 16.16, |term| < 2^20
+                let mut term = round_shift(term, 32); // 16.16, |term| < 2^20
+                if shadow != Fx::ONE {
+                    term = round_shift(term * shadow.to_bits() as i64, 16);
+                }
                 acc[c] = acc[c].saturating_add(term * e[c].to_bits() as i64);
             }
         }
