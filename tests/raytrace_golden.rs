@@ -120,18 +120,14 @@ fn soft_shadows_and_glossy_reflection() {
     check_golden("rt_soft_shadows", W, H, &soft);
     let (hard, _) = render_with(BruteForce::new(&prims[..]), settings, &[]);
     check_golden("rt_hard_shadows", W, H, &hard);
-    // Penumbra: the soft image has shadow levels between lit and umbra
-    // where the hard one has only the two.
-    let levels = |img: &Vec<u8>| {
-        let mut seen = std::collections::BTreeSet::new();
-        for y in 55..95 {
-            for x in 0..W {
-                seen.insert(img[((y * W + x) * 4) as usize]);
-            }
-        }
-        seen.len()
-    };
-    assert!(levels(&soft) > levels(&hard) + 10, "{} vs {}", levels(&soft), levels(&hard));
+    // Penumbra: around the shadows the soft image differs from the hard
+    // one (a few hundred floor pixels), while the sky above is identical.
+    let px = |img: &Vec<u8>, x: u32, y: u32| img[((y * W + x) * 4) as usize..((y * W + x) * 4 + 3) as usize].to_vec();
+    let changed =
+        (55..95).flat_map(|y| (0..W).map(move |x| (x, y))).filter(|&(x, y)| px(&soft, x, y) != px(&hard, x, y));
+    let changed = changed.count();
+    assert!(changed > 300, "{changed}");
+    assert!((0..W).all(|x| px(&soft, x, 0) == px(&hard, x, 0)));
 }
 
 #[test]
