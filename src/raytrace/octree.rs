@@ -19,7 +19,9 @@ pub struct OctreeNode {
 pub struct OctreeMemory<'a> {
     /// Nodes: the more, the deeper the tree can go (9 per split).
     pub nodes: &'a mut [OctreeNode],
-    /// Item lists of all levels (the builder keeps each level's lists).
+    /// Item lists: the unbounded items, the leaves' lists, and while
+    /// building the lists of the nodes on the current path (at least one
+    /// element per item, more for items in several leaves).
     pub refs: &'a mut [u32],
     /// Mailbox marks: one per item.
     pub marks: &'a mut [u32],
@@ -63,12 +65,16 @@ pub struct Octree<'a, G: ?Sized> {
     mailbox: Mailbox<'a>,
 }
 
+/// Builds depth first with two regions in `refs`: the item lists of the
+/// nodes on the current path form a stack growing up from the start, the
+/// finished leaves' lists grow down from the end. Memory use is the leaf
+/// lists plus at most `max_depth + 1` transient lists.
 struct Builder<'b, G: ?Sized> {
     geometry: &'b G,
     nodes: &'b mut [OctreeNode],
     refs: &'b mut [u32],
     nodes_used: usize,
-    refs_used: usize,
+    leaves_bottom: usize,
     limits: OctreeLimits,
 }
 
@@ -82,57 +88,69 @@ fn child_box(b: &Aabb, k: usize) -> Aabb {
 }
 
 impl<G: Geometry + ?Sized> Builder<'_, G> {
-    fn split(&mut self, n: usize, depth: u8) {
+    /// Moves node `n`'s list (on top of the stack) to the leaf region.
+    fn make_leaf(&mut self, n: usize) -> Result<(), Error> {
         let node = self.nodes[n];
-        if node.count <= self.limits.leaf_items || depth >= self.limits.max_depth {
-            return;
+        let (first, count) = (node.first as usize, node.count as usize);
+        let dest = self.leaves_bottom.checked_sub(count).filter(|&d| d >= first); // may overlap its own list: copy_within moves
+        let Some(dest) = dest else {
+            return Err(Error::ScratchTooSmall { needed: self.refs.len() + count, available: self.refs.len() });
+        };
+        self.refs.copy_within(first..first + count, dest);
+        self.leaves_bottom = dest;
+        self.nodes[n].first = dest as u32;
+        Ok(())
+    }
+
+    /// Splits node `n`, whose list `refs[first..first + count]` is on top of
+    /// the stack, or makes it a leaf.
+    fn split(&mut self, n: usize, depth: u8) -> Result<(), Error> {
+        let node = self.nodes[n];
+        if node.count <= self.limits.leaf_items
+            || depth >= self.limits.max_depth
+            || self.nodes_used + 8 > self.nodes.len()
+        {
+            return self.make_leaf(n);
         }
-        let (saved_nodes, saved_refs) = (self.nodes_used, self.refs_used);
-        if self.nodes_used + 8 > self.nodes.len() {
-            return;
+        let (first, end) = (node.first as usize, (node.first + node.count) as usize);
+        let geometry = self.geometry;
+        let overlaps = |k: usize, item: u32| {
+            let b = child_box(&node.bounds, k);
+            geometry.bounds(item as usize).is_some_and(|ib| ib.expanded(BIN_MARGIN).overlaps(&b))
+        };
+        // Would splitting separate anything, and does each child list fit?
+        let counts: [usize; 8] =
+            core::array::from_fn(|k| self.refs[first..end].iter().filter(|&&i| overlaps(k, i)).count());
+        if counts.iter().all(|&c| c == node.count as usize) || counts.iter().any(|&c| end + c > self.leaves_bottom) {
+            return self.make_leaf(n);
         }
         let first_child = self.nodes_used;
         self.nodes_used += 8;
-        let mut separated = false;
-        for k in 0..8 {
-            let bounds = child_box(&node.bounds, k);
-            let start = self.refs_used;
-            for j in node.first..node.first + node.count {
-                let item = self.refs[j as usize];
-                let inside =
-                    self.geometry.bounds(item as usize).is_some_and(|b| b.expanded(BIN_MARGIN).overlaps(&bounds));
-                if inside {
-                    let Some(slot) = self.refs.get_mut(self.refs_used) else {
-                        // Out of memory: this node stays a leaf.
-                        self.nodes_used = saved_nodes;
-                        self.refs_used = saved_refs;
-                        return;
-                    };
-                    *slot = item;
-                    self.refs_used += 1;
+        self.nodes[n].children = first_child as u32;
+        for (k, &count) in counts.iter().enumerate() {
+            // The child's list goes on the stack above the parent's.
+            let mut top = end;
+            for j in first..end {
+                let item = self.refs[j];
+                if overlaps(k, item) {
+                    self.refs[top] = item;
+                    top += 1;
                 }
             }
-            let count = (self.refs_used - start) as u32;
-            separated |= count < node.count;
-            self.nodes[first_child + k] = OctreeNode { bounds, first: start as u32, count, children: 0 };
+            let bounds = child_box(&node.bounds, k);
+            self.nodes[first_child + k] = OctreeNode { bounds, first: end as u32, count: count as u32, children: 0 };
+            self.split(first_child + k, depth + 1)?;
         }
-        if !separated {
-            self.nodes_used = saved_nodes;
-            self.refs_used = saved_refs;
-            return;
-        }
-        self.nodes[n].children = first_child as u32;
-        for k in 0..8 {
-            self.split(first_child + k, depth + 1);
-        }
+        Ok(())
     }
 }
 
 impl<'a, G: Geometry + ?Sized> Octree<'a, G> {
     /// Builds the tree in `mem`. Errors: [`Error::ScratchTooSmall`] when
-    /// `marks` has fewer elements than the geometry has items, `refs` fewer
-    /// than the items, or `nodes` is empty; [`Error::OutOfRange`] for more
-    /// than 2^32 items.
+    /// `marks` has fewer elements than the geometry has items, `nodes` is
+    /// empty or `refs` cannot hold the leaves' lists (a split whose lists
+    /// do not fit is not made; only running out for a leaf is an error);
+    /// [`Error::OutOfRange`] for more than 2^32 items.
     pub fn build(geometry: &'a G, limits: OctreeLimits, mem: OctreeMemory<'a>) -> Result<Self, Error> {
         let n = geometry.len();
         if u32::try_from(n).is_err() {
@@ -160,18 +178,13 @@ impl<'a, G: Geometry + ?Sized> Octree<'a, G> {
         }
         mem.nodes[0] =
             OctreeNode { bounds, first: unbounded.end as u32, count: (k - unbounded.end) as u32, children: 0 };
-        let mut b = Builder { geometry, nodes: mem.nodes, refs: mem.refs, nodes_used: 1, refs_used: k, limits };
-        b.split(0, 0);
-        let (nodes_used, refs_used) = (b.nodes_used, b.refs_used);
+        let leaves_bottom = mem.refs.len();
+        let mut b = Builder { geometry, nodes: mem.nodes, refs: mem.refs, nodes_used: 1, leaves_bottom, limits };
+        b.split(0, 0)?;
+        let nodes_used = b.nodes_used;
         let nodes: &'a mut [OctreeNode] = b.nodes;
         let refs: &'a mut [u32] = b.refs;
-        Ok(Self {
-            geometry,
-            nodes: &nodes[..nodes_used],
-            refs: &refs[..refs_used],
-            unbounded,
-            mailbox: Mailbox::new(mem.marks),
-        })
+        Ok(Self { geometry, nodes: &nodes[..nodes_used], refs, unbounded, mailbox: Mailbox::new(mem.marks) })
     }
 
     /// The nodes in use.
