@@ -20,7 +20,10 @@ fn rays(n: usize) -> Vec<Ray> {
         .collect()
 }
 
-fn all_hits<I: Intersector>(index: &mut I, rays: &[Ray]) -> (Vec<Option<(Fx, u32)>>, Vec<bool>, RayStats) {
+/// Per ray: the nearest hit (distance, item), whether it is occluded within 3, and the counters.
+type Answers = (Vec<Option<(Fx, u32)>>, Vec<bool>, RayStats);
+
+fn all_hits<I: Intersector>(index: &mut I, rays: &[Ray]) -> Answers {
     let mut stats = RayStats::default();
     let hits = rays
         .iter()
