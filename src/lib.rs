@@ -93,6 +93,7 @@ pub mod math;
 pub mod painter;
 pub mod pipeline;
 pub mod primitive;
+pub mod radiosity;
 pub mod raster;
 pub mod raytrace;
 pub mod scenes;
