@@ -3,7 +3,7 @@
 //! (early reject), the uniform grid with 3D-DDA and mailboxing, and the
 //! octree, on a torus of 4096 triangles standing on a plane.
 
-mod raytrace_meshes;
+mod raytrace_scenes;
 
 use fixel::math::{fx, Fx, Vec3};
 use fixel::raytrace::*;
@@ -38,7 +38,7 @@ fn all_hits<I: Intersector>(index: &mut I, rays: &[Ray]) -> Answers {
 
 #[test]
 fn grid_and_octree_agree_with_brute_force() {
-    let (p, n, t) = raytrace_meshes::torus([0.0, 0.6, 0.0], 1.6, 0.55, 64, 32);
+    let (p, n, t) = raytrace_scenes::torus([0.0, 0.6, 0.0], 1.6, 0.55, 64, 32);
     assert_eq!(t.len(), 4096);
     let mesh = Mesh::new(&p, Some(&n), &t, 0).unwrap();
     let floor = [Primitive::new(Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y).unwrap()), 1)];
@@ -98,7 +98,7 @@ fn grid_and_octree_agree_with_brute_force() {
 
 #[test]
 fn memory_is_checked() {
-    let (p, n, t) = raytrace_meshes::torus([0.0, 0.0, 0.0], 1.0, 0.3, 8, 4);
+    let (p, n, t) = raytrace_scenes::torus([0.0, 0.0, 0.0], 1.0, 0.3, 8, 4);
     let mesh = Mesh::new(&p, Some(&n), &t, 0).unwrap();
     let (ns, nr) = UniformGrid::required(&mesh, [4, 4, 4]);
     let (mut starts, mut refs, mut marks) = (vec![0; ns], vec![0; nr - 1], vec![0; mesh.len()]);

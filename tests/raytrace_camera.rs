@@ -4,7 +4,7 @@
 //! centre (the rasterizer snaps vertices to 1/256 pixel, the tracer
 //! intersects the unsnapped triangles).
 
-mod raytrace_meshes;
+mod raytrace_scenes;
 
 use fixel::color::{Rgb888, RgbColor, RgbFx};
 use fixel::lighting::{Lights, Material, Specular};
@@ -86,14 +86,14 @@ fn check(w: u32, h: u32, raster: &[bool], traced: &[bool]) -> usize {
 #[test]
 fn silhouettes_match_the_rasterizer() {
     let (w, h) = (160, 120);
-    let sphere = raytrace_meshes::uv_sphere([0.0, 0.0, 0.0], 1.0, 16, 24);
+    let sphere = raytrace_scenes::uv_sphere([0.0, 0.0, 0.0], 1.0, 16, 24);
     let view = Mat4::try_look_at_rh(Vec3::from_f32(0.5, 0.8, 3.2), Vec3::ZERO, Vec3::Y).unwrap();
     let (r, t) = coverage_both_ways(w, h, view, &sphere);
     let covered = r.iter().filter(|&&c| c).count();
     assert!(covered > 2000, "{covered}");
     let m = check(w, h, &r, &t);
     eprintln!("sphere mesh: {covered} pixels covered, {m} differ");
-    let torus = raytrace_meshes::torus([0.3, -0.2, 0.0], 1.2, 0.45, 24, 12);
+    let torus = raytrace_scenes::torus([0.3, -0.2, 0.0], 1.2, 0.45, 24, 12);
     let view = Mat4::try_look_at_rh(Vec3::from_f32(-1.0, 2.5, 3.0), Vec3::ZERO, Vec3::Y).unwrap();
     let (r, t) = coverage_both_ways(w, h, view, &torus);
     let m = check(w, h, &r, &t);
