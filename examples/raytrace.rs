@@ -82,4 +82,25 @@ fn main() {
     .expect("octree");
     frame("torus, octree", tree, &mats2, settings, &out);
     println!("images in {}", out.display());
+    println!(
+        "whitted frame as Rgb565, FNV-1a: {:016x} (the firmware's raytrace binary prints the same)",
+        rgb565_hash()
+    );
+}
+
+/// The classic scene traced in one piece into Rgb565, hashed like the
+/// firmware hashes its bands (FNV-1a over little-endian pixels, row 0 first).
+fn rgb565_hash() -> u64 {
+    use embedded_graphics::pixelcolor::{IntoStorage, Rgb565};
+    let prims = whitted_primitives();
+    let mats = materials();
+    let lights = lights();
+    let scene = Scene { materials: &mats, lights: &lights, area_lights: &[], background: SKY };
+    let mut tracer = Tracer::new(BruteForce::new(&prims[..]), scene, Settings::default());
+    let mut pixels = vec![Rgb565::new(0, 0, 0); (W * H) as usize];
+    render(&mut tracer, &camera(), &mut ColorBuffer::new(&mut pixels, W, H).expect("buffer"));
+    pixels
+        .iter()
+        .flat_map(|p| p.into_storage().to_le_bytes())
+        .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x0100_0000_01b3))
 }

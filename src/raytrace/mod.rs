@@ -58,6 +58,7 @@
 mod aabb;
 mod area_light;
 mod camera;
+pub mod classic;
 mod cylinder;
 pub mod exact;
 mod geometry;

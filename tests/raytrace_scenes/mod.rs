@@ -3,9 +3,8 @@
 //! torus, generated in f64 at the edge and converted to 16.16 once).
 #![allow(dead_code)]
 
-use fixel::color::RgbFx;
-use fixel::lighting::{Attenuation, Light, Lights, Material, Specular};
-use fixel::math::{aspect_ratio, fx, Angle, Mat4, Vec3};
+use fixel::lighting::Lights;
+use fixel::math::Vec3;
 use fixel::raytrace::*;
 use fixel::target::PixelRect;
 
@@ -16,44 +15,22 @@ pub fn v(x: f32, y: f32, z: f32) -> Vec3 {
     Vec3::from_f32(x, y, z)
 }
 
-/// Materials: 0 checkered floor, 1 mirror, 2 glass, 3 glossy metal, 4 matte blue.
-pub fn materials() -> [TraceMaterial; 5] {
-    let floor = TraceMaterial::opaque(Material::matte(RgbFx::from_f32(0.9, 0.15, 0.1)))
-        .with_pattern(Pattern::Checker { size: fx(1.0), other: RgbFx::from_f32(0.95, 0.85, 0.2) });
-    let dark = Material::plastic(RgbFx::from_f32(0.05, 0.05, 0.05), 64).with_ambient(RgbFx::BLACK);
-    let mirror = TraceMaterial::mirror(dark, RgbFx::from_f32(0.85, 0.85, 0.85));
-    let glass = TraceMaterial::glass(Material::plastic(RgbFx::BLACK, 128).with_ambient(RgbFx::BLACK), fx(1.5));
-    let metal = TraceMaterial::mirror(Material::plastic(RgbFx::from_f32(0.2, 0.2, 0.25), 32), RgbFx::splat(fx(0.7)))
-        .with_gloss(fx(0.12));
-    let blue = TraceMaterial::opaque(Material::plastic(RgbFx::from_f32(0.2, 0.35, 0.9), 32));
-    [floor, mirror, glass, metal, blue]
-}
+#[allow(unused_imports)] // each test crate uses part of the module
+pub use fixel::raytrace::classic::{materials, SKY};
 
+/// The classic scene's primitives.
 pub fn whitted_primitives() -> [Primitive; 3] {
-    [
-        Primitive::new(Shape::Plane(Plane::new(Vec3::ZERO, Vec3::Y).unwrap()), 0),
-        Primitive::new(Shape::Sphere(Sphere::new(v(-0.9, 1.0, -1.2), fx(1.0)).unwrap()), 1),
-        Primitive::new(Shape::Sphere(Sphere::new(v(0.9, 0.8, 0.6), fx(0.8)).unwrap()), 2),
-    ]
+    fixel::raytrace::classic::primitives().unwrap()
 }
 
+/// Its camera at 160 x 120.
 pub fn camera() -> Camera {
-    let proj =
-        Mat4::try_perspective_rh_gl(Angle::from_degrees(fx(50.0)), aspect_ratio(W, H), fx(0.1), fx(100.0)).unwrap();
-    let view = Mat4::try_look_at_rh(v(0.0, 1.8, 5.5), v(0.0, 0.8, 0.0), Vec3::Y).unwrap();
-    Camera::new(&(proj * view), PixelRect::new(0, 0, W as i32, H as i32).unwrap()).unwrap()
+    fixel::raytrace::classic::camera(PixelRect::new(0, 0, W as i32, H as i32).unwrap()).unwrap()
 }
 
+/// Its light.
 pub fn lights() -> Lights<2> {
-    let mut l = Lights::new(Specular::Phong);
-    l.push(Light::point(v(4.0, 6.0, 4.0), RgbFx::splat(fx(0.9)), Attenuation::None)).unwrap();
-    l
-}
-
-pub const SKY: RgbFx = RgbFx::new(fx_c(0.35), fx_c(0.55), fx_c(0.85));
-
-pub const fn fx_c(v: f32) -> fixel::math::Fx {
-    fixel::math::Fx::from_bits((v * 65536.0) as i32)
+    fixel::raytrace::classic::lights().unwrap()
 }
 
 /// A UV sphere of `stacks x slices` quads: positions, unit normals, triangles.
