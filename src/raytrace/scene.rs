@@ -51,7 +51,11 @@ impl<const L: usize> Scene<'_, L> {
 pub struct Settings {
     /// Bounces after the primary ray: 0 is ray casting with shadows
     /// (Appel), 1 adds one reflection / refraction, and so on (lecture 10,
-    /// "Stopping criteria: recursion depth").
+    /// "Stopping criteria: recursion depth"). The recursion is on the
+    /// stack: the classic scene at depth 5 peaks at about 10 KiB on a
+    /// Cortex-M4 (firmware `raytrace` binary), roughly 2 KiB per level, so
+    /// choose it for the stack you have. A glossy surface multiplies the
+    /// rays of each level by [`glossy_samples`](Self::glossy_samples).
     pub max_depth: u8,
     /// A secondary ray whose weight (the product of the coefficients along
     /// its path, largest channel) is below this is not traced (lecture 10,
