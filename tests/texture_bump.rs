@@ -8,11 +8,13 @@ mod common;
 mod texture_scenes;
 
 use fixel::color::GrayColor;
+use fixel::color::RgbFx;
+use fixel::lighting::{Light, Lights, Material, Specular};
 use fixel::math::fixed_point::mul;
 use fixel::math::trig::{cos, sin_cos, TAU};
 use fixel::math::{Angle, Mat4, Vec3};
 use fixel::prelude::*;
-use fixel::shaders::{BumpShader, EyeSpaceMesh, Phong, TangentSpaceMesh};
+use fixel::shaders::{BumpShader, EyeSpaceMesh, TangentSpaceMesh};
 use fixel::texture::bump::{displace, tangents, HeightMap, TangentVertex};
 use fixel::texture::noise::fractal;
 use fixel::texture::procedural::bake;
@@ -56,12 +58,22 @@ fn with_tangents(mesh: &(Vec<MeshVertex>, Vec<u16>)) -> Vec<TangentVertex> {
     out
 }
 
-fn material(c: Rgba8888) -> Phong {
-    Phong { color: c, ambient: fx(0.12), diffuse: fx(0.88), specular: fx(0.45), shininess: 24 }
+/// `k_a = 0.12 c`, `k_d = 0.88 c`, white highlights of weight 0.45.
+fn material(c: Rgba8888) -> Material {
+    let c = RgbFx::from_f32(c.r as f32 / 255.0, c.g as f32 / 255.0, c.b as f32 / 255.0);
+    Material {
+        ambient: c.scale(fx(0.12)),
+        diffuse: c.scale(fx(0.88)),
+        specular: RgbFx::splat(fx(0.45)),
+        shininess: 24,
+        alpha: Fx::ONE,
+    }
 }
 
-fn light() -> Vec3 {
-    Vec3::from_f32(-0.5, 0.6, 0.8).normalize_or_zero()
+/// One white directional light from the upper left, in eye space.
+fn lights() -> Lights<1> {
+    let towards = Vec3::from_f32(-0.5, 0.6, 0.8);
+    Lights::from_slice(Specular::Phong, &[Light::directional(-towards, RgbFx::WHITE)]).unwrap()
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -79,7 +91,8 @@ fn draw(
     let model_view = Mat4::from_translation(Vec3::from_f32(0.0, 0.0, -3.4)) * model;
     let mesh = TangentSpaceMesh(EyeSpaceMesh::new(&projection, model_view, model));
     let height = HeightMap::new(Texture::from_colors(heights, 128, 64).unwrap());
-    let shader = BumpShader { height, strength: fx(strength), light: light(), material: material(paint) };
+    let lights = lights();
+    let shader = BumpShader { height, strength: fx(strength), lights: &lights, material: material(paint) };
     let p =
         Pipeline::new(mesh, shader).with_state(RasterState::new().with_cull(CullMode::Back)).with_viewport(viewport);
     p.draw_indexed(&mut frame.fb(), vertices, indices, Topology::TriangleList).unwrap()

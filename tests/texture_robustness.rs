@@ -83,11 +83,14 @@ proptest! {
             let _ = FragmentShader::<12>::shade(&s, &f);
         }
         let _ = FragmentShader::<12>::shade(&EnvironmentShader::new(CubeMap { faces: [t; 6], sampler: Sampler::BILINEAR }), &f);
+        use fixel::color::RgbFx;
+        use fixel::lighting::{Light, Lights, Material, Specular};
+        let lights = Lights::<1>::from_slice(Specular::Phong, &[Light::directional(Vec3::new(v[1], v[2], v[3]), RgbFx::splat(v[8]))]).unwrap();
         let bump = BumpShader {
             height: HeightMap::new(t),
             strength: v[0],
-            light: Vec3::new(v[1], v[2], v[3]),
-            material: Phong { color: Rgba8888::WHITE, ambient: v[4], diffuse: v[5], specular: v[6], shininess: 200 },
+            lights: &lights,
+            material: Material { ambient: RgbFx::splat(v[4]), diffuse: RgbFx::splat(v[5]), specular: RgbFx::splat(v[6]), shininess: 200, alpha: v[9] },
         };
         let _ = bump.shade(&f);
         let noise = Noise { scale: v[7], octaves: 8, seed: 1, a: Rgba8888::BLACK, b: Rgba8888::WHITE };

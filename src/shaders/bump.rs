@@ -2,17 +2,15 @@
 //! interpolated normal perturbed by a height map's gradient before the
 //! lighting is evaluated.
 //!
-//! The lighting term is the minimal one this needs — ambient, Lambert
-//! diffuse and Phong specular with one directional light — written here
-//! until the crate's lighting module provides it.
+//! The lighting is the crate's illumination model
+//! ([`Lights::illuminate`], lecture 6) evaluated in eye space.
 
-use crate::color::Rgba8888;
+use crate::color::{unorm8, Rgba8888};
 use crate::fragment::{Fragment, FragmentShader};
-use crate::math::fixed_point::mul;
+use crate::lighting::{Lights, Material};
 use crate::math::{Fx, Vec3, Vec4};
 use crate::shaders::environment::{normal_and_view, EyeSpaceMesh};
 use crate::texture::bump::{perturb_normal, HeightMap, TangentVertex};
-use crate::texture::environment::reflect;
 use crate::texture::TexelFormat;
 use crate::vertex::{ClipVertex, VertexShader};
 
@@ -37,76 +35,27 @@ impl VertexShader<12> for TangentSpaceMesh {
     }
 }
 
-/// Phong's reflection model for one directional light (lecture 6/7):
-/// `colour (ambient + diffuse max(0, n . l)) + white specular max(0, r . v)^shininess`,
-/// `r` the light reflected about `n`, `v` towards the eye.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct Phong {
-    /// The surface colour (ambient and diffuse reflectance).
-    pub color: Rgba8888,
-    /// Ambient weight, 0..=1.
-    pub ambient: Fx,
-    /// Diffuse weight, 0..=1.
-    pub diffuse: Fx,
-    /// Specular weight, 0..=1.
-    pub specular: Fx,
-    /// Specular exponent.
-    pub shininess: u8,
-}
-
-impl Phong {
-    /// The colour at unit normal `n`, unit direction `l` towards the light
-    /// and unit direction `e` from the eye to the point.
-    #[must_use]
-    pub fn shade(&self, n: Vec3, l: Vec3, e: Vec3) -> Rgba8888 {
-        let lambert = n.dot(l).max(Fx::ZERO);
-        let k = self.ambient.saturating_add(mul(self.diffuse, lambert));
-        let r = reflect(-l, n);
-        let rv = r.dot(-e).max(Fx::ZERO);
-        let spec = if lambert > Fx::ZERO { mul(self.specular, pow(rv, self.shininess)) } else { Fx::ZERO };
-        let ch = |c: u8| {
-            let v = ((c as i64 * k.to_bits() as i64) >> 16) + ((255 * spec.to_bits() as i64 + (1 << 15)) >> 16);
-            v.clamp(0, 255) as u8
-        };
-        let c = self.color;
-        Rgba8888::new(ch(c.r), ch(c.g), ch(c.b), c.a)
-    }
-}
-
-/// `x^n` by repeated squaring (each product rounded).
-fn pow(x: Fx, mut n: u8) -> Fx {
-    let (mut base, mut acc) = (x, Fx::ONE);
-    while n > 0 {
-        if n & 1 == 1 {
-            acc = mul(acc, base);
-        }
-        base = mul(base, base);
-        n >>= 1;
-    }
-    acc
-}
-
 /// Bump-mapped Phong shading: the normal from [`TangentSpaceMesh`]'s
 /// varyings, perturbed by the height map's gradient at `u, v`
 /// ([`perturb_normal`], `strength` 0 gives the plain surface), lit by
-/// [`Phong`].
+/// `lights` (eye space: the eye at the origin) with `material`.
 #[derive(Clone, Copy, Debug)]
-pub struct BumpShader<'a, F: TexelFormat> {
+pub struct BumpShader<'a, F: TexelFormat, const L: usize> {
     /// The heights.
     pub height: HeightMap<'a, F>,
     /// The bump strength (height scale over surface length per unit `u`).
     pub strength: Fx,
-    /// Unit direction towards the light, eye space.
-    pub light: Vec3,
+    /// The lights, in eye space.
+    pub lights: &'a Lights<L>,
     /// The surface.
-    pub material: Phong,
+    pub material: Material,
 }
 
-impl<F: TexelFormat> FragmentShader<12> for BumpShader<'_, F> {
+impl<F: TexelFormat, const L: usize> FragmentShader<12> for BumpShader<'_, F, L> {
     type Color = Rgba8888;
 
     fn shade(&self, f: &Fragment<'_, 12>) -> Option<Rgba8888> {
-        let (n, e) = normal_and_view(f)?;
+        let (n, _) = normal_and_view(f)?;
         let v = f.varyings;
         let n = if self.strength == Fx::ZERO {
             n
@@ -114,31 +63,9 @@ impl<F: TexelFormat> FragmentShader<12> for BumpShader<'_, F> {
             let t = Vec4::new(v[6], v[7], v[8], v[9]);
             perturb_normal(n, t, self.height.gradient(v[10], v[11]), self.strength)
         };
-        Some(self.material.shade(n, self.light, e))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn phong_terms() {
-        let f = Fx::from_num;
-        let m = Phong {
-            color: Rgba8888::opaque(200, 100, 0),
-            ambient: f(0.1),
-            diffuse: f(0.9),
-            specular: f(0.5),
-            shininess: 8,
-        };
-        // Light and eye straight on: full diffuse and full specular.
-        let c = m.shade(Vec3::Z, Vec3::Z, Vec3::NEG_Z);
-        assert_eq!(c, Rgba8888::opaque(255, 228, 128)); // 200 + 127.5, 100 + 127.5, 0 + 127.5
-                                                        // Light behind: ambient only.
-        let c = m.shade(Vec3::Z, Vec3::NEG_Z, Vec3::NEG_Z);
-        assert_eq!(c, Rgba8888::opaque(20, 10, 0));
-        assert_eq!(pow(f(0.5), 3), f(0.125));
-        assert_eq!(pow(f(0.9), 0), Fx::ONE);
+        let p = Vec3::new(v[3], v[4], v[5]);
+        let c = self.lights.illuminate(&self.material, p, n, Vec3::ZERO).clamp_unit();
+        let a = self.material.alpha.clamp(Fx::ZERO, Fx::ONE);
+        Some(Rgba8888::new(unorm8(c.r), unorm8(c.g), unorm8(c.b), unorm8(a)))
     }
 }

@@ -12,7 +12,7 @@ pub mod phong;
 mod procedural;
 mod texture;
 
-pub use bump::{BumpShader, Phong, TangentSpaceMesh};
+pub use bump::{BumpShader, TangentSpaceMesh};
 pub use color::{SolidColor, VertexColor, VertexRgba};
 pub use environment::{EnvironmentShader, EyeSpaceMesh};
 pub use gouraud::GouraudVertex;

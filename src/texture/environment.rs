@@ -25,12 +25,12 @@ use crate::math::{Fx, Vec3};
 use crate::Error;
 
 /// The reflection of the incident direction `i` about the unit normal
-/// `n`: `i - 2 (n . i) n`.
+/// `n`: `i - 2 (n . i) n`, which is [`lighting::reflect`](crate::lighting::reflect)
+/// of `-i` (that one takes the direction towards the light).
 #[inline]
 #[must_use]
 pub fn reflect(i: Vec3, n: Vec3) -> Vec3 {
-    let k = n.dot(i);
-    i - n * k.saturating_add(k)
+    crate::lighting::reflect(-i, n)
 }
 
 /// Texture coordinates of the unit direction `r` in a sphere map (see the
