@@ -20,11 +20,23 @@ pub(crate) const DEPTH_MARGIN: u32 = 1 << 8;
 /// edge function of the edge opposite vertex `k` (lecture 9: "a barycentric
 /// coordinate is a signed distance from a line", scaled so it is 1 at its
 /// vertex). Only `lambda_1` and `lambda_2` are kept: `lambda_0 = 1 - l1 - l2`.
+///
+/// They are evaluated exactly (rounded down) once, at the centre of the
+/// *origin* pixel (the top-left pixel of the vertices' bounding box, a
+/// function of the vertices alone, never of a clip or band rectangle), and
+/// are an integer-linear function of the pixel from there:
+///
+/// `lambda(i, j) = lambda(o) + (i - o_x) step_x + (j - o_y) step_y`
+///
+/// with the per-pixel steps rounded down. So any pixel's value is the same
+/// whether it is evaluated directly or reached by stepping from a
+/// neighbour (integer arithmetic, exact), and the error against the exact
+/// quotient is below `1 + |i - o_x| + |j - o_y|` units of 2^-30 plus the
+/// reciprocal's relative 2^-30.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Barycentrics {
-    e1: EdgeFunction,
-    e2: EdgeFunction,
-    recip_area: Reciprocal,
+    origin: (i32, i32),
+    at_origin: (i64, i64),
     dx1: i64,
     dx2: i64,
     dy1: i64,
@@ -36,11 +48,13 @@ impl Barycentrics {
     #[inline]
     #[must_use]
     pub fn at(&self, i: i32, j: i32) -> (i64, i64) {
-        let x = ((i as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
-        let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        // Window coordinates are below 2^24 in magnitude (MAX_WINDOW_COORD),
+        // so the offsets fit easily; wrapping arithmetic is exact modulo
+        // 2^64 and the true values are bounded inside the triangle.
+        let (di, dj) = ((i as i64).wrapping_sub(self.origin.0 as i64), (j as i64).wrapping_sub(self.origin.1 as i64));
         (
-            self.recip_area.mul_floor(self.e1.eval(x, y), BARY_BITS),
-            self.recip_area.mul_floor(self.e2.eval(x, y), BARY_BITS),
+            self.at_origin.0.wrapping_add(di.wrapping_mul(self.dx1)).wrapping_add(dj.wrapping_mul(self.dy1)),
+            self.at_origin.1.wrapping_add(di.wrapping_mul(self.dx2)).wrapping_add(dj.wrapping_mul(self.dy2)),
         )
     }
 
@@ -168,10 +182,12 @@ impl<const N: usize> TriangleSetup<N> {
         // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
         // neighbouring centres can both be inside, so saturation is harmless.
         let step = |c: i64| recip_area.mul_floor(c << SUBPIXEL_BITS, BARY_BITS);
+        // The origin: the unclipped box's top-left pixel centre.
+        let (ox, oy) = ((i0 << SUBPIXEL_BITS) + SUBPIXEL_HALF, (j0 << SUBPIXEL_BITS) + SUBPIXEL_HALF);
+        let exact = |e: &EdgeFunction| recip_area.mul_floor(e.eval(ox as i64, oy as i64), BARY_BITS);
         let bary = Barycentrics {
-            e1: edges[1],
-            e2: edges[2],
-            recip_area,
+            origin: (i0, j0),
+            at_origin: (exact(&edges[1]), exact(&edges[2])),
             dx1: step(edges[1].a),
             dx2: step(edges[2].a),
             dy1: step(edges[1].b),
