@@ -7,9 +7,10 @@
 //!
 //! A [`Pipeline`] holds the two shaders and the fixed-function state; its
 //! `draw*` methods push vertex streams through the stages into a
-//! [`Framebuffer`]. Transformed vertices of indexed draws are kept in a
-//! [`VertexCache`] (post-transform cache) so a vertex shared by several
-//! triangles is shaded, tested against the clip planes and projected once.
+//! [`Framebuffer`] as triangles, lines or points. Transformed vertices of
+//! indexed draws are kept in a [`VertexCache`] (post-transform cache) so a
+//! vertex shared by several triangles is shaded, tested against the clip
+//! planes and projected once.
 
 use crate::clip::{clip_segment, ClipPolygon, ClipVolume, Outcode};
 use crate::color::Merge;
@@ -403,6 +404,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) {
         stats.triangles_set_up += 1;
+        let wv = self.state.polygon_offset.offset_triangle(wv);
         if let Some(t) = TriangleSetup::new(wv, flat, self.state.cull, self.state.front_face, clip) {
             stats.triangles_rasterized += 1;
             emit(&t);
@@ -447,6 +449,83 @@ impl<VS, FS> Pipeline<VS, FS> {
         self.lines(fb, vertices, indices.len(), |k| indices[k].to_usize(), topology)
     }
 
+    /// Draws every vertex as a point of side `size` pixels (`GL_POINTS`;
+    /// clamped to `1..=`[`MAX_POINT_SIZE`](crate::raster::MAX_POINT_SIZE)):
+    /// see [`raster::point`] for the pixels. A point is drawn when its
+    /// vertex is inside the clip volume (near, far, user planes and the
+    /// guard band); its square is clipped to the viewport and scissor pixel
+    /// by pixel, so a wide point slides off the edge of the view instead of
+    /// vanishing at once.
+    pub fn draw_points<const N: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        size: u32,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + Merge<FS::Color>,
+        D: DepthFormat,
+    {
+        self.points(fb, vertices, vertices.len(), |k| k, size)
+    }
+
+    /// Draws the vertices `indices` names as points (see
+    /// [`draw_points`](Self::draw_points)).
+    pub fn draw_points_indexed<const N: usize, C, D, I: Index>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        indices: &[I],
+        size: u32,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + Merge<FS::Color>,
+        D: DepthFormat,
+    {
+        if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
+            return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
+        }
+        self.points(fb, vertices, indices.len(), |k| indices[k].to_usize(), size)
+    }
+
+    fn points<const N: usize, C, D>(
+        &self,
+        fb: &mut Framebuffer<'_, C, D>,
+        vertices: &[VS::Input],
+        stream_len: usize,
+        index_of: impl Fn(usize) -> usize,
+        size: u32,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+        C: Copy + Merge<FS::Color>,
+        D: DepthFormat,
+    {
+        let vp = self.viewport_for(fb)?;
+        let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
+        let mut stats = DrawStats::default();
+        for k in 0..stream_len {
+            let i = index_of(k);
+            let Some(input) = vertices.get(i) else {
+                return Err(Error::IndexOutOfBounds { index: i, len: vertices.len() });
+            };
+            stats.primitives += 1;
+            stats.vertices_shaded += 1;
+            let v = self.vertex.shade(input);
+            if self.volume.outcode(v.position) != Outcode::INSIDE {
+                stats.rejected += 1;
+                continue;
+            }
+            stats.fragments += raster::point::draw(fb, &vp.project(&v), size, &clip, &self.fragment, &self.state);
+        }
+        Ok(stats)
+    }
+
     fn lines<const N: usize, C, D>(
         &self,
         fb: &mut Framebuffer<'_, C, D>,
@@ -478,7 +557,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 stats.rejected += 1;
                 continue;
             };
-            let (wa, wb) = (vp.project(&a), vp.project(&b));
+            let (wa, wb) = self.state.polygon_offset.offset_line(vp.project(&a), vp.project(&b));
             stats.fragments += line::draw(fb, &wa, &wb, include_last, &clip, &self.fragment, &self.state);
         }
         Ok(stats)

@@ -14,7 +14,8 @@
 //! `aA A + (1 - aA) aB B + (1 - aA)(1 - aB) G` (test
 //! `a_over_b_over_background`).
 
-use super::{FromColor, Gray8, Rgb565, Rgb888, Rgba8888};
+use super::write_mask::SelectChannels;
+use super::{ColorMask, FromColor, Gray8, Rgb565, Rgb888, Rgba8888};
 
 /// How a fragment's colour `Cs` (alpha `As`) is combined with the stored
 /// `Cd` (alpha `Ad`); channels and alphas are in `[0, 1]` (8-bit in
@@ -93,6 +94,20 @@ pub fn blend(src: Rgba8888, dst: Rgba8888, mode: BlendMode) -> Rgba8888 {
 pub trait Merge<S>: Copy {
     /// Writes `src` into `dst` as `mode` says.
     fn merge(dst: &mut Self, src: S, mode: BlendMode);
+
+    /// `merged` with the channels `mask` disables taken back from `old`
+    /// (the colour write mask, applied after blending). fixel's colour
+    /// types select channel by channel; the default, for pixel types
+    /// without channels (integers, custom types), keeps `merged` when any
+    /// of red, green and blue is writable and `old` otherwise.
+    #[inline(always)]
+    fn write_masked(old: Self, merged: Self, mask: ColorMask) -> Self {
+        if mask.any_rgb() {
+            merged
+        } else {
+            old
+        }
+    }
 }
 
 macro_rules! merge_colors {
@@ -108,6 +123,11 @@ macro_rules! merge_colors {
                     BlendMode::Replace => <$dst>::from_color(src),
                     m => <$dst>::from_color(blend(Rgba8888::from_color(src), Rgba8888::from_color(*dst), m)),
                 };
+            }
+
+            #[inline(always)]
+            fn write_masked(old: Self, merged: Self, mask: ColorMask) -> Self {
+                <$dst as SelectChannels>::select(old, merged, mask)
             }
         }
     )*};

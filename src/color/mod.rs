@@ -11,6 +11,7 @@ mod hsv;
 mod merge;
 mod rgb_fx;
 mod rgba;
+mod write_mask;
 
 pub use cie::{Chromaticity, Cie, RGB_TO_CIE};
 pub use convert::{unit_from_u8, unorm, unorm8, FromColor, FromUnitRgb};
@@ -19,3 +20,4 @@ pub use hsv::Hsv;
 pub use merge::{blend, div255, BlendMode, Merge};
 pub use rgb_fx::RgbFx;
 pub use rgba::Rgba8888;
+pub use write_mask::ColorMask;

@@ -157,6 +157,9 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
+    if super::stencil::active(fb, state) {
+        return super::stencil::put(fb, x, y, depth, varyings, shader, state);
+    }
     let zs = D::from_depth(depth);
     let (color, zbuf) = fb.split();
     if let Some(zb) = &zbuf {

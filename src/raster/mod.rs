@@ -4,7 +4,9 @@
 //! The stages, one file each: [`span`] walks the exact edge functions of a
 //! [`TriangleSetup`] row by row; `interpolate` steps depth and varyings;
 //! `triangle` runs the early depth test, the fragment shader and the
-//! writes; [`mod@line`] draws Bresenham lines through the same fragment stage.
+//! writes; `stencil` is the span loop of draws with a stencil test or a
+//! colour write mask; [`mod@line`] draws Bresenham lines and [`point`]
+//! square points through the same fragment stage.
 //!
 //! The functions here are the rasterizer's own entry points: they take
 //! vertices already in window coordinates ([`WindowVertex`]: sub-pixel
@@ -14,12 +16,15 @@
 
 pub(crate) mod interpolate;
 pub mod line;
+pub mod point;
 pub mod span;
 mod state;
+mod stencil;
 mod triangle;
 
 pub use interpolate::Interpolation;
 pub use line::LinePixels;
+pub use point::{draw_point, PointPixels, MAX_POINT_SIZE};
 pub use span::{Span, Spans};
 pub use state::{ProvokingVertex, RasterState};
 
@@ -63,6 +68,7 @@ where
         ProvokingVertex::First => vertices[0].varyings,
         ProvokingVertex::Last => vertices[2].varyings,
     };
+    let vertices = state.polygon_offset.offset_triangle(vertices);
     match TriangleSetup::new(vertices, flat, state.cull, state.front_face, &clip) {
         Some(t) => triangle::fill(&t, fb, shader, state),
         None => 0,
@@ -99,5 +105,6 @@ where
     FS: FragmentShader<N>,
 {
     let clip = clip_rect(fb, state);
-    line::draw(fb, a, b, true, &clip, shader, state)
+    let (a, b) = state.polygon_offset.offset_line(*a, *b);
+    line::draw(fb, &a, &b, true, &clip, shader, state)
 }

@@ -2,9 +2,9 @@
 //! fragment merging.
 
 use super::Interpolation;
-use crate::color::BlendMode;
+use crate::color::{BlendMode, ColorMask};
 use crate::setup::{CullMode, FrontFace};
-use crate::target::{DepthState, PixelRect};
+use crate::target::{DepthState, PixelRect, PolygonOffset, StencilTest};
 
 /// Which vertex of a triangle gives the varyings of flat shading.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -35,12 +35,21 @@ pub struct RasterState {
     pub scissor: Option<PixelRect>,
     /// How fragment colours merge with the buffer.
     pub blend: BlendMode,
+    /// The stencil test and its operations (see [`stencil`](crate::target::stencil));
+    /// `None` (the default) disables it. Ignored without a stencil buffer.
+    pub stencil: Option<StencilTest>,
+    /// The colour channels a draw may write (default: all).
+    pub color_mask: ColorMask,
+    /// The depth bias of every primitive (default: none); see
+    /// [`PolygonOffset`].
+    pub polygon_offset: PolygonOffset,
 }
 
 impl RasterState {
     /// The defaults: no culling, counter-clockwise front faces, `LESS` with
     /// writes, perspective-correct varyings, last provoking vertex, no
-    /// scissor, no blending.
+    /// scissor, no blending, no stencil test, all colour channels written,
+    /// no polygon offset.
     #[must_use]
     pub fn new() -> Self {
         Self::default()
@@ -92,6 +101,27 @@ impl RasterState {
     #[must_use]
     pub const fn with_scissor(mut self, s: Option<PixelRect>) -> Self {
         self.scissor = s;
+        self
+    }
+
+    /// With the given stencil test (`None` disables it).
+    #[must_use]
+    pub const fn with_stencil(mut self, s: Option<StencilTest>) -> Self {
+        self.stencil = s;
+        self
+    }
+
+    /// With the given colour write mask.
+    #[must_use]
+    pub const fn with_color_mask(mut self, m: ColorMask) -> Self {
+        self.color_mask = m;
+        self
+    }
+
+    /// With the given polygon offset.
+    #[must_use]
+    pub const fn with_polygon_offset(mut self, o: PolygonOffset) -> Self {
+        self.polygon_offset = o;
         self
     }
 }

@@ -28,6 +28,11 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
+    // Stencil and colour write masks run in their own span loop, chosen once
+    // per triangle, so the loops below stay as they are.
+    if super::stencil::active(fb, state) {
+        return super::stencil::fill(t, fb, shader, state);
+    }
     match state.interpolation {
         Interpolation::Perspective if N > 0 => fill_with(&PerspectiveVaryings::new(t), t, fb, shader, state),
         Interpolation::Linear => fill_with(&LinearVaryings::new(t), t, fb, shader, state),
