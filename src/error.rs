@@ -45,6 +45,13 @@ pub enum Error {
     },
     /// A bounded collection (clip planes, display list, stack...) is full.
     CapacityExceeded,
+    /// A matrix stack was popped with only its bottom matrix left
+    /// (OpenGL's `GL_STACK_UNDERFLOW`).
+    StackUnderflow,
+    /// A call out of order: an immediate-mode `begin` inside `begin`, a
+    /// vertex or `end` without `begin` (OpenGL's `GL_INVALID_OPERATION`), or
+    /// a scene-graph node whose parent does not exist.
+    InvalidOperation,
     /// A matrix that must be inverted has none (e.g. a model matrix with a
     /// zero scale, whose normals are undefined).
     SingularMatrix,
@@ -73,6 +80,8 @@ impl fmt::Display for Error {
                 write!(f, "scratch buffer holds {available} elements, the draw needs {needed}")
             }
             Self::CapacityExceeded => f.write_str("bounded collection is full"),
+            Self::StackUnderflow => f.write_str("matrix stack popped below its bottom matrix"),
+            Self::InvalidOperation => f.write_str("call out of order"),
             Self::SingularMatrix => f.write_str("matrix has no inverse"),
             Self::Parse(e) => write!(f, "model file: {e}"),
         }

@@ -79,6 +79,7 @@ extern crate alloc;
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
+pub mod anim;
 pub mod band;
 pub mod canvas;
 pub mod clip;
@@ -88,12 +89,14 @@ mod error;
 pub mod fog;
 pub mod fragment;
 pub mod geometry;
+pub mod gl;
 pub mod lighting;
 pub mod math;
 pub mod painter;
 pub mod pipeline;
 pub mod primitive;
 pub mod raster;
+pub mod scene;
 pub mod scenes;
 pub mod setup;
 pub mod shaders;
