@@ -55,6 +55,15 @@ impl DrawStats {
     }
 }
 
+/// [`Error::IndexOutOfBounds`] for the first index not below `len`: checked
+/// before a draw starts, so a bad index list draws nothing.
+fn check_indices<I: Index>(indices: &[I], len: usize) -> Result<(), Error> {
+    match indices.iter().find(|i| i.to_usize() >= len) {
+        Some(bad) => Err(Error::IndexOutOfBounds { index: bad.to_usize(), len }),
+        None => Ok(()),
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 struct Slot<const N: usize> {
     index: usize,
@@ -273,9 +282,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
-        if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
-            return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
-        }
+        check_indices(indices, vertices.len())?;
         self.run(fb, vertices, indices.len(), |k| indices[k].to_usize(), topology, cache)
     }
 
@@ -397,14 +404,14 @@ impl<VS, FS> Pipeline<VS, FS> {
 
     fn setup<const N: usize>(
         &self,
-        wv: [WindowVertex<N>; 3],
+        mut wv: [WindowVertex<N>; 3],
         flat: [Fx; N],
         clip: &PixelRect,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) {
         stats.triangles_set_up += 1;
-        let wv = self.state.polygon_offset.offset_triangle(wv);
+        self.state.polygon_offset.offset_triangle(&mut wv);
         if let Some(t) = TriangleSetup::new(wv, flat, self.state.cull, self.state.front_face, clip) {
             stats.triangles_rasterized += 1;
             emit(&t);
@@ -443,9 +450,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
-        if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
-            return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
-        }
+        check_indices(indices, vertices.len())?;
         self.lines(fb, vertices, indices.len(), |k| indices[k].to_usize(), topology)
     }
 
@@ -486,9 +491,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
-        if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
-            return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
-        }
+        check_indices(indices, vertices.len())?;
         self.points(fb, vertices, indices.len(), |k| indices[k].to_usize(), size)
     }
 

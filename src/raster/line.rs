@@ -3,7 +3,7 @@
 
 use super::RasterState;
 use crate::color::Merge;
-use crate::fragment::{Fragment, FragmentShader};
+use crate::fragment::FragmentShader;
 use crate::math::fixed_point::{saturate_i32, SUBPIXEL_BITS};
 use crate::math::Fx;
 use crate::setup::WindowVertex;
@@ -130,7 +130,7 @@ where
                 super::Interpolation::Flat => b.varyings,
                 _ => acc.map(|(v, _)| Fx::from_bits(saturate_i32((v + (1 << (F - 1))) >> F))),
             };
-            if put(fb, x, y, depth, varyings, shader, state) {
+            if super::fragment_ops::put(fb, x, y, depth, varyings, shader, state) {
                 written += 1;
             }
         }
@@ -140,44 +140,6 @@ where
         }
     }
     written
-}
-
-/// Depth-tests, shades and writes one fragment; whether it was written.
-pub(crate) fn put<const N: usize, C, D, FS>(
-    fb: &mut Framebuffer<'_, C, D>,
-    x: i32,
-    y: i32,
-    depth: Depth,
-    varyings: [Fx; N],
-    shader: &FS,
-    state: &RasterState,
-) -> bool
-where
-    C: Copy + Merge<FS::Color>,
-    D: DepthFormat,
-    FS: FragmentShader<N>,
-{
-    if super::stencil::active(fb, state) {
-        return super::stencil::put(fb, x, y, depth, varyings, shader, state);
-    }
-    let zs = D::from_depth(depth);
-    let (color, zbuf) = fb.split();
-    if let Some(zb) = &zbuf {
-        match zb.get(x, y) {
-            Some(stored) if state.depth.func.passes(zs, stored) => {}
-            _ => return false,
-        }
-    }
-    let frag = Fragment::new(x, y, depth, true, varyings);
-    let Some(c) = shader.shade(&frag) else { return false };
-    let Some(dst) = color.get_mut(x, y) else { return false };
-    C::merge(dst, c, state.blend);
-    if state.depth.write {
-        if let Some(zb) = zbuf {
-            zb.set(x, y, zs);
-        }
-    }
-    true
 }
 
 #[cfg(test)]

@@ -4,9 +4,10 @@
 //! The stages, one file each: [`span`] walks the exact edge functions of a
 //! [`TriangleSetup`] row by row; `interpolate` steps depth and varyings;
 //! `triangle` runs the early depth test, the fragment shader and the
-//! writes; `stencil` is the span loop of draws with a stencil test or a
-//! colour write mask; [`mod@line`] draws Bresenham lines and [`point`]
-//! square points through the same fragment stage.
+//! writes; `fragment_ops` holds the full per-fragment operations (stencil
+//! test, depth test, colour write mask): the span loop of draws that use a
+//! stencil or a mask, and the fragment path of lines and points;
+//! [`mod@line`] draws Bresenham lines and [`point`] square points.
 //!
 //! The functions here are the rasterizer's own entry points: they take
 //! vertices already in window coordinates ([`WindowVertex`]: sub-pixel
@@ -14,12 +15,12 @@
 //! fill rule use exactly the setup, fill rule, depth test and fragment stage
 //! the 3D pipeline uses.
 
+mod fragment_ops;
 pub(crate) mod interpolate;
 pub mod line;
 pub mod point;
 pub mod span;
 mod state;
-mod stencil;
 mod triangle;
 
 pub use interpolate::Interpolation;
@@ -54,7 +55,7 @@ pub(crate) fn scissored(r: PixelRect, state: &RasterState) -> PixelRect {
 /// `state`. A degenerate, culled or out-of-range triangle draws nothing.
 pub fn draw_triangle<const N: usize, C, D, FS>(
     fb: &mut Framebuffer<'_, C, D>,
-    vertices: [WindowVertex<N>; 3],
+    mut vertices: [WindowVertex<N>; 3],
     shader: &FS,
     state: &RasterState,
 ) -> u32
@@ -68,7 +69,7 @@ where
         ProvokingVertex::First => vertices[0].varyings,
         ProvokingVertex::Last => vertices[2].varyings,
     };
-    let vertices = state.polygon_offset.offset_triangle(vertices);
+    state.polygon_offset.offset_triangle(&mut vertices);
     match TriangleSetup::new(vertices, flat, state.cull, state.front_face, &clip) {
         Some(t) => triangle::fill(&t, fb, shader, state),
         None => 0,

@@ -105,7 +105,7 @@ where
     let mut written = 0;
     for y in r.y0()..r.y1() {
         for x in r.x0()..r.x1() {
-            if super::line::put(fb, x, y, depth, v.varyings, shader, state) {
+            if super::fragment_ops::put(fb, x, y, depth, v.varyings, shader, state) {
                 written += 1;
             }
         }

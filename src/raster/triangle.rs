@@ -30,8 +30,8 @@ where
 {
     // Stencil and colour write masks run in their own span loop, chosen once
     // per triangle, so the loops below stay as they are.
-    if super::stencil::active(fb, state) {
-        return super::stencil::fill(t, fb, shader, state);
+    if super::fragment_ops::active(fb, state) {
+        return super::fragment_ops::fill(t, fb, shader, state);
     }
     match state.interpolation {
         Interpolation::Perspective if N > 0 => fill_with(&PerspectiveVaryings::new(t), t, fb, shader, state),

@@ -7,14 +7,16 @@ use crate::math::{Angle, Fx, Mat4, Vec3};
 /// origin first, then rotate about it, then translate — so an instance keeps
 /// its shape and orientation wherever it is placed and however large.
 ///
-/// `rotation` is any rotation matrix (built from
-/// [`Mat4::from_rotation_y`], [`Mat4::try_from_rotation_about_line`], or a
-/// product of them); only its upper 3x3 is meant to be set.
+/// `rotation` is usually a rotation matrix ([`Mat4::from_rotation_y`], a
+/// product of axis rotations); any affine matrix works there, applied
+/// between the scale and the translation — e.g. an animated
+/// [`Motion`](crate::anim::Motion) such as a rotation about a line that
+/// misses the local origin, or a scaling about a point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Transform {
     /// Where the local origin goes in the parent's space.
     pub translation: Vec3,
-    /// The orientation.
+    /// The orientation (or any affine matrix, see above).
     pub rotation: Mat4,
     /// Scale factors along the local axes.
     pub scale: Vec3,

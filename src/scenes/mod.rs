@@ -9,6 +9,7 @@
 
 pub mod bench;
 pub mod fill;
+pub mod flythrough;
 pub mod lambert;
 pub mod many_small;
 pub mod shapes;

@@ -1,45 +1,45 @@
-//! Double buffering (lecture 4, "display format: double buffer vs. single
-//! buffer"): two colour buffers in caller memory, one drawn into (the
-//! *back* buffer) while the other (the *front* buffer) is presented, so the
-//! display never shows a half-drawn frame.
-//!
-//! The handoff is explicit and checked by the borrow checker:
-//!
-//! 1. [`DoubleBuffer::split`] lends the back buffer for drawing, as a
-//!    [`ColorBuffer`] covering a frame (or one band of it), together with
-//!    the front buffer as a read-only [`FrontBuffer`] — the finished
-//!    frame, to send to the display meanwhile (for example a DMA transfer
-//!    started before drawing and waited for after);
-//! 2. [`DoubleBuffer::swap`] makes the finished back buffer the front one;
-//!    the old front buffer becomes the next back buffer (its contents are
-//!    the frame before: clear or redraw it).
-//!
-//! [`DoubleBuffer::render_bands`] does the same band by band for small
-//! RAM: two band buffers, each band presented while the next is drawn.
-//! Presenting goes through embedded-graphics
-//! ([`FrontBuffer::present`], which is `ColorBuffer::present`).
-//!
-//! ```
-//! use fixel::prelude::*;
-//! use fixel::target::DoubleBuffer;
-//!
-//! let frame = PixelRect::new(0, 0, 8, 4).unwrap();
-//! let (mut a, mut b) = ([Rgb565::BLACK; 32], [Rgb565::BLACK; 32]);
-//! let mut chain = DoubleBuffer::new(&mut a, &mut b);
-//! for k in 0..3u8 {
-//!     let (mut back, front) = chain.split(frame).unwrap();
-//!     // Frame k - 1 is on show while frame k is drawn.
-//!     assert_eq!(front.map(|f| f.as_slice()[0].r()), k.checked_sub(1));
-//!     back.clear(Rgb565::new(k, 0, 0));
-//!     chain.swap();
-//! }
-//! ```
+//! [`DoubleBuffer`]: two colour buffers taking turns (lecture 4's display stage).
 
 use super::{ColorBuffer, DepthFormat, Framebuffer, PixelRect};
 use crate::band::{band_framebuffer, Bands};
 use crate::Error;
 
-/// Two colour buffers that take turns: see the [module docs](self).
+/// Double buffering (lecture 4, "display format: double buffer vs. single
+/// buffer"): two colour buffers in caller memory, one drawn into (the
+/// *back* buffer) while the other (the *front* buffer) is presented, so the
+/// display never shows a half-drawn frame.
+///
+/// The handoff is explicit and checked by the borrow checker:
+///
+/// 1. [`DoubleBuffer::split`] lends the back buffer for drawing, as a
+///    [`ColorBuffer`] covering a frame (or one band of it), together with
+///    the front buffer as a read-only [`FrontBuffer`] — the finished
+///    frame, to send to the display meanwhile (for example a DMA transfer
+///    started before drawing and waited for after);
+/// 2. [`DoubleBuffer::swap`] makes the finished back buffer the front one;
+///    the old front buffer becomes the next back buffer (its contents are
+///    the frame before: clear or redraw it).
+///
+/// [`DoubleBuffer::render_bands`] does the same band by band for small
+/// RAM: two band buffers, each band presented while the next is drawn.
+/// Presenting goes through embedded-graphics
+/// ([`FrontBuffer::present`], which is `ColorBuffer::present`).
+///
+/// ```
+/// use fixel::prelude::*;
+/// use fixel::target::DoubleBuffer;
+///
+/// let frame = PixelRect::new(0, 0, 8, 4).unwrap();
+/// let (mut a, mut b) = ([Rgb565::BLACK; 32], [Rgb565::BLACK; 32]);
+/// let mut chain = DoubleBuffer::new(&mut a, &mut b);
+/// for k in 0..3u8 {
+///     let (mut back, front) = chain.split(frame).unwrap();
+///     // Frame k - 1 is on show while frame k is drawn.
+///     assert_eq!(front.map(|f| f.as_slice()[0].r()), k.checked_sub(1));
+///     back.clear(Rgb565::new(k, 0, 0));
+///     chain.swap();
+/// }
+/// ```
 #[derive(Debug)]
 pub struct DoubleBuffer<'a, C> {
     buffers: [&'a mut [C]; 2],

@@ -1,38 +1,37 @@
-//! Polygon offset (OpenGL's `glPolygonOffset`): a depth bias per primitive
-//! so that coplanar geometry drawn twice — a decal on a wall, the
-//! wireframe of a solid model — resolves the same way at every pixel
-//! instead of "fighting" (an interleaved pattern decided by rounding).
-//!
-//! # The bias and its units
-//! Every vertex depth of a primitive moves by the same
-//! `o = m * factor + r * units`, in window depth (`[0, 1]`, 0 near;
-//! positive `o` pushes the primitive away from the viewer):
-//!
-//! - `m` is the primitive's maximum depth slope in window depth per pixel:
-//!   for a triangle `max(|dz/dx|, |dz/dy|)` of its depth plane (exact,
-//!   from the snapped vertices), for a line `|z_b - z_a| / steps` along its
-//!   Bresenham walk (`steps` = pixels between the end pixels), for a point 0;
-//! - `r = 2^-16` is one step of a 16-bit depth buffer: `units = 1.0` moves
-//!   depth by one `u16` value, or 65536 `u32` values (use fractions of a
-//!   unit, down to `2^-16`, for fine offsets in a `u32` buffer).
-//!
-//! `o` is rounded once to the nearest `2^-32` (a [`Depth`] step) and added
-//! to the three vertex depths at triangle setup — so the depth plane, and
-//! every pixel of it, moves by exactly `o` — with each vertex clamped to
-//! `[0, 1]` (OpenGL clamps per fragment; the two agree unless a vertex is
-//! pushed past the near or far plane).
-//!
-//! Typical use: `PolygonOffset::new(fx(1.0), fx(1.0))` on the filled
-//! surface and no offset on its wireframe (OpenGL's usual "hidden-line"
-//! recipe), or a negative offset on the lines.
+//! [`PolygonOffset`]: the depth bias of `glPolygonOffset`.
 
 use crate::math::wide::div_shift_round;
 use crate::math::Fx;
 use crate::setup::WindowVertex;
 use crate::target::Depth;
 
-/// A depth bias `m * factor + r * units` (see the [module docs](self) for
-/// `m`, `r` and the rounding).
+/// Polygon offset (OpenGL's `glPolygonOffset`): a depth bias per primitive
+/// so that coplanar geometry drawn twice — a decal on a wall, the
+/// wireframe of a solid model — resolves the same way at every pixel
+/// instead of "fighting" (an interleaved pattern decided by rounding).
+///
+/// # The bias and its units
+/// Every vertex depth of a primitive moves by the same
+/// `o = m * factor + r * units`, in window depth (`[0, 1]`, 0 near;
+/// positive `o` pushes the primitive away from the viewer):
+///
+/// - `m` is the primitive's maximum depth slope in window depth per pixel:
+///   for a triangle `max(|dz/dx|, |dz/dy|)` of its depth plane (exact,
+///   from the snapped vertices), for a line `|z_b - z_a| / steps` along its
+///   Bresenham walk (`steps` = pixels between the end pixels), for a point 0;
+/// - `r = 2^-16` is one step of a 16-bit depth buffer: `units = 1.0` moves
+///   depth by one `u16` value, or 65536 `u32` values (use fractions of a
+///   unit, down to `2^-16`, for fine offsets in a `u32` buffer).
+///
+/// `o` is rounded once to the nearest `2^-32` (a [`Depth`] step) and added
+/// to the three vertex depths at triangle setup — so the depth plane, and
+/// every pixel of it, moves by exactly `o` — with each vertex clamped to
+/// `[0, 1]` (OpenGL clamps per fragment; the two agree unless a vertex is
+/// pushed past the near or far plane).
+///
+/// Typical use: `PolygonOffset::new(fx(1.0), fx(1.0))` on the filled
+/// surface and no offset on its wireframe (OpenGL's usual "hidden-line"
+/// recipe), or a negative offset on the lines.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct PolygonOffset {
     /// Multiplies the depth slope `m` (any [`Fx`]; 1.0 is typical).
@@ -41,7 +40,7 @@ pub struct PolygonOffset {
     pub units: Fx,
 }
 
-/// `|bias|` is kept below 2^33 (twice the depth range): enough to move any
+/// `|bias|` is kept at most 2^33 (twice the depth range): enough to move any
 /// depth to either end, far from overflowing `i64`.
 const MAX_BIAS: i128 = 1 << 33;
 
@@ -56,6 +55,7 @@ impl PolygonOffset {
     }
 
     /// Whether this is no offset at all.
+    #[inline]
     #[must_use]
     pub fn is_none(&self) -> bool {
         self.factor == Fx::ZERO && self.units == Fx::ZERO
@@ -122,16 +122,16 @@ impl PolygonOffset {
         Depth((depth.0 as i64).saturating_add(bias).clamp(0, u32::MAX as i64) as u32)
     }
 
-    /// The triangle with its depths offset (unchanged without an offset).
-    #[must_use]
-    pub fn offset_triangle<const N: usize>(&self, mut v: [WindowVertex<N>; 3]) -> [WindowVertex<N>; 3] {
+    /// Offsets the depths of the triangle `v` (nothing without an offset:
+    /// then this is one comparison).
+    #[inline]
+    pub fn offset_triangle<const N: usize>(&self, v: &mut [WindowVertex<N>; 3]) {
         if !self.is_none() {
-            let o = self.triangle_bias(&v);
-            for p in &mut v {
+            let o = self.triangle_bias(v);
+            for p in v {
                 p.depth = Self::shift(p.depth, o);
             }
         }
-        v
     }
 
     /// The line with its depths offset (unchanged without an offset).
@@ -177,9 +177,12 @@ mod tests {
         assert_eq!(f(1.0, 2.0).line_bias(&b, &a), 500 + 131072);
         // Degenerate and clamped.
         assert_eq!(f(1.0, 1.0).triangle_bias(&[t[0], t[0], t[1]]), 0);
-        let moved = f(0.0, 1.0).offset_triangle([wv(0, 0, u32::MAX - 5), wv(256, 0, 0), wv(0, 256, 7)]);
+        let mut moved = [wv(0, 0, u32::MAX - 5), wv(256, 0, 0), wv(0, 256, 7)];
+        f(0.0, 1.0).offset_triangle(&mut moved);
         assert_eq!(moved.map(|v| v.depth.0), [u32::MAX, 65536, 65543]);
-        assert_eq!(PolygonOffset::NONE.offset_triangle(t), t);
+        let mut same = t;
+        PolygonOffset::NONE.offset_triangle(&mut same);
+        assert_eq!(same, t);
         let steep = f(32767.0, 0.0).triangle_bias(&[wv(0, 0, 0), wv(1, 0, u32::MAX), wv(0, 1, 0)]);
         assert_eq!(steep, 1 << 33);
     }

@@ -14,8 +14,8 @@
 //! unchanged, so the stencil costs nothing when unused. It is built from the
 //! same parts — [`Spans`], [`DepthPlane`], the [`Varyings`] modes and
 //! [`Fragment::with_source`] — so the pixels covered and the values
-//! interpolated are exactly those of the other loop. Lines and points take
-//! the same per-fragment path through [`put`].
+//! interpolated are exactly those of the other loop. Lines and points go
+//! through [`put`], one fragment at a time, whatever their state.
 
 use super::interpolate::{
     DepthPlane, FlatVaryings, Interpolation, LinearVaryings, PerspectiveVaryings, Varyings, WithBarycentrics,
@@ -108,7 +108,9 @@ impl FragmentOps {
 }
 
 /// Rasterizes `t` with the full fragment operations; returns the number of
-/// fragments written. Same contract as `triangle::fill`.
+/// fragments written. Same contract as `triangle::fill`. Never inlined, so
+/// the ordinary loop's function stays as it was.
+#[inline(never)]
 pub(crate) fn fill<const N: usize, C, D, FS>(
     t: &TriangleSetup<N>,
     fb: &mut Framebuffer<'_, C, D>,
@@ -177,8 +179,9 @@ where
     written
 }
 
-/// Tests, shades and writes one front-facing fragment of a line or point
-/// with the full fragment operations; whether it was written.
+/// Tests, shades and writes one front-facing fragment of a line or point:
+/// stencil (when tested and attached), depth (when attached), the fragment
+/// shader, merging and the write masks; whether it was written.
 pub(crate) fn put<const N: usize, C, D, FS>(
     fb: &mut Framebuffer<'_, C, D>,
     x: i32,
