@@ -54,6 +54,12 @@
 //! [`math`] holds the fixed-point maths they share. `ARCHITECTURE.md` in
 //! the repository explains the design and its measured trade-offs.
 //!
+//! On top of the pipeline, the graphics-API layer of lectures 2, 4 and 5:
+//! [`gl`] (matrix stacks, immediate mode), [`scene`] (a scene graph with
+//! instancing and culling), [`anim`] (camera flights along splines,
+//! animated transforms); stencil, polygon offset and double buffering are
+//! in [`target`].
+//!
 //! ## Conventions
 //!
 //! - **Numbers**: [`math::Fx`] is 16.16 fixed point (`fixed::types::I16F16`),

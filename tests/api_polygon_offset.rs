@@ -154,3 +154,57 @@ fn a_wireframe_over_a_solid_model_with_polygon_offset() {
     assert!(clean > fighting + fighting / 4, "{fighting} vs {clean}");
     common::check_golden("api_polygon_offset", W, H, &common::to_rgba(&frame));
 }
+
+#[test]
+fn bands_draw_offsets_and_masks_as_the_full_frame_does() {
+    use fixel::band::{BandMode, BandRenderer, DisplayList, DrawSink, ListedTriangle};
+    use fixel::color::ColorMask;
+    let (w, h) = (48u32, 36u32);
+    // A tilted quad, then the same quad again with a negative offset and
+    // only the green channel written: it wins every pixel by the offset.
+    let quad = [(-0.9, -0.8, 0.2), (0.8, -0.9, -0.3), (-0.7, 0.9, 0.4), (0.9, 0.7, -0.1)]
+        .map(|(x, y, z)| ClipVertex::from_vec4(Vec4::from_f32(x, y, z, 1.0), []));
+    let first = Pipeline::new(PassThrough, SolidColor(Rgb565::new(20, 10, 5)))
+        .with_state(RasterState::new().with_depth(DepthState::LESS_WRITE));
+    let decal = Pipeline::new(PassThrough, SolidColor(Rgb565::new(31, 63, 31))).with_state(
+        RasterState::new()
+            .with_depth(DepthState::LESS_WRITE)
+            .with_polygon_offset(PolygonOffset::new(fx(-1.0), fx(-1.0)))
+            .with_color_mask(ColorMask::new(false, true, false, true)),
+    );
+    type Flat = Pipeline<PassThrough, SolidColor<Rgb565>>;
+    let scene = |sink: &mut dyn FnMut(&Flat) -> Result<(), Error>| {
+        sink(&first)?;
+        sink(&decal)
+    };
+    let mut full = vec![Rgb565::BLACK; (w * h) as usize];
+    let mut depth = vec![u16::MAX; (w * h) as usize];
+    {
+        let mut fb =
+            Framebuffer::new(ColorBuffer::new(&mut full, w, h).unwrap(), DepthBuffer::new(&mut depth, w, h).unwrap())
+                .unwrap();
+        scene(&mut |p| p.draw(&mut fb, &quad, Topology::TriangleStrip).map(|_| ())).unwrap();
+    }
+    let covered = full.iter().filter(|&&c| c == Rgb565::new(20, 63, 5)).count();
+    assert!(covered > 600, "{covered}");
+    assert!(full.iter().all(|&c| c == Rgb565::BLACK || c == Rgb565::new(20, 63, 5)));
+    let frame = PixelRect::new(0, 0, w as i32, h as i32).unwrap();
+    let mut storage = vec![ListedTriangle::<0>::EMPTY; 8];
+    let mut list = DisplayList::<SolidColor<Rgb565>, 0>::new(&mut storage, frame);
+    let (mut color, mut band_depth) = (vec![Rgb565::BLACK; (w * 5) as usize], vec![0u16; (w * 5) as usize]);
+    let mut banded = Vec::new();
+    BandRenderer::new(5, BandMode::Listed)
+        .render(
+            &mut list,
+            &mut color,
+            &mut band_depth,
+            Rgb565::BLACK,
+            |f| scene(&mut |p| f.draw(p, &quad, Topology::TriangleStrip).map(|_| ())),
+            |band| {
+                banded.extend_from_slice(band.color.as_slice());
+                Ok::<(), Error>(())
+            },
+        )
+        .unwrap();
+    assert!(banded == full);
+}

@@ -122,10 +122,12 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
+    // The modes of `triangle::fill`, listed without a catch-all: a new mode
+    // fails to compile here until this loop has it too.
     match state.interpolation {
         Interpolation::Perspective if N > 0 => fill_with(&PerspectiveVaryings::new(t), t, fb, shader, state),
         Interpolation::Linear => fill_with(&LinearVaryings::new(t), t, fb, shader, state),
-        _ => fill_with(&FlatVaryings::new(t), t, fb, shader, state),
+        Interpolation::Flat | Interpolation::Perspective => fill_with(&FlatVaryings::new(t), t, fb, shader, state),
     }
 }
 
