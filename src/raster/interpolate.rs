@@ -133,6 +133,32 @@ impl DepthPlane {
     }
 }
 
+/// A computation over one triangle that needs its interpolation mode as a
+/// type (a span loop): [`Interpolation::dispatch`] runs it with the mode's
+/// [`Varyings`], so every loop sees the same modes.
+pub(crate) trait WithVaryings<const N: usize> {
+    /// What the computation returns.
+    type Output;
+    /// Runs with the triangle's varyings.
+    fn run<V: Varyings<N>>(self, varyings: &V) -> Self::Output;
+}
+
+impl Interpolation {
+    /// Runs `f` with the [`Varyings`] of this mode for triangle `t` (modes
+    /// that need varyings fall back to flat when there are none).
+    #[inline(always)]
+    pub(crate) fn dispatch<const N: usize, F: WithVaryings<N>>(self, t: &TriangleSetup<N>, f: F) -> F::Output {
+        match self {
+            Interpolation::Perspective | Interpolation::Subdivided { every: 0 | 1 } if N > 0 => {
+                f.run(&PerspectiveVaryings::new(t))
+            }
+            Interpolation::Subdivided { every } if N > 0 => f.run(&SubdividedVaryings::new(t, every)),
+            Interpolation::Linear => f.run(&LinearVaryings::new(t)),
+            _ => f.run(&FlatVaryings::new(t)),
+        }
+    }
+}
+
 /// One interpolation mode: how varyings are set up per triangle, started
 /// per span, stepped per pixel and read. Each mode's planes come from an
 /// inherent `new(&TriangleSetup)`.

@@ -4,7 +4,10 @@
 //! The stages, one file each: [`span`] walks the exact edge functions of a
 //! [`TriangleSetup`] row by row; `interpolate` steps depth and varyings;
 //! `triangle` runs the early depth test, the fragment shader and the
-//! writes; [`mod@line`] draws Bresenham lines through the same fragment stage.
+//! writes; `fragment_ops` holds the full per-fragment operations (stencil
+//! test, depth test, colour write mask): the span loop of draws that use a
+//! stencil or a mask, and the fragment path of lines and points;
+//! [`mod@line`] draws Bresenham lines and [`point`] square points.
 //!
 //! The functions here are the rasterizer's own entry points: they take
 //! vertices already in window coordinates ([`WindowVertex`]: sub-pixel
@@ -12,14 +15,17 @@
 //! fill rule use exactly the setup, fill rule, depth test and fragment stage
 //! the 3D pipeline uses.
 
+mod fragment_ops;
 pub(crate) mod interpolate;
 pub mod line;
+pub mod point;
 pub mod span;
 mod state;
 mod triangle;
 
 pub use interpolate::Interpolation;
 pub use line::LinePixels;
+pub use point::{draw_point, PointPixels, MAX_POINT_SIZE};
 pub use span::{Span, Spans};
 pub use state::{ProvokingVertex, RasterState};
 
@@ -49,7 +55,7 @@ pub(crate) fn scissored(r: PixelRect, state: &RasterState) -> PixelRect {
 /// `state`. A degenerate, culled or out-of-range triangle draws nothing.
 pub fn draw_triangle<const N: usize, C, D, FS>(
     fb: &mut Framebuffer<'_, C, D>,
-    vertices: [WindowVertex<N>; 3],
+    mut vertices: [WindowVertex<N>; 3],
     shader: &FS,
     state: &RasterState,
 ) -> u32
@@ -63,6 +69,7 @@ where
         ProvokingVertex::First => vertices[0].varyings,
         ProvokingVertex::Last => vertices[2].varyings,
     };
+    state.polygon_offset.offset_triangle(&mut vertices);
     match TriangleSetup::new(vertices, flat, state.cull, state.front_face, &clip) {
         Some(t) => triangle::fill(&t, fb, shader, state),
         None => 0,
@@ -99,5 +106,6 @@ where
     FS: FragmentShader<N>,
 {
     let clip = clip_rect(fb, state);
-    line::draw(fb, a, b, true, &clip, shader, state)
+    let (a, b) = state.polygon_offset.offset_line(*a, *b);
+    line::draw(fb, &a, &b, true, &clip, shader, state)
 }

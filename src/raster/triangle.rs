@@ -1,10 +1,7 @@
 //! Filling a set-up triangle: spans, early depth test, fragment shader,
 //! colour and depth writes.
 
-use super::interpolate::{
-    DepthPlane, Derivatives, FlatVaryings, Interpolation, LinearVaryings, PerspectiveVaryings, SubdividedVaryings,
-    Varyings, WithBarycentrics,
-};
+use super::interpolate::{DepthPlane, Derivatives, Varyings, WithBarycentrics, WithVaryings};
 use super::span::Spans;
 use super::RasterState;
 use crate::color::Merge;
@@ -28,15 +25,36 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
-    match state.interpolation {
-        Interpolation::Perspective | Interpolation::Subdivided { every: 0 | 1 } if N > 0 => {
-            fill_with(&PerspectiveVaryings::new(t), t, fb, shader, state)
+    // Stencil and colour write masks run in their own span loop, chosen once
+    // per triangle, so the loops below stay as they are.
+    let ops = super::fragment_ops::active(fb, state);
+    state.interpolation.dispatch(t, Fill { t, fb, shader, state, ops })
+}
+
+/// [`fill_with`] (or, with `ops`, the stencil and colour-mask loop) as a
+/// computation over the interpolation mode.
+struct Fill<'t, 'f, 'b, const N: usize, C, D, FS> {
+    t: &'t TriangleSetup<N>,
+    fb: &'f mut Framebuffer<'b, C, D>,
+    shader: &'t FS,
+    state: &'t RasterState,
+    ops: bool,
+}
+
+impl<const N: usize, C, D, FS> WithVaryings<N> for Fill<'_, '_, '_, N, C, D, FS>
+where
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+{
+    type Output = u32;
+    #[inline(always)]
+    fn run<V: Varyings<N>>(self, varyings: &V) -> u32 {
+        if self.ops {
+            super::fragment_ops::fill_with(varyings, self.t, self.fb, self.shader, self.state)
+        } else {
+            fill_with(varyings, self.t, self.fb, self.shader, self.state)
         }
-        Interpolation::Subdivided { every } if N > 0 => {
-            fill_with(&SubdividedVaryings::new(t, every), t, fb, shader, state)
-        }
-        Interpolation::Linear => fill_with(&LinearVaryings::new(t), t, fb, shader, state),
-        _ => fill_with(&FlatVaryings::new(t), t, fb, shader, state),
     }
 }
 
