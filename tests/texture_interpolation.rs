@@ -60,13 +60,17 @@ fn sphere_fingerprint<FS: FragmentShader<6, Color = Rgba8888>>(
 /// The linear varyings were fingerprinted again when their accumulators
 /// became `i32` block floating point (one exponent per triangle, rounded
 /// to nearest at the span start); their derivatives did not change.
+///
+/// All four were fingerprinted again when the barycentrics became exact at
+/// one origin pixel per triangle and integer-linear from there (the depth
+/// buffer, part of every fingerprint, changed with them).
 #[test]
 fn existing_modes_are_unchanged() {
     let cases = [
-        (Interpolation::Perspective, 320, 240, 0xe80b_577c_ee25_5a78, 0x4b75_b87f_f7ee_9083),
-        (Interpolation::Linear, 320, 240, 0xbfcb_4f27_1448_997d, 0x193c_be3e_3670_75e3),
-        (Interpolation::Flat, 320, 240, 0x02ae_55af_1738_974f, 0xa85f_923f_27d4_d1c1),
-        (Interpolation::Perspective, 640, 480, 0x4169_b80c_5920_12a5, 0x8fd3_9d7f_dcb0_e11f),
+        (Interpolation::Perspective, 320, 240, 0x4f77_24a8_ecbd_aa4d, 0x8cfe_5e03_96e0_789a),
+        (Interpolation::Linear, 320, 240, 0x5aa1_0203_e009_7cbf, 0x18fc_0330_08cb_04ba),
+        (Interpolation::Flat, 320, 240, 0x2ab2_964a_3c20_8b1e, 0xf9d0_6284_e559_263c),
+        (Interpolation::Perspective, 640, 480, 0x587e_648c_00a3_3da9, 0x8fcb_f5a3_f2d5_1386),
     ];
     for (mode, w, h, varyings, derivatives) in cases {
         let expected_fragments = if w == 320 { 25_709 } else { 102_915 };
