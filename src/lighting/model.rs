@@ -39,14 +39,16 @@ pub enum Specular {
 
 /// The reflection of `l` about the unit normal `n`, `r = 2 (n . l) n - l`
 /// (lecture 6, "the Phong model": `r + l = 2 cos(theta) n`). `n . l` is kept
-/// in 32.32 and each component rounded once.
+/// in 32.32 and each component rounded once; for vectors that are not
+/// unit length the components saturate to the [`Fx`] range.
 #[must_use]
 pub fn reflect(l: Vec3, n: Vec3) -> Vec3 {
-    let ndl = n.dot_wide(l) as i128; // 32.32
+    let ndl = n.dot_wide(l) as i128; // 32.32, |ndl| < 2^65
     let c = |nc: Fx, lc: Fx| {
+        // |2 ndl nc| < 2^97: inside i128.
         let v = (2 * ndl * nc.to_bits() as i128) >> 16; // 48 -> 32 fractional bits
-        let v = crate::math::fixed_point::round_shift_i128(v, 16) as i64 - lc.to_bits() as i64;
-        Fx::from_bits(saturate_i32(v))
+        let v = crate::math::fixed_point::round_shift_i128(v, 16) - lc.to_bits() as i128;
+        Fx::from_bits(v.clamp(i32::MIN as i128, i32::MAX as i128) as i32)
     };
     Vec3::new(c(n.x, l.x), c(n.y, l.y), c(n.z, l.z))
 }
