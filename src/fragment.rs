@@ -115,4 +115,32 @@ pub trait FragmentShader<const N: usize> {
 
     /// Shades one fragment.
     fn shade(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color>;
+
+    /// Maps one vertex's varyings before they are interpolated (after
+    /// clipping and projection, once per vertex); fragments then see the
+    /// interpolation of the mapped values. Interpolation commutes with an
+    /// affine map of each varying, so a shader can move per-pixel
+    /// arithmetic here (e.g. [`VertexColor`](crate::shaders::VertexColor)
+    /// scales unit colours to its format's channel units once per vertex).
+    /// The default leaves them unchanged.
+    #[inline(always)]
+    fn prepare(&self, varyings: [Fx; N]) -> [Fx; N] {
+        varyings
+    }
+}
+
+/// A borrowed shader shades (and prepares) as the shader itself, so a
+/// pipeline can use a shader it does not own.
+impl<FS: FragmentShader<N> + ?Sized, const N: usize> FragmentShader<N> for &FS {
+    type Color = FS::Color;
+
+    #[inline(always)]
+    fn shade(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color> {
+        (**self).shade(fragment)
+    }
+
+    #[inline(always)]
+    fn prepare(&self, varyings: [Fx; N]) -> [Fx; N] {
+        (**self).prepare(varyings)
+    }
 }

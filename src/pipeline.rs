@@ -341,6 +341,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     ) -> Result<DrawStats, Error>
     where
         VS: VertexShader<N>,
+        FS: FragmentShader<N>,
     {
         cache.clear();
         let mut stats = DrawStats::default();
@@ -369,6 +370,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     ) -> DrawStats
     where
         VS: VertexShader<N>,
+        FS: FragmentShader<N>,
     {
         let mut stats = DrawStats::default();
         for t in vertices.chunks_exact(3) {
@@ -390,6 +392,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) where
         VS: VertexShader<N>,
+        FS: FragmentShader<N>,
     {
         let mut cv = [cache.slots[0].clip; 3];
         let mut codes = [0u16; 3];
@@ -400,7 +403,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         }
         let window = |k: usize, stats: &mut DrawStats| {
             let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
-            *s.window.get_or_insert_with(|| vp.project(&s.clip))
+            *s.window.get_or_insert_with(|| self.window_vertex(vp, &s.clip))
         };
         self.assemble(cv, codes, window, vp, clip, stats, emit);
     }
@@ -417,11 +420,12 @@ impl<VS, FS> Pipeline<VS, FS> {
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) where
         VS: VertexShader<N>,
+        FS: FragmentShader<N>,
     {
         let cv = input.map(|v| self.vertex.shade(v));
         stats.vertices_shaded += 3;
         let codes = cv.map(|v| self.volume.outcode(v.position).0);
-        self.assemble(cv, codes, |k, _: &mut DrawStats| vp.project(&cv[k]), vp, clip, stats, emit);
+        self.assemble(cv, codes, |k, _: &mut DrawStats| self.window_vertex(vp, &cv[k]), vp, clip, stats, emit);
     }
 
     /// Trivial rejection, clipping when needed, projection and setup of one
@@ -436,15 +440,17 @@ impl<VS, FS> Pipeline<VS, FS> {
         clip: &PixelRect,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
-    ) {
+    ) where
+        FS: FragmentShader<N>,
+    {
         if codes[0] & codes[1] & codes[2] != 0 {
             stats.rejected += 1;
             return;
         }
-        let flat = match self.state.provoking {
+        let flat = self.fragment.prepare(match self.state.provoking {
             ProvokingVertex::First => cv[0].varyings,
             ProvokingVertex::Last => cv[2].varyings,
-        };
+        });
         let crossing = codes[0] | codes[1] | codes[2];
         if crossing == 0 {
             let wv = [window(0, stats), window(1, stats), window(2, stats)];
@@ -458,13 +464,25 @@ impl<VS, FS> Pipeline<VS, FS> {
         if pv.len() < 3 {
             return;
         }
-        let first = vp.project(&pv[0]);
-        let mut prev = vp.project(&pv[1]);
+        let first = self.window_vertex(vp, &pv[0]);
+        let mut prev = self.window_vertex(vp, &pv[1]);
         for v in &pv[2..] {
-            let next = vp.project(v);
+            let next = self.window_vertex(vp, v);
             self.setup([first, prev, next], flat, clip, stats, emit);
             prev = next;
         }
+    }
+
+    /// Projects a clipped vertex and lets the fragment shader
+    /// [`prepare`](FragmentShader::prepare) its varyings.
+    #[inline(always)]
+    fn window_vertex<const N: usize>(&self, vp: &Viewport, v: &ClipVertex<N>) -> WindowVertex<N>
+    where
+        FS: FragmentShader<N>,
+    {
+        let mut w = vp.project(v);
+        w.varyings = self.fragment.prepare(w.varyings);
+        w
     }
 
     fn setup<const N: usize>(
@@ -589,7 +607,8 @@ impl<VS, FS> Pipeline<VS, FS> {
                 stats.rejected += 1;
                 continue;
             }
-            stats.fragments += raster::point::draw(fb, &vp.project(&v), size, &clip, &self.fragment, &self.state);
+            stats.fragments +=
+                raster::point::draw(fb, &self.window_vertex(&vp, &v), size, &clip, &self.fragment, &self.state);
         }
         Ok(stats)
     }
@@ -625,7 +644,8 @@ impl<VS, FS> Pipeline<VS, FS> {
                 stats.rejected += 1;
                 continue;
             };
-            let (wa, wb) = self.state.polygon_offset.offset_line(vp.project(&a), vp.project(&b));
+            let (wa, wb) =
+                self.state.polygon_offset.offset_line(self.window_vertex(&vp, &a), self.window_vertex(&vp, &b));
             stats.fragments += line::draw(fb, &wa, &wb, include_last, &clip, &self.fragment, &self.state);
         }
         Ok(stats)

@@ -205,7 +205,7 @@ impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
 
 impl<FS, const N: usize, const DRAWS: usize> DrawSink<FS, N> for DisplayList<'_, FS, N, DRAWS>
 where
-    FS: Clone + PartialEq,
+    FS: Clone + PartialEq + crate::fragment::FragmentShader<N>,
 {
     /// Records the draw's triangles (see [Overflow](DisplayList#overflow)).
     fn draw_indexed_cached<VS, I, const S: usize>(

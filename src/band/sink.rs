@@ -95,6 +95,7 @@ pub(crate) fn setup_indexed<VS, FS, I, const N: usize, const S: usize>(
 ) -> Result<DrawStats, Error>
 where
     VS: VertexShader<N>,
+    FS: crate::fragment::FragmentShader<N>,
     I: Index,
 {
     if let Some(&bad) = indices.iter().find(|i| i.to_usize() >= vertices.len()) {
@@ -115,6 +116,7 @@ pub(crate) fn setup_stream<VS, FS, const N: usize>(
 ) -> Result<DrawStats, Error>
 where
     VS: VertexShader<N>,
+    FS: crate::fragment::FragmentShader<N>,
 {
     let vp = pipeline.viewport_in(frame)?;
     let mut cache = VertexCache::<N, 4>::new();

@@ -35,12 +35,9 @@ const fn rescale(v: u8, from: u32, to: u32) -> u8 {
 #[inline]
 #[must_use]
 pub fn unorm(v: Fx, max: u16) -> u16 {
-    // clamp((v max + 1/2) >> 16, 0, max) equals round(clamp(v, 0, 1) max)
-    // (clamping commutes with the monotone rounding) and clamps a small
-    // integer, branch-free: zero if negative, then the upper bound.
-    let c = (v.to_bits() as i64 * max as i64 + (1 << 15)) >> 16;
-    let c = c & !(c >> 63);
-    (if c > max as i64 { max as i64 } else { c }) as u16
+    // Clamped first, v in [0, 2^16]: v max + 2^15 < 2^32, 32-bit arithmetic.
+    let v = v.to_bits().clamp(0, 1 << 16) as u32;
+    ((v * max as u32 + (1 << 15)) >> 16) as u16
 }
 
 /// A unit interval value (0.0..=1.0 in [`Fx`], clamped) as an 8-bit channel,
@@ -66,6 +63,26 @@ pub const fn unit_from_u8(c: u8) -> Fx {
 pub trait FromUnitRgb: Copy {
     /// The colour nearest to `(r, g, b)`.
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self;
+
+    /// A unit colour in the form this format interpolates best: formats with
+    /// integer channels scale each to `v max + 1/2` (clamped to [0, 1]
+    /// first), so [`from_prepared_rgb`](Self::from_prepared_rgb) of an
+    /// interpolated value is one floor per channel; the default clamps to
+    /// [0, 1]. Used per vertex through
+    /// [`FragmentShader::prepare`](crate::fragment::FragmentShader::prepare).
+    #[inline(always)]
+    fn prepare_rgb(rgb: [Fx; 3]) -> [Fx; 3] {
+        rgb.map(|v| v.clamp(Fx::ZERO, Fx::ONE))
+    }
+
+    /// The colour of an interpolated [`prepare_rgb`](Self::prepare_rgb)
+    /// value: `floor` of each channel, clamped to its range (so
+    /// `round(v max)` of the interpolated unit value, ties up, rounded
+    /// once); the default is [`from_unit_rgb`](Self::from_unit_rgb).
+    #[inline(always)]
+    fn from_prepared_rgb(rgb: [Fx; 3]) -> Self {
+        Self::from_unit_rgb(rgb[0], rgb[1], rgb[2])
+    }
 }
 
 #[inline(always)]
@@ -73,10 +90,38 @@ fn unit_channel(v: Fx, max: u16) -> u8 {
     unorm(v, max) as u8
 }
 
+/// `clamp(v, 0, 1) max + 1/2` in 16.16 (below 2^24 for `max <= 255`).
+#[inline(always)]
+pub(crate) fn prepare_channel(v: Fx, max: u16) -> Fx {
+    Fx::from_bits(v.to_bits().clamp(0, 1 << 16) * max as i32 + (1 << 15))
+}
+
+/// `clamp(floor(v), 0, max)`.
+#[inline(always)]
+pub(crate) fn prepared_channel(v: Fx, max: u16) -> u8 {
+    (v.to_bits() >> 16).clamp(0, max as i32) as u8
+}
+
+/// `prepare_rgb` for a format with integer channels of maxima `[r, g, b]`.
+macro_rules! prepared_rgb {
+    ($max:expr) => {
+        #[inline(always)]
+        fn prepare_rgb(rgb: [Fx; 3]) -> [Fx; 3] {
+            let m: [u16; 3] = $max;
+            [prepare_channel(rgb[0], m[0]), prepare_channel(rgb[1], m[1]), prepare_channel(rgb[2], m[2])]
+        }
+    };
+}
+
 impl FromUnitRgb for Rgb888 {
     #[inline(always)]
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
         Rgb888::new(unit_channel(r, 255), unit_channel(g, 255), unit_channel(b, 255))
+    }
+    prepared_rgb!([255; 3]);
+    #[inline(always)]
+    fn from_prepared_rgb(c: [Fx; 3]) -> Self {
+        Rgb888::new(prepared_channel(c[0], 255), prepared_channel(c[1], 255), prepared_channel(c[2], 255))
     }
 }
 impl FromUnitRgb for Rgba8888 {
@@ -84,11 +129,21 @@ impl FromUnitRgb for Rgba8888 {
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
         Rgba8888::new(unit_channel(r, 255), unit_channel(g, 255), unit_channel(b, 255), 255)
     }
+    prepared_rgb!([255; 3]);
+    #[inline(always)]
+    fn from_prepared_rgb(c: [Fx; 3]) -> Self {
+        Rgba8888::new(prepared_channel(c[0], 255), prepared_channel(c[1], 255), prepared_channel(c[2], 255), 255)
+    }
 }
 impl FromUnitRgb for Rgb565 {
     #[inline(always)]
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
         Rgb565::new(unit_channel(r, 31), unit_channel(g, 63), unit_channel(b, 31))
+    }
+    prepared_rgb!([31, 63, 31]);
+    #[inline(always)]
+    fn from_prepared_rgb(c: [Fx; 3]) -> Self {
+        Rgb565::new(prepared_channel(c[0], 31), prepared_channel(c[1], 63), prepared_channel(c[2], 31))
     }
 }
 impl FromUnitRgb for Gray8 {

@@ -14,6 +14,7 @@ mod rgba;
 mod write_mask;
 
 pub use cie::{Chromaticity, Cie, RGB_TO_CIE};
+pub(crate) use convert::{prepare_channel, prepared_channel};
 pub use convert::{unit_from_u8, unorm, unorm8, FromColor, FromUnitRgb};
 pub use embedded_graphics_core::pixelcolor::{Gray8, GrayColor, Rgb565, Rgb888, RgbColor};
 pub use hsv::Hsv;

@@ -94,6 +94,11 @@ where
     fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgb565> {
         self.shader.shade(f).map(|c| self.encoder.encode(c, f.x, f.y))
     }
+
+    #[inline(always)]
+    fn prepare(&self, varyings: [crate::math::Fx; N]) -> [crate::math::Fx; N] {
+        self.shader.prepare(varyings)
+    }
 }
 
 #[cfg(test)]

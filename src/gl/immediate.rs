@@ -165,19 +165,6 @@ impl FragmentShader<IMMEDIATE_VARYINGS> for ColorOut {
     }
 }
 
-/// A borrowed fragment shader.
-#[derive(Debug)]
-struct Borrowed<'a, FS>(&'a FS);
-
-impl<FS: FragmentShader<N>, const N: usize> FragmentShader<N> for Borrowed<'_, FS> {
-    type Color = FS::Color;
-
-    #[inline]
-    fn shade(&self, f: &Fragment<'_, N>) -> Option<FS::Color> {
-        self.0.shade(f)
-    }
-}
-
 /// Immediate-mode drawing state: the matrix stacks, raster state, current
 /// vertex attributes and the vertices of the primitive being built (at most
 /// `CAP`, stored inline: `52 x CAP` bytes).
@@ -369,7 +356,7 @@ impl<const CAP: usize> Immediate<CAP> {
             texture: self.matrices.texture.top(),
             lighting: self.lighting.as_ref(),
         };
-        let mut pipeline = Pipeline::new(vs, Borrowed(shader)).with_state(self.state);
+        let mut pipeline = Pipeline::new(vs, shader).with_state(self.state);
         pipeline.viewport = self.viewport;
         let v = &self.vertices[..];
         let mut stats = DrawStats::default();

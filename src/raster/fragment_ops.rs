@@ -17,7 +17,7 @@
 //! interpolated are exactly those of the other loop. Lines and points go
 //! through [`put`], one fragment at a time, whatever their state.
 
-use super::interpolate::{DepthPlane, Varyings, WithBarycentrics};
+use super::interpolate::{DepthAcc, DepthPlane, Varyings, WithBarycentrics};
 use super::span::Spans;
 use super::RasterState;
 use crate::color::{BlendMode, ColorMask, Merge};
@@ -122,6 +122,28 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
+    if D::BITS <= 16 {
+        fill_with_depth::<N, V, C, D, FS, u32>(varyings, t, fb, shader, state)
+    } else {
+        fill_with_depth::<N, V, C, D, FS, i64>(varyings, t, fb, shader, state)
+    }
+}
+
+/// [`fill_with`] for depth accumulator `Z` (the one `triangle` uses for `D`).
+fn fill_with_depth<const N: usize, V, C, D, FS, Z>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    Z: DepthAcc,
+{
     let depth_plane = DepthPlane::new(t);
     let bary = t.barycentrics();
     let derivatives = WithBarycentrics { bary, varyings };
@@ -129,7 +151,7 @@ where
     let ox = fb.color.rect().x0();
     let front_facing = t.front_facing();
     let ops = FragmentOps::new(state, front_facing);
-    let dz = depth_plane.dx();
+    let dz = Z::dx(&depth_plane);
     let (color, mut depth, mut stencil) = fb.attachments();
     let mut written = 0u32;
     for span in Spans::within(t, &clip) {
@@ -140,9 +162,9 @@ where
         let mut drow = depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b));
         let mut srow = stencil.as_mut().and_then(|s| s.row_mut(span.y)).and_then(|r| r.get_mut(a..b));
         let l = bary.at(span.x0, span.y);
-        let (mut z, mut acc) = (depth_plane.start(l), varyings.start_span(l, (span.x1 - span.x0) as u32));
+        let (mut z, mut acc) = (Z::start(&depth_plane, l), varyings.start_span(l, (span.x1 - span.x0) as u32));
         for (k, c) in crow.iter_mut().enumerate() {
-            let zw = DepthPlane::value(z);
+            let zw = z.depth();
             let d = drow.as_mut().and_then(|r| r.get_mut(k));
             let s = srow.as_mut().and_then(|r| r.get_mut(k));
             let x = span.x0 + k as i32;
@@ -152,7 +174,7 @@ where
             if ops.apply(c, d, s, zw, shade) {
                 written += 1;
             }
-            z = z.wrapping_add(dz);
+            z.step(dz);
             varyings.step(&mut acc);
         }
     }

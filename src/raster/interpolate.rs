@@ -7,11 +7,13 @@
 //! division for linear attributes). The arithmetic, which is the definition
 //! of fixel's interpolation (every target computes exactly this):
 //!
-//! - **Depth** ([`DepthPlane`]): an `i64` accumulator with 30 fractional
-//!   bits below the 0.32 window depth; `z = acc >> 30`. Vertex depths are
-//!   first clamped to `[2^8, 2^32 - 2^8]` (a change of 6e-8), which keeps
-//!   the rounding error of the plane (a few units of 2^-32) from ever leaving
-//!   [0, 2^32): no per-pixel clamp.
+//! - **Depth** ([`DepthPlane`], [`DepthAcc`]): for 32-bit depth buffers an
+//!   `i64` accumulator with 30 fractional bits below the 0.32 window depth,
+//!   `z = acc >> 30`; for 16-bit buffers the 0.32 depth itself in a `u32`,
+//!   stepped by the rounded per-pixel change. Vertex depths are first
+//!   clamped to `[2^15, 2^32 - 2^15]` (a change of 8e-6, below half a step
+//!   of a 16-bit buffer), which keeps the rounding drift of either
+//!   accumulator from ever leaving [0, 2^32): no per-pixel clamp.
 //! - **Linear varyings** ([`LinearVaryings`]): an `i32` accumulator per
 //!   varying in block floating point with one exponent per triangle: with
 //!   `b` the bit length of the largest vertex value of any varying (raw
@@ -113,23 +115,65 @@ impl DepthPlane {
     pub fn new<const N: usize>(t: &TriangleSetup<N>) -> Self {
         Self(t.plane(t.vertices().map(|p| p.depth.0 as i64)))
     }
+}
 
+/// The window depth at a pixel, stepped along a span: the plane's value at
+/// the span's first pixel, then one addition per pixel.
+pub(crate) trait DepthAcc: Copy {
     /// The accumulator at barycentrics `l`, rounding bias included.
-    #[inline(always)]
-    pub fn start(&self, l: (i64, i64)) -> i64 {
-        self.0.at(l) + HALF
-    }
-
+    fn start(p: &DepthPlane, l: (i64, i64)) -> Self;
     /// The per-pixel step.
-    #[inline(always)]
-    pub fn dx(&self) -> i64 {
-        self.0.dx
-    }
+    fn dx(p: &DepthPlane) -> Self;
+    /// One pixel to the right.
+    fn step(&mut self, dx: Self);
+    /// The depth it holds.
+    fn depth(self) -> Depth;
+}
 
-    /// The depth an accumulator holds.
+/// For 32-bit depth buffers: 30 fractional bits below the 0.32 depth in an
+/// `i64` (see the [module docs](self)).
+impl DepthAcc for i64 {
     #[inline(always)]
-    pub fn value(acc: i64) -> Depth {
-        Depth((acc >> BARY_BITS) as u32)
+    fn start(p: &DepthPlane, l: (i64, i64)) -> Self {
+        p.0.at(l) + HALF
+    }
+    #[inline(always)]
+    fn dx(p: &DepthPlane) -> Self {
+        p.0.dx
+    }
+    #[inline(always)]
+    fn step(&mut self, dx: Self) {
+        *self = self.wrapping_add(dx);
+    }
+    #[inline(always)]
+    fn depth(self) -> Depth {
+        Depth((self >> BARY_BITS) as u32)
+    }
+}
+
+/// For depth buffers of 16 bits or fewer: the 0.32 depth itself in a `u32`,
+/// start and step rounded to nearest. The step's rounding drifts by at most
+/// half a unit of 2^-32 per pixel, 2^14 units over the longest span
+/// (2^15 pixels), inside the vertex depth margin of 2^15
+/// ([`DEPTH_MARGIN`](crate::setup::triangle::DEPTH_MARGIN)), so the
+/// accumulator never wraps, and far below the 2^16 units of one stored
+/// step.
+impl DepthAcc for u32 {
+    #[inline(always)]
+    fn start(p: &DepthPlane, l: (i64, i64)) -> Self {
+        ((p.0.at(l) + HALF) >> BARY_BITS) as u32
+    }
+    #[inline(always)]
+    fn dx(p: &DepthPlane) -> Self {
+        shift_round(p.0.dx, BARY_BITS) as i32 as u32
+    }
+    #[inline(always)]
+    fn step(&mut self, dx: Self) {
+        *self = self.wrapping_add(dx);
+    }
+    #[inline(always)]
+    fn depth(self) -> Depth {
+        Depth(self)
     }
 }
 

@@ -1,10 +1,10 @@
 //! Filling a set-up triangle: spans, early depth test, fragment shader,
 //! colour and depth writes.
 
-use super::interpolate::{DepthPlane, Derivatives, Varyings, WithBarycentrics, WithVaryings};
+use super::interpolate::{DepthAcc, DepthPlane, Derivatives, Varyings, WithBarycentrics, WithVaryings};
 use super::span::Spans;
 use super::RasterState;
-use crate::color::Merge;
+use crate::color::{BlendMode, Merge};
 use crate::fragment::{Fragment, FragmentShader};
 use crate::setup::TriangleSetup;
 use crate::target::{DepthFormat, DepthFunc, DepthState, Framebuffer};
@@ -116,15 +116,40 @@ impl DepthTest for AnyTest {
     }
 }
 
+/// The blend mode resolved at compile time for the common case, so a
+/// replacing draw's pixel loop holds a plain store.
+trait BlendChoice {
+    fn mode(state: BlendMode) -> BlendMode;
+}
+
+/// [`BlendMode::Replace`].
+struct ReplaceOnly;
+/// The state's mode, read per pixel.
+struct StateBlend;
+
+impl BlendChoice for ReplaceOnly {
+    #[inline(always)]
+    fn mode(_: BlendMode) -> BlendMode {
+        BlendMode::Replace
+    }
+}
+
+impl BlendChoice for StateBlend {
+    #[inline(always)]
+    fn mode(state: BlendMode) -> BlendMode {
+        state
+    }
+}
+
 /// One span with a depth buffer: early depth test, shade, merge, write.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn depth_span<const N: usize, V, C, D, FS, T>(
+fn depth_span<const N: usize, V, C, D, FS, T, B, Z>(
     cx: &SpanCx<'_, N, V, FS>,
     crow: &mut [C],
     drow: &mut [D],
-    mut z: i64,
-    dz: i64,
+    mut z: Z,
+    dz: Z,
     mut acc: V::Acc,
     state: DepthState,
 ) -> u32
@@ -134,10 +159,12 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
     T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
 {
     let mut written = 0;
     for (k, (c, d)) in crow.iter_mut().zip(drow.iter_mut()).enumerate() {
-        let zw = DepthPlane::value(z);
+        let zw = z.depth();
         let zs = D::from_depth(zw);
         if T::pass(zs, *d, &state) {
             let frag = Fragment::with_source(
@@ -149,14 +176,14 @@ where
                 cx.derivatives,
             );
             if let Some(col) = cx.shader.shade(&frag) {
-                C::merge(c, col, cx.blend);
+                C::merge(c, col, B::mode(cx.blend));
                 if T::write(&state) {
                     *d = zs;
                 }
                 written += 1;
             }
         }
-        z = z.wrapping_add(dz);
+        z.step(dz);
         cx.varyings.step(&mut acc);
     }
     written
@@ -175,14 +202,46 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
+    if D::BITS <= 16 {
+        fill_with_depth::<N, V, C, D, FS, u32>(varyings, t, fb, shader, state)
+    } else {
+        fill_with_depth::<N, V, C, D, FS, i64>(varyings, t, fb, shader, state)
+    }
+}
+
+/// [`fill_with`] for depth accumulator `Z`: the depth test and blend mode
+/// resolved into the span loop's type.
+fn fill_with_depth<const N: usize, V, C, D, FS, Z>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    Z: DepthAcc,
+{
     let ds = state.depth;
     let has_depth = fb.depth().is_some();
-    match (has_depth, ds.func, ds.write) {
-        (true, DepthFunc::Less, true) => fill_spans::<N, V, C, D, FS, LessWrite>(varyings, t, fb, shader, state),
-        (true, DepthFunc::LessEqual, true) => {
-            fill_spans::<N, V, C, D, FS, LessEqualWrite>(varyings, t, fb, shader, state)
+    let replace = state.blend == BlendMode::Replace;
+    match (has_depth, ds.func, ds.write, replace) {
+        (true, DepthFunc::Less, true, true) => {
+            fill_spans::<N, V, C, D, FS, LessWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
         }
-        _ => fill_spans::<N, V, C, D, FS, AnyTest>(varyings, t, fb, shader, state),
+        (true, DepthFunc::LessEqual, true, true) => {
+            fill_spans::<N, V, C, D, FS, LessEqualWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
+        }
+        (true, DepthFunc::Less, true, false) => {
+            fill_spans::<N, V, C, D, FS, LessWrite, StateBlend, Z>(varyings, t, fb, shader, state)
+        }
+        (true, DepthFunc::LessEqual, true, false) => {
+            fill_spans::<N, V, C, D, FS, LessEqualWrite, StateBlend, Z>(varyings, t, fb, shader, state)
+        }
+        _ => fill_spans::<N, V, C, D, FS, AnyTest, StateBlend, Z>(varyings, t, fb, shader, state),
     }
 }
 
@@ -190,7 +249,7 @@ where
 /// barycentrics, then [`depth_span`] (or the plain loop without a depth
 /// buffer).
 #[inline(always)]
-fn fill_spans<const N: usize, V, C, D, FS, T>(
+fn fill_spans<const N: usize, V, C, D, FS, T, B, Z>(
     varyings: &V,
     t: &TriangleSetup<N>,
     fb: &mut Framebuffer<'_, C, D>,
@@ -203,6 +262,8 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
     T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
 {
     let depth_plane = DepthPlane::new(t);
     let bary = t.barycentrics();
@@ -212,35 +273,35 @@ where
     let (color, mut depth) = fb.split();
     let front_facing = t.front_facing();
     let (ds, blend) = (state.depth, state.blend);
-    let dz = depth_plane.dx();
+    let dz = Z::dx(&depth_plane);
     let mut written = 0u32;
     Spans::within(t, &clip).for_each_span(|span| {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
         let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { return };
         let l = bary.at(span.x0, span.y);
-        let mut z = depth_plane.start(l);
+        let mut z = Z::start(&depth_plane, l);
         let mut acc = varyings.start_span(l, (span.x1 - span.x0) as u32);
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
             Some(drow) => {
                 let drow = &mut drow[..crow.len()];
-                written += depth_span::<_, _, _, _, _, T>(&cx, crow, drow, z, dz, acc, ds);
+                written += depth_span::<_, _, _, _, _, T, B, Z>(&cx, crow, drow, z, dz, acc, ds);
             }
             None => {
                 for (k, c) in crow.iter_mut().enumerate() {
                     let frag = Fragment::with_source(
                         cx.x + k as i32,
                         cx.y,
-                        DepthPlane::value(z),
+                        z.depth(),
                         front_facing,
                         varyings.value(&acc),
                         &derivatives,
                     );
                     if let Some(col) = shader.shade(&frag) {
-                        C::merge(c, col, blend);
+                        C::merge(c, col, B::mode(blend));
                         written += 1;
                     }
-                    z = z.wrapping_add(dz);
+                    z.step(dz);
                     varyings.step(&mut acc);
                 }
             }

@@ -11,8 +11,10 @@ use crate::target::PixelRect;
 /// kept below every interpolated attribute.
 pub(crate) const BARY_BITS: u32 = 30;
 
-/// Vertex depths are clamped to `[DEPTH_MARGIN, 2^32 - 1 - DEPTH_MARGIN]`.
-pub(crate) const DEPTH_MARGIN: u32 = 1 << 8;
+/// Vertex depths are clamped to `[DEPTH_MARGIN, 2^32 - 1 - DEPTH_MARGIN]`
+/// (see `raster::interpolate`: the drift of a depth accumulator over the
+/// longest span stays inside it).
+pub(crate) const DEPTH_MARGIN: u32 = 1 << 15;
 
 /// Barycentric coordinates of the triangle as functions of the pixel.
 ///

@@ -1,7 +1,7 @@
 //! Fragment shaders that colour from a constant or from interpolated
 //! vertex colours (Gouraud).
 
-use crate::color::{unorm8, FromUnitRgb, Rgba8888};
+use crate::color::{prepare_channel, prepared_channel, FromUnitRgb, Rgba8888};
 use crate::fragment::{Fragment, FragmentShader};
 use crate::math::Fx;
 use core::marker::PhantomData;
@@ -20,8 +20,12 @@ impl<C: Copy, const N: usize> FragmentShader<N> for SolidColor<C> {
 }
 
 /// Gouraud colour: varyings 0, 1, 2 are red, green and blue in [0, 1]
-/// (clamped), output as `C` with each channel rounded to nearest at `C`'s
-/// depth ([`FromUnitRgb`]).
+/// (clamped per vertex), output as `C` with each channel rounded to nearest
+/// at `C`'s depth, once: the vertex colours are
+/// [prepared](FromUnitRgb::prepare_rgb) in `C`'s channel units before
+/// interpolation, so a pixel costs one floor per channel
+/// ([`FromUnitRgb::from_prepared_rgb`]). A [`Fragment`] built by hand must
+/// carry prepared values ([`FragmentShader::prepare`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VertexColor<C>(PhantomData<C>);
 
@@ -45,14 +49,26 @@ impl<C: FromUnitRgb, const N: usize> FragmentShader<N> for VertexColor<C> {
     #[inline(always)]
     fn shade(&self, f: &Fragment<'_, N>) -> Option<C> {
         let ch = |i: usize| f.varyings.get(i).copied().unwrap_or(Fx::ZERO);
-        Some(C::from_unit_rgb(ch(0), ch(1), ch(2)))
+        Some(C::from_prepared_rgb([ch(0), ch(1), ch(2)]))
+    }
+
+    #[inline(always)]
+    fn prepare(&self, mut v: [Fx; N]) -> [Fx; N] {
+        let ch = |i: usize| v.get(i).copied().unwrap_or(Fx::ZERO);
+        let p = C::prepare_rgb([ch(0), ch(1), ch(2)]);
+        for (o, p) in v.iter_mut().zip(p) {
+            *o = p;
+        }
+        v
     }
 }
 
 /// Gouraud colour with alpha: varyings 0..4 are red, green, blue and alpha
-/// in [0, 1] (clamped), output as [`Rgba8888`] rounded to nearest, so the
-/// colour buffer can blend it (see [`BlendMode`](crate::color::BlendMode)).
-/// Missing varyings read as 0 (alpha as 1).
+/// in [0, 1] (clamped per vertex), output as [`Rgba8888`] rounded to
+/// nearest once (prepared per vertex in 8-bit units, as for
+/// [`VertexColor`]), so the colour buffer can blend it (see
+/// [`BlendMode`](crate::color::BlendMode)). Missing varyings read as 0
+/// (alpha as 1).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct VertexRgba;
 
@@ -61,7 +77,15 @@ impl<const N: usize> FragmentShader<N> for VertexRgba {
 
     #[inline(always)]
     fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
-        let ch = |i: usize, missing: u8| f.varyings.get(i).map_or(missing, |v| unorm8(*v));
+        let ch = |i: usize, missing: u8| f.varyings.get(i).map_or(missing, |v| prepared_channel(*v, 255));
         Some(Rgba8888::new(ch(0, 0), ch(1, 0), ch(2, 0), ch(3, 255)))
+    }
+
+    #[inline(always)]
+    fn prepare(&self, mut v: [Fx; N]) -> [Fx; N] {
+        for c in v.iter_mut().take(4) {
+            *c = prepare_channel(*c, 255);
+        }
+        v
     }
 }

@@ -28,6 +28,9 @@ impl Depth {
 pub trait DepthFormat: Copy + Ord + core::fmt::Debug + 'static {
     /// The stored value of the far plane (the clear value).
     const FAR: Self;
+    /// Bits of precision; formats of 16 bits or fewer are interpolated
+    /// with a 32-bit depth accumulator, wider ones with a 64-bit one.
+    const BITS: u32 = 32;
     /// Converts a window depth to the stored precision (truncating).
     fn from_depth(d: Depth) -> Self;
     /// Converts a stored value back to a window depth.
@@ -36,6 +39,7 @@ pub trait DepthFormat: Copy + Ord + core::fmt::Debug + 'static {
 
 impl DepthFormat for u16 {
     const FAR: Self = u16::MAX;
+    const BITS: u32 = 16;
     #[inline(always)]
     fn from_depth(d: Depth) -> Self {
         (d.0 >> 16) as u16
