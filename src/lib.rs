@@ -84,6 +84,7 @@ pub mod canvas;
 pub mod clip;
 pub mod color;
 pub mod display;
+pub mod effects;
 mod error;
 pub mod fog;
 pub mod fragment;
