@@ -8,5 +8,6 @@
 //! so effects compose in any order, with memory the caller provides.
 
 pub mod billboard;
+pub mod motion_blur;
 pub mod particles;
 pub mod sprites;
