@@ -10,5 +10,6 @@
 pub mod billboard;
 pub mod lens_flare;
 pub mod motion_blur;
+pub mod npr;
 pub mod particles;
 pub mod sprites;

@@ -28,8 +28,10 @@ mod material;
 pub mod model;
 mod normal_matrix;
 pub mod pow;
+mod ramp;
 
 pub use light::{Attenuation, Incidence, Light, LightSource};
 pub use material::Material;
 pub use model::{half_vector, reflect, Lights, Specular};
 pub use normal_matrix::NormalMatrix;
+pub use ramp::{DiffuseRamp, MAX_RAMP_STEPS};

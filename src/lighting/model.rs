@@ -10,7 +10,9 @@
 //! [`Attenuation`](super::Attenuation) and every dot product means
 //! `max(., 0)`. When `n . l <= 0` the light is behind the surface and
 //! contributes nothing, specular included (otherwise `v . r` can be positive
-//! for a light the surface cannot see).
+//! for a light the surface cannot see). With a [`DiffuseRamp`](super::DiffuseRamp)
+//! in [`Lights::ramp`], each `n . l` of the diffuse term goes through it
+//! first (toon shading quantises it; the specular term is unchanged).
 //!
 //! Precision: `n . l` and the specular base stay in 32.32 (exact products of
 //! the 16.16 unit vectors), the exponent is [`powi_q32`]; each light's
@@ -65,13 +67,16 @@ pub struct Lights<const L: usize> {
     lights: heapless::Vec<Light, L>,
     /// Phong or Blinn-Phong.
     pub specular: Specular,
+    /// A step function applied to each light's `n . l` in the diffuse term
+    /// (toon shading); `None` (the default) is Lambert's cosine as is.
+    pub ramp: Option<super::DiffuseRamp>,
 }
 
 impl<const L: usize> Lights<L> {
     /// No lights yet.
     #[must_use]
     pub const fn new(specular: Specular) -> Self {
-        Self { lights: heapless::Vec::new(), specular }
+        Self { lights: heapless::Vec::new(), specular, ramp: None }
     }
 
     /// Lights from a slice; [`Error::CapacityExceeded`] if it has more
@@ -143,12 +148,13 @@ impl<const L: usize> Lights<L> {
             } else {
                 0
             };
+            let diffuse = self.ramp.as_ref().map_or(ndl, |r| r.apply(ndl));
             let kd = m.diffuse.to_array();
             let ks = m.specular.to_array();
             let e = inc.irradiance.to_array();
             for c in 0..3 {
                 // k_d (n.l) + k_s s: 16.16 times 0.32 gives 48 fractional bits.
-                let term = kd[c].to_bits() as i64 * ndl + ks[c].to_bits() as i64 * s;
+                let term = kd[c].to_bits() as i64 * diffuse + ks[c].to_bits() as i64 * s;
                 let mut term = round_shift(term, 32); // 16.16, |term| < 2^20
                 if shadow != Fx::ONE {
                     term = round_shift(term * shadow.to_bits() as i64, 16);

@@ -1,0 +1,15 @@
+//! Non-photorealistic rendering (lecture 15): "emphasizes object edges and
+//! silhouettes", "either from z-buffer or in object space", with a toon
+//! shading to go with the lines.
+//!
+//! - [`feature_lines`]: object space — silhouettes (`n . v` changes sign
+//!   between adjacent faces, every frame), creases (dihedral angle above a
+//!   threshold, once), boundaries; drawn as depth-tested lines.
+//! - [`toon`]: the diffuse term quantised into bands, through the
+//!   lighting's [`DiffuseRamp`](crate::lighting::DiffuseRamp) hook.
+
+pub mod feature_lines;
+pub mod toon;
+
+pub use feature_lines::{draw_feature_lines, BiasedLine, EdgeTable, FeatureKinds, HalfEdge, MeshEdge, NO_FACE};
+pub use toon::toon_ramp;
