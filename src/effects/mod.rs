@@ -8,6 +8,7 @@
 //! so effects compose in any order, with memory the caller provides.
 
 pub mod billboard;
+pub mod depth_of_field;
 pub mod lens_flare;
 pub mod motion_blur;
 pub mod npr;
