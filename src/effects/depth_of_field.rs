@@ -138,12 +138,15 @@ impl CircleOfConfusion {
         Fx::from_bits(c.min(i32::MAX as i64) as i32)
     }
 
-    /// The CoC radius in 1/16 pixel, capped at `max` pixels.
-    fn radius16(&self, d: Depth, max: u32) -> u32 {
-        let dd = d.0 as i64 - self.focus.0 as i64;
-        // diameter * 16 / 2 in 1/16 px: slope (16.16) * dd (0.32) >> 45.
-        let r = (self.slope as i128 * dd as i128).unsigned_abs() >> 45;
-        (r.min(max as u128 * 16)) as u32
+    /// The CoC radius in 1/16 pixel of a 16-bit window depth `d16` (the
+    /// top bits of [`Depth`]), capped at `max` pixels: `|B| |d - d_f| / 2`
+    /// in `i64` (`|B| < 2^31`, `|d - d_f| < 2^17`).
+    #[inline]
+    fn radius16(&self, d16: u32, max: u32) -> u32 {
+        let dd = d16 as i64 - (self.focus.0 >> 16) as i64;
+        // diameter (16.16) * 16 / 2 = slope * dd / 2^16 >> 13.
+        let r = (self.slope * dd).unsigned_abs() >> 29;
+        r.min(max as u64 * 16) as u32
     }
 }
 
@@ -208,64 +211,73 @@ impl DepthOfField {
         let (tw, th) = (r.width().div_ceil(TILE) as i32, r.height().div_ceil(TILE) as i32);
         let tiles = &mut tiles[..needed];
         tiles.fill(0);
-        let radius = |x: i32, y: i32| depth.get(x, y).map_or(0, |d| self.coc.radius16(d.to_depth(), max));
+        let d16 = |d: D| d.to_depth().0 >> 16;
         for y in r.y0()..r.y1() {
             let ty = (y - r.y0()) / TILE as i32;
-            for x in r.x0()..r.x1() {
-                let t = &mut tiles[(ty * tw + (x - r.x0()) / TILE as i32) as usize];
-                *t = (*t).max(radius(x, y) as u16);
+            let Some(row) = depth.row(y) else { continue };
+            for (i, &d) in row.iter().enumerate() {
+                let t = &mut tiles[(ty * tw + i as i32 / TILE as i32) as usize];
+                *t = (*t).max(self.coc.radius16(d16(d), max) as u16);
             }
         }
         // Distances of the window offsets in 1/16 pixel, once.
-        let side = 2 * MAX_RADIUS as usize + 1;
-        let mut dist = [[0u16; 2 * MAX_RADIUS as usize + 1]; 2 * MAX_RADIUS as usize + 1];
-        for (j, row) in dist.iter_mut().enumerate().take(side) {
-            for (i, d) in row.iter_mut().enumerate().take(side) {
+        const SIDE: usize = 2 * MAX_RADIUS as usize + 1;
+        let mut dist = [[0u16; SIDE]; SIDE];
+        for (j, row) in dist.iter_mut().enumerate() {
+            for (i, d) in row.iter_mut().enumerate() {
                 let (dx, dy) = (i as i64 - MAX_RADIUS as i64, j as i64 - MAX_RADIUS as i64);
                 *d = crate::math::fixed_point::isqrt_u64(((dx * dx + dy * dy) as u64) << 8) as u16;
             }
         }
-        let eps = self.depth_epsilon;
-        let stored = |x: i32, y: i32| depth.get(x, y).map_or(Depth::FAR, |d| d.to_depth());
+        let eps = self.depth_epsilon >> 16;
+        let (x0, w) = (r.x0(), r.width() as i32);
         for y in r.y0()..r.y1() {
+            let (Some(src_row), Some(depth_row)) = (src.row(y), depth.row(y)) else { continue };
             for x in r.x0()..r.x1() {
-                let (tx, ty) = ((x - r.x0()) / TILE as i32, (y - r.y0()) / TILE as i32);
+                let (tx, ty) = ((x - x0) / TILE as i32, (y - r.y0()) / TILE as i32);
                 let mut window = 0u32;
                 for j in (ty - 1).max(0)..=(ty + 1).min(th - 1) {
                     for i in (tx - 1).max(0)..=(tx + 1).min(tw - 1) {
                         window = window.max(tiles[(j * tw + i) as usize] as u32);
                     }
                 }
-                let centre = src.get(x, y).unwrap_or_else(|| C::from_color(Rgba8888::BLACK));
+                let k = (x - x0) as usize;
+                let (Some(&centre), Some(&zp)) = (src_row.get(k), depth_row.get(k)) else { continue };
                 // Under half a pixel of radius everything is sharp.
                 let reach = ((window + 8) / 16).min(max) as i32;
                 if reach == 0 {
                     dst.set(x, y, centre);
                     continue;
                 }
-                let zp = stored(x, y);
+                let zp = d16(zp);
                 let rp = self.coc.radius16(zp, max);
-                let mut sum = [0u32; 3];
-                let mut total = 0u32;
+                let c = Rgba8888::from_color(centre);
+                let mut sum = [16 * c.r as u32, 16 * c.g as u32, 16 * c.b as u32];
+                let mut total = 16u32;
                 for dy in -reach..=reach {
                     let qy = (y + dy).clamp(r.y0(), r.y1() - 1);
+                    let (Some(srow), Some(zrow)) = (src.row(qy), depth.row(qy)) else { continue };
                     let drow = &dist[(dy + MAX_RADIUS as i32) as usize];
                     for dx in -reach..=reach {
-                        let qx = (x + dx).clamp(r.x0(), r.x1() - 1);
-                        let zq = stored(qx, qy);
-                        let rq = self.coc.radius16(zq, max);
-                        let rr = if (zq.0 as u64 + eps as u64) < zp.0 as u64 { rq } else { rp.min(rq) };
-                        // clamp(r - d + 1/2, 0, 1) in 1/16 steps.
-                        let d = drow[(dx + MAX_RADIUS as i32) as usize] as i32;
-                        let w = (rr as i32 - d + 8).clamp(0, 16) as u32;
                         if dx == 0 && dy == 0 {
-                            total += 16;
-                            let c = Rgba8888::from_color(centre);
-                            sum = [sum[0] + 16 * c.r as u32, sum[1] + 16 * c.g as u32, sum[2] + 16 * c.b as u32];
-                        } else if w > 0 {
-                            let c = Rgba8888::from_color(src.get(qx, qy).unwrap_or(centre));
-                            total += w;
-                            sum = [sum[0] + w * c.r as u32, sum[1] + w * c.g as u32, sum[2] + w * c.b as u32];
+                            continue;
+                        }
+                        // clamp(r - d + 1/2, 0, 1) in 1/16 steps; d first,
+                        // so pixels beyond any radius cost no depth reads.
+                        let d = drow[(dx + MAX_RADIUS as i32) as usize] as i32;
+                        if d > window as i32 + 8 {
+                            continue;
+                        }
+                        let q = ((x + dx - x0).clamp(0, w - 1)) as usize;
+                        let (Some(&cq), Some(&zq)) = (srow.get(q), zrow.get(q)) else { continue };
+                        let zq = d16(zq);
+                        let rq = self.coc.radius16(zq, max);
+                        let rr = if zq + eps < zp { rq } else { rp.min(rq) };
+                        let wgt = (rr as i32 - d + 8).clamp(0, 16) as u32;
+                        if wgt > 0 {
+                            let c = Rgba8888::from_color(cq);
+                            total += wgt;
+                            sum = [sum[0] + wgt * c.r as u32, sum[1] + wgt * c.g as u32, sum[2] + wgt * c.b as u32];
                         }
                     }
                 }
