@@ -54,6 +54,12 @@
 //! [`math`] holds the fixed-point maths they share. `ARCHITECTURE.md` in
 //! the repository explains the design and its measured trade-offs.
 //!
+//! On top of the pipeline, the graphics-API layer of lectures 2, 4 and 5:
+//! [`gl`] (matrix stacks, immediate mode), [`scene`] (a scene graph with
+//! instancing and culling), [`anim`] (camera flights along splines,
+//! animated transforms); stencil, polygon offset and double buffering are
+//! in [`target`].
+//!
 //! ## Conventions
 //!
 //! - **Numbers**: [`math::Fx`] is 16.16 fixed point (`fixed::types::I16F16`),
@@ -79,6 +85,7 @@ extern crate alloc;
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
+pub mod anim;
 pub mod band;
 pub mod canvas;
 pub mod clip;
@@ -89,6 +96,7 @@ mod error;
 pub mod fog;
 pub mod fragment;
 pub mod geometry;
+pub mod gl;
 pub mod lighting;
 pub mod math;
 pub mod painter;
@@ -97,6 +105,7 @@ pub mod primitive;
 pub mod radiosity;
 pub mod raster;
 pub mod raytrace;
+pub mod scene;
 pub mod scenes;
 pub mod setup;
 pub mod shaders;

@@ -10,6 +10,7 @@
 pub mod bench;
 pub mod checker;
 pub mod fill;
+pub mod flythrough;
 pub mod lambert;
 pub mod many_small;
 pub mod shapes;
