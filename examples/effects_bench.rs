@@ -18,7 +18,7 @@ use fixel::effects::sprites::SoftDisc;
 use fixel::math::{fx, Angle, Fx, Mat4, Vec3};
 use fixel::prelude::*;
 use fixel::shaders::{LitColor, Shading, TextureShader};
-use fixel::target::{DepthFunc, DepthState, Surface};
+use fixel::target::{DepthFunc, DepthState, PolygonOffset, Surface};
 use fixel::texture::{procedural::bake, MipChain, Sampler, Texture};
 use std::time::Instant;
 
@@ -168,9 +168,10 @@ fn main() {
             FeatureKinds::ALL,
             &(proj * view * model(0.5)),
             eye,
-            fx(1.0 / 256.0),
             SolidColor(Rgb888::BLACK),
-            &RasterState::new().with_depth(DepthState::new(DepthFunc::LessEqual, false)),
+            &RasterState::new()
+                .with_depth(DepthState::new(DepthFunc::LessEqual, false))
+                .with_polygon_offset(PolygonOffset::new(fx(-1.0), fx(-4.0))),
         )
         .unwrap();
     });

@@ -15,7 +15,7 @@ use fixel::lighting::{Light, Lights, Material, Specular};
 use fixel::math::{fx, Angle, Mat4, Vec3};
 use fixel::prelude::*;
 use fixel::shaders::{LitObject, Shading};
-use fixel::target::{DepthFunc, DepthState};
+use fixel::target::{DepthFunc, DepthState, PolygonOffset};
 
 #[test]
 fn cube_edges_creases_and_silhouettes() {
@@ -115,7 +115,9 @@ fn teapot_outlines_golden() {
     let mut out = vec![MeshEdge::default(); 3 * mesh.triangle_count()];
     let table = EdgeTable::build(&mesh, fx(0.64), &mut scratch, &mut out).unwrap();
     let eye_model = model.try_inverse().unwrap().transform_point3(eye);
-    let state = RasterState::new().with_depth(DepthState::new(DepthFunc::LessEqual, false));
+    let state = RasterState::new()
+        .with_depth(DepthState::new(DepthFunc::LessEqual, false))
+        .with_polygon_offset(PolygonOffset::new(fx(-1.0), fx(-4.0)));
     let stats = draw_feature_lines(
         &mut fb,
         &mesh,
@@ -123,7 +125,6 @@ fn teapot_outlines_golden() {
         FeatureKinds::ALL,
         &(proj * view * model),
         eye_model,
-        fx(1.0 / 256.0),
         SolidColor(Rgb888::new(30, 20, 15)),
         &state,
     )

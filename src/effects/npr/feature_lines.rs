@@ -18,8 +18,8 @@
 //! depends on the frame buffer size.
 //!
 //! [`draw_feature_lines`] draws the selected edges through
-//! [`Pipeline::draw_lines`] with the depth test on, pulled towards the
-//! viewer by a small clip-space depth bias so a line on a visible surface
+//! [`Pipeline::draw_lines`] with the depth test on and the state's polygon
+//! offset pulling them towards the viewer, so a line on a visible surface
 //! is not hidden by the surface it lies on (hidden inner silhouettes stay
 //! hidden).
 
@@ -28,7 +28,7 @@ use crate::fragment::FragmentShader;
 use crate::geometry::normals::area_vector;
 use crate::geometry::Mesh;
 use crate::math::wide::DVec3;
-use crate::math::{DVec4, Fx, Fx64, Mat4, Vec3};
+use crate::math::{Fx, Mat4, Vec3};
 use crate::pipeline::{DrawStats, Pipeline};
 use crate::primitive::{Index, LineTopology};
 use crate::raster::RasterState;
@@ -187,32 +187,23 @@ impl<'a> EdgeTable<'a> {
     }
 }
 
-/// A line vertex shader: `mvp * p`, then the clip `z` pulled towards the
-/// viewer by `bias w` (an NDC depth offset of `-bias`), so lines win the
-/// depth test against the faces they lie on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct BiasedLine {
-    /// Model-view-projection.
-    pub mvp: Mat4,
-    /// NDC depth offset towards the viewer (e.g. 1/512).
-    pub bias: Fx,
-}
+/// The line vertex shader: model positions through `mvp`, no varyings.
+struct Positions(Mat4);
 
-impl VertexShader<0> for BiasedLine {
+impl VertexShader<0> for Positions {
     type Input = Vec3;
 
     #[inline]
     fn shade(&self, p: &Vec3) -> ClipVertex<0> {
-        let c = self.mvp.transform_point(*p);
-        let dz = (c.w.to_bits() as i128 * self.bias.to_bits() as i128) >> 16;
-        let z = Fx64::from_bits(crate::math::wide::saturate_i64(c.z.to_bits() as i128 - dz));
-        ClipVertex::new(DVec4::new(c.x, c.y, z, c.w), [])
+        ClipVertex::new(self.0.transform_point(*p), [])
     }
 }
 
 /// Draws the edges of `table` of the kinds selected, seen from model-space
-/// `eye`, as lines shaded by `shader` with `state` (depth-tested as
-/// `state` says; [`BiasedLine`] moves them `bias` towards the viewer).
+/// `eye`, as lines shaded by `shader` with `state`: depth-tested as
+/// `state` says, and with its [`PolygonOffset`](crate::target::PolygonOffset)
+/// — give the lines a negative one (e.g. factor -1, units -4) so they win
+/// against the faces they lie on.
 #[allow(clippy::too_many_arguments)]
 pub fn draw_feature_lines<C, D, FS, I: Index>(
     fb: &mut Framebuffer<'_, C, D>,
@@ -221,7 +212,6 @@ pub fn draw_feature_lines<C, D, FS, I: Index>(
     kinds: FeatureKinds,
     mvp: &Mat4,
     eye: Vec3,
-    bias: Fx,
     shader: FS,
     state: &RasterState,
 ) -> Result<DrawStats, Error>
@@ -230,7 +220,7 @@ where
     D: DepthFormat,
     FS: FragmentShader<0>,
 {
-    let pipeline = Pipeline::new(BiasedLine { mvp: *mvp, bias }, shader).with_state(*state);
+    let pipeline = Pipeline::new(Positions(*mvp), shader).with_state(*state);
     let mut stats = DrawStats::default();
     let pos = |i: u32| mesh.vertices().get(i as usize).map_or(Vec3::ZERO, |v| v.position);
     for e in table.edges() {

@@ -14,6 +14,6 @@ pub mod feature_lines;
 pub mod image_edges;
 pub mod toon;
 
-pub use feature_lines::{draw_feature_lines, BiasedLine, EdgeTable, FeatureKinds, HalfEdge, MeshEdge, NO_FACE};
+pub use feature_lines::{draw_feature_lines, EdgeTable, FeatureKinds, HalfEdge, MeshEdge, NO_FACE};
 pub use image_edges::{depth_value, edge_strength, ink_edges, laplace, normal_value, sobel, EdgeOperator, NormalColor};
 pub use toon::toon_ramp;
