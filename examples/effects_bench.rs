@@ -237,7 +237,7 @@ fn main() {
                 draw_sprites(&mut frame.fb(), &sys.pool, &view, &proj, &look, &sprite, &state).unwrap();
             });
             let tp = median_ms(11, || {
-                draw_points(&mut frame.fb(), &sys.pool, &(proj * view), &look, &state).unwrap();
+                draw_points(&mut frame.fb(), &sys.pool, &(proj * view), &look, 1, &state).unwrap();
             });
             let tsort = median_ms(11, || sort_back_to_front(&mut sys.pool, &view));
             println!("particles: draw 1000 as sprites {td:.3} ms, as points {tp:.3} ms, sort {tsort:.3} ms; memory {} B per particle", core::mem::size_of::<Particle>());

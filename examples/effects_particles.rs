@@ -134,7 +134,7 @@ fn main() {
         draw_sprites(&mut fb, &smoke.pool, &view, &proj, &smoke_look, &sprite, &over).expect("smoke");
         draw_sprites(&mut fb, &fire.pool, &view, &proj, &fire_look, &sprite, &additive).expect("fire");
         draw_sprites(&mut fb, &fountain.pool, &view, &proj, &fountain_look, &sprite, &additive).expect("fountain");
-        draw_points(&mut fb, &snow.pool, &(proj * view), &ParticleLook::FADE_OUT, &additive).expect("snow");
+        draw_points(&mut fb, &snow.pool, &(proj * view), &ParticleLook::FADE_OUT, 2, &additive).expect("snow");
         draw += t.elapsed();
 
         if frame % EVERY == EVERY - 1 {

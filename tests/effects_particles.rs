@@ -171,3 +171,34 @@ fn fountain_golden() {
     let color = fountain(45);
     check_golden("effects_particles_fountain", W, H, &to_rgba(&color));
 }
+
+#[test]
+fn points_and_streaks_through_the_pipeline() {
+    // Orthographic-ish: clip = world for an identity MVP on a 16 x 16 target.
+    let mvp = Mat4::IDENTITY;
+    let look = ParticleLook { end_rgb: None, end_alpha: 255, end_scale: Fx::ONE };
+    let p = |x: f32, y: f32, vx: f32| Particle {
+        position: Vec3::from_f32(x, y, 0.0),
+        velocity: Vec3::from_f32(vx, 0.0, 0.0),
+        lifetime: Fx::ONE,
+        color: Rgba8888::new(255, 255, 255, 255),
+        ..Particle::default()
+    };
+    let particles = [p(-0.5, 0.5, 0.0), p(0.5, -0.5, 1.0)];
+    let mut px = [Rgb888::new(0, 0, 0); 256];
+    let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, 16, 16).unwrap());
+    let st = draw_points(&mut fb, &particles, &mvp, &look, 2, &RasterState::new()).unwrap();
+    assert_eq!(st.fragments, 8); // two 2 x 2 points
+    assert_eq!(px.iter().filter(|c| c.r() == 255).count(), 8);
+    // A streak of the second particle over half a time unit: from x = 0 to
+    // 0.5 in NDC, 4 pixels long plus the end pixel, fading in.
+    let mut px = [Rgb888::new(0, 0, 0); 256];
+    let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, 16, 16).unwrap());
+    let state = RasterState::new().with_blend(BlendMode::Over);
+    let st = draw_streaks(&mut fb, &particles[1..], &mvp, &look, fx(0.5), &state).unwrap();
+    assert_eq!(st.fragments, 5);
+    let row: Vec<u8> = px[12 * 16..13 * 16].iter().map(|c| c.r()).collect();
+    // Alpha 0, 1/4, 1/2, 3/4, 1 over black, from the tail to the head.
+    assert_eq!(&row[8..13], &[0, 64, 128, 191, 255], "{row:?}");
+    assert!(row[..8].iter().chain(&row[13..]).all(|&r| r == 0));
+}

@@ -21,7 +21,7 @@ use crate::primitive::LineTopology;
 use crate::raster::RasterState;
 use crate::shaders::VertexRgba;
 use crate::target::{DepthFormat, Framebuffer};
-use crate::vertex::{ClipVertex, PassThrough};
+use crate::vertex::{ClipVertex, PassThrough, VertexShader};
 use crate::Error;
 
 /// How particles change over their lives (shared by all of a system's
@@ -78,23 +78,38 @@ fn clip<const N: usize>(mvp: &Mat4, p: crate::math::Vec3, varyings: [Fx; N]) -> 
     ClipVertex::new(mvp.transform_point(p), varyings)
 }
 
-/// Draws each particle as one pixel (a zero-length line through the line
-/// rasterizer), coloured by `look`; `mvp` is projection times view.
+/// Draws each particle as a square point of `size` pixels (the
+/// pipeline's [`draw_points`](Pipeline::draw_points), one call for all of
+/// them), coloured by `look`; `mvp` is projection times view.
 pub fn draw_points<C, D>(
     fb: &mut Framebuffer<'_, C, D>,
     particles: &[Particle],
     mvp: &Mat4,
     look: &ParticleLook,
+    size: u32,
     state: &RasterState,
 ) -> Result<DrawStats, Error>
 where
     C: Copy + Merge<Rgba8888>,
     D: DepthFormat,
 {
-    draw_segments(fb, particles, state, |p| {
-        let v = clip(mvp, p.position, look.color(p));
-        [v, v]
-    })
+    Pipeline::new(PointVertex { mvp, look }, VertexRgba).with_state(*state).draw_points(fb, particles, size)
+}
+
+/// A particle as a vertex: its position through `mvp`, its present colour
+/// as varyings.
+struct PointVertex<'a> {
+    mvp: &'a Mat4,
+    look: &'a ParticleLook,
+}
+
+impl VertexShader<4> for PointVertex<'_> {
+    type Input = Particle;
+
+    #[inline]
+    fn shade(&self, p: &Particle) -> ClipVertex<4> {
+        clip(self.mvp, p.position, self.look.color(p))
+    }
 }
 
 /// Draws each particle as a line from where it was `length` time units ago
@@ -112,28 +127,13 @@ where
     C: Copy + Merge<Rgba8888>,
     D: DepthFormat,
 {
-    draw_segments(fb, particles, state, |p| {
-        let head = look.color(p);
-        let tail = [head[0], head[1], head[2], Fx::ZERO];
-        [clip(mvp, p.position - p.velocity * length, tail), clip(mvp, p.position, head)]
-    })
-}
-
-/// One line segment per particle, through the pipeline's line path.
-fn draw_segments<C, D>(
-    fb: &mut Framebuffer<'_, C, D>,
-    particles: &[Particle],
-    state: &RasterState,
-    segment: impl Fn(&Particle) -> [ClipVertex<4>; 2],
-) -> Result<DrawStats, Error>
-where
-    C: Copy + Merge<Rgba8888>,
-    D: DepthFormat,
-{
     let pipeline = Pipeline::new(PassThrough, VertexRgba).with_state(*state);
     let mut stats = DrawStats::default();
     for p in particles {
-        stats.accumulate(&pipeline.draw_lines(fb, &segment(p), LineTopology::Lines)?);
+        let head = look.color(p);
+        let tail = [head[0], head[1], head[2], Fx::ZERO];
+        let segment = [clip(mvp, p.position - p.velocity * length, tail), clip(mvp, p.position, head)];
+        stats.accumulate(&pipeline.draw_lines(fb, &segment, LineTopology::Lines)?);
     }
     Ok(stats)
 }
