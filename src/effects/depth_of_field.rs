@@ -45,6 +45,7 @@
 //! anti-aliasing module's `PixelChannels` once both are in one tree, for
 //! rounding at the format's own depth).
 
+use super::tile_max::{tile_count, TileMax};
 use crate::color::{FromColor, Rgba8888};
 use crate::math::Fx;
 use crate::target::{ColorBuffer, Depth, DepthBuffer, DepthFormat};
@@ -52,9 +53,6 @@ use crate::Error;
 
 /// The largest blur radius, in pixels (a 17 x 17 window).
 pub const MAX_RADIUS: u32 = 8;
-
-/// Tile side of the radius maxima.
-const TILE: u32 = 8;
 
 /// The thin-lens circle of confusion as a function of window depth (see
 /// the [module docs](self)).
@@ -173,7 +171,7 @@ impl DepthOfField {
     /// `width x height` frame: `ceil(width / 8) ceil(height / 8)`.
     #[must_use]
     pub const fn tile_len(width: u32, height: u32) -> usize {
-        (width.div_ceil(TILE) * height.div_ceil(TILE)) as usize
+        tile_count(width, height)
     }
 
     /// Blurs `src` by the CoC of `depth` into `dst` (see the [module
@@ -204,22 +202,9 @@ impl DepthOfField {
         if !(1..=MAX_RADIUS).contains(&max) {
             return Err(Error::OutOfRange);
         }
-        let needed = Self::tile_len(r.width(), r.height());
-        if tiles.len() < needed {
-            return Err(Error::ScratchTooSmall { needed, available: tiles.len() });
-        }
-        let (tw, th) = (r.width().div_ceil(TILE) as i32, r.height().div_ceil(TILE) as i32);
-        let tiles = &mut tiles[..needed];
-        tiles.fill(0);
         let d16 = |d: D| d.to_depth().0 >> 16;
-        for y in r.y0()..r.y1() {
-            let ty = (y - r.y0()) / TILE as i32;
-            let Some(row) = depth.row(y) else { continue };
-            for (i, &d) in row.iter().enumerate() {
-                let t = &mut tiles[(ty * tw + i as i32 / TILE as i32) as usize];
-                *t = (*t).max(self.coc.radius16(d16(d), max) as u16);
-            }
-        }
+        let radius = |x: i32, y: i32| depth.get(x, y).map_or(0, |d| self.coc.radius16(d16(d), max) as u16);
+        let tiles = TileMax::build(r, tiles, 0, radius, |a, b| a > b)?;
         // Distances of the window offsets in 1/16 pixel, once.
         const SIDE: usize = 2 * MAX_RADIUS as usize + 1;
         let mut dist = [[0u16; SIDE]; SIDE];
@@ -234,13 +219,7 @@ impl DepthOfField {
         for y in r.y0()..r.y1() {
             let (Some(src_row), Some(depth_row)) = (src.row(y), depth.row(y)) else { continue };
             for x in r.x0()..r.x1() {
-                let (tx, ty) = ((x - x0) / TILE as i32, (y - r.y0()) / TILE as i32);
-                let mut window = 0u32;
-                for j in (ty - 1).max(0)..=(ty + 1).min(th - 1) {
-                    for i in (tx - 1).max(0)..=(tx + 1).min(tw - 1) {
-                        window = window.max(tiles[(j * tw + i) as usize] as u32);
-                    }
-                }
+                let window = tiles.around(x, y, 0, |a, b| a > b) as u32;
                 let k = (x - x0) as usize;
                 let (Some(&centre), Some(&zp)) = (src_row.get(k), depth_row.get(k)) else { continue };
                 // Under half a pixel of radius everything is sharp.

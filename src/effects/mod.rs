@@ -39,3 +39,4 @@ pub mod motion_blur;
 pub mod npr;
 pub mod particles;
 pub mod sprites;
+mod tile_max;

@@ -36,8 +36,7 @@ use crate::math::fixed_point::isqrt_u64;
 use crate::target::{ColorBuffer, DepthBuffer, DepthFormat, Surface};
 use crate::Error;
 
-/// Tile side of the neighbourhood maxima, in pixels.
-pub const TILE: u32 = 8;
+use crate::effects::tile_max::{tile_count, TileMax, TILE};
 
 /// The largest velocity length used, in pixels (two tiles' reach: a smear
 /// is centred, so it extends at most one tile each way).
@@ -65,7 +64,7 @@ impl Default for VelocityBlur {
 /// `width x height` frame: `ceil(width / 8) ceil(height / 8)`.
 #[must_use]
 pub const fn tile_max_len(width: u32, height: u32) -> usize {
-    (width.div_ceil(TILE) * height.div_ceil(TILE)) as usize
+    tile_count(width, height)
 }
 
 fn clamped(v: Velocity) -> Velocity {
@@ -106,39 +105,14 @@ where
     if !(1..=32).contains(&n) {
         return Err(Error::OutOfRange);
     }
-    let (tw, th) = (r.width().div_ceil(TILE) as i32, r.height().div_ceil(TILE) as i32);
-    let needed = tile_max_len(r.width(), r.height());
-    if tiles.len() < needed {
-        return Err(Error::ScratchTooSmall { needed, available: tiles.len() });
-    }
-    let tiles = &mut tiles[..needed];
-    tiles.fill(Velocity::ZERO);
-    for y in r.y0()..r.y1() {
-        let Some(row) = velocity.row(y) else { continue };
-        let ty = (y - r.y0()) / TILE as i32;
-        for (i, &v) in row.iter().enumerate() {
-            let t = &mut tiles[(ty * tw + i as i32 / TILE as i32) as usize];
-            let v = clamped(v);
-            if v.length_squared() > t.length_squared() {
-                *t = v;
-            }
-        }
-    }
-    let tile = |tx: i32, ty: i32| tiles[(ty * tw + tx) as usize];
+    let longer = |a: &Velocity, b: &Velocity| a.length_squared() > b.length_squared();
+    let moving = |x: i32, y: i32| clamped(velocity.get(x, y).unwrap_or_default());
+    let tiles = TileMax::build(r, tiles, Velocity::ZERO, moving, longer)?;
     let at = |x: i32, y: i32| (x.clamp(r.x0(), r.x1() - 1), y.clamp(r.y0(), r.y1() - 1));
     let eps = settings.depth_epsilon;
     for y in r.y0()..r.y1() {
         for x in r.x0()..r.x1() {
-            let (tx, ty) = ((x - r.x0()) / TILE as i32, (y - r.y0()) / TILE as i32);
-            let mut vn = Velocity::ZERO;
-            for j in (ty - 1).max(0)..=(ty + 1).min(th - 1) {
-                for i in (tx - 1).max(0)..=(tx + 1).min(tw - 1) {
-                    let t = tile(i, j);
-                    if t.length_squared() > vn.length_squared() {
-                        vn = t;
-                    }
-                }
-            }
+            let vn = tiles.around(x, y, Velocity::ZERO, longer);
             let centre = src.get(x, y).unwrap_or_else(|| C::from_color(Rgba8888::BLACK));
             // Below half a pixel nothing moves visibly.
             if vn.length_squared() < 64 {
