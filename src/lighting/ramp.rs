@@ -66,3 +66,25 @@ impl DiffuseRamp {
         level
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_in_order_within_range() {
+        let mut r = DiffuseRamp::new();
+        assert_eq!(r.apply(1 << 32), 0); // empty: every cosine to 0
+        r.push(Fx::ZERO, Fx::from_num(0.25)).unwrap();
+        r.push(Fx::from_num(0.5), Fx::ONE).unwrap();
+        assert_eq!(r.push(Fx::from_num(0.25), Fx::ONE), Err(Error::OutOfRange)); // out of order
+        assert_eq!(r.push(Fx::ONE, Fx::from_num(5)), Err(Error::OutOfRange)); // level above 4
+        assert_eq!(r.apply(1 << 30), 1 << 30); // 0.25 -> 0.25
+        assert_eq!(r.apply((1 << 31) - 1), 1 << 30); // just below 0.5
+        assert_eq!(r.apply(1 << 31), 1 << 32); // 0.5 -> 1
+        for _ in 2..MAX_RAMP_STEPS {
+            r.push(Fx::ONE, Fx::ONE).unwrap();
+        }
+        assert_eq!(r.push(Fx::ONE, Fx::ONE), Err(Error::CapacityExceeded));
+    }
+}
