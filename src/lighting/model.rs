@@ -156,7 +156,11 @@ impl<const L: usize> Lights<L> {
             let e = inc.irradiance.to_array();
             for c in 0..3 {
                 // k_d (n.l) + k_s s: 16.16 times 0.32 gives 48 fractional bits.
-                let term = kd[c].to_bits() as i64 * diffuse + ks[c].to_bits() as i64 * s;
+                // Saturating: coefficients outside [0, 8] or non-unit vectors
+                // must not overflow (texture_robustness::shaders_never_panic).
+                let term = (kd[c].to_bits() as i64)
+                    .saturating_mul(diffuse)
+                    .saturating_add((ks[c].to_bits() as i64).saturating_mul(s));
                 let mut term = round_shift(term, 32); // 16.16, |term| < 2^20
                 if shadow != Fx::ONE {
                     term = round_shift(term * shadow.to_bits() as i64, 16);
