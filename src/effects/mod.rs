@@ -21,11 +21,11 @@
 //!
 //! Time per frame on the host (release, one core of the shared 2-core
 //! machine, medians; `cargo run --release --example effects_bench`):
-//! depth of field 22–29 ms (blur of up to 8 px radius over most of the
-//! frame), continuous motion blur 3.2 ms plus 0.08 ms for the velocity pass,
-//! accumulating and resolving 8 sub-frames 1.5–5 ms (plus rendering them),
+//! depth of field 20–29 ms with radius up to 8 px, 16–23 ms up to 4 px
+//! (most of the frame blurred), continuous motion blur 2.8–3.4 ms plus 0.08 ms for the velocity pass,
+//! accumulating and resolving 8 sub-frames 1.2–5 ms (plus rendering them),
 //! Sobel or Laplace edges 1.3–1.4 ms, 1000 particle sprites 1.3 ms (points
-//! 0.13 ms), a step of 1000 particles 0.02 ms (Euler) or 0.06 ms (RK4), a
+//! 0.06 ms), a step of 1000 particles 0.02 ms (Euler) or 0.06 ms (RK4), a
 //! 4-element lens flare 0.5 ms.
 //!
 //! Everything per particle and per pixel is integer or fixed point; random
