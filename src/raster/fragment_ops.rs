@@ -161,7 +161,7 @@ where
         // attached), so these rows exist whenever the colour row does.
         let mut drow = depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b));
         let mut srow = stencil.as_mut().and_then(|s| s.row_mut(span.y)).and_then(|r| r.get_mut(a..b));
-        let l = bary.at(span.x0, span.y);
+        let l = bary.offset(span.x0, span.y);
         let (mut z, mut acc) = (Z::start(&depth_plane, l), varyings.start_span(l, (span.x1 - span.x0) as u32));
         for (k, c) in crow.iter_mut().enumerate() {
             let zw = z.depth();

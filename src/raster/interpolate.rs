@@ -58,7 +58,7 @@
 //! compiled once per mode with nothing but that mode's work in it.
 
 use crate::math::{Fx, Reciprocal};
-use crate::setup::triangle::{LinearPlane, BARY_BITS};
+use crate::setup::triangle::{LinearPlane, PixelOffset, BARY_BITS};
 use crate::setup::{Barycentrics, TriangleSetup};
 use crate::target::Depth;
 
@@ -107,6 +107,29 @@ fn to_fx(v: i64) -> Fx {
     Fx::from_bits(crate::math::fixed_point::saturate_i32(shift_round(v, BARY_BITS)))
 }
 
+/// Where a plane is evaluated: at barycentrics `(l1, l2)` (any point,
+/// e.g. a sub-pixel sample) or at a pixel by its [`PixelOffset`] from the
+/// triangle's origin (two small products); both give the same value at a
+/// pixel centre.
+pub(crate) trait PlanePoint: Copy {
+    /// The plane's accumulator here.
+    fn eval(self, p: &LinearPlane) -> i64;
+}
+
+impl PlanePoint for (i64, i64) {
+    #[inline(always)]
+    fn eval(self, p: &LinearPlane) -> i64 {
+        p.at(self)
+    }
+}
+
+impl PlanePoint for PixelOffset {
+    #[inline(always)]
+    fn eval(self, p: &LinearPlane) -> i64 {
+        p.at_offset(self)
+    }
+}
+
 /// Window depth across the triangle (screen-linear).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct DepthPlane(LinearPlane);
@@ -120,8 +143,8 @@ impl DepthPlane {
 /// The window depth at a pixel, stepped along a span: the plane's value at
 /// the span's first pixel, then one addition per pixel.
 pub(crate) trait DepthAcc: Copy {
-    /// The accumulator at barycentrics `l`, rounding bias included.
-    fn start(p: &DepthPlane, l: (i64, i64)) -> Self;
+    /// The accumulator at `l`, rounding bias included.
+    fn start(p: &DepthPlane, l: impl PlanePoint) -> Self;
     /// The per-pixel step.
     fn dx(p: &DepthPlane) -> Self;
     /// One pixel to the right.
@@ -134,8 +157,8 @@ pub(crate) trait DepthAcc: Copy {
 /// `i64` (see the [module docs](self)).
 impl DepthAcc for i64 {
     #[inline(always)]
-    fn start(p: &DepthPlane, l: (i64, i64)) -> Self {
-        p.0.at(l) + HALF
+    fn start(p: &DepthPlane, l: impl PlanePoint) -> Self {
+        l.eval(&p.0) + HALF
     }
     #[inline(always)]
     fn dx(p: &DepthPlane) -> Self {
@@ -160,8 +183,8 @@ impl DepthAcc for i64 {
 /// step.
 impl DepthAcc for u32 {
     #[inline(always)]
-    fn start(p: &DepthPlane, l: (i64, i64)) -> Self {
-        ((p.0.at(l) + HALF) >> BARY_BITS) as u32
+    fn start(p: &DepthPlane, l: impl PlanePoint) -> Self {
+        ((l.eval(&p.0) + HALF) >> BARY_BITS) as u32
     }
     #[inline(always)]
     fn dx(p: &DepthPlane) -> Self {
@@ -209,13 +232,13 @@ impl Interpolation {
 pub(crate) trait Varyings<const N: usize>: Sized {
     /// The per-pixel state.
     type Acc: Copy;
-    /// The state at barycentrics `l`.
-    fn start(&self, l: (i64, i64)) -> Self::Acc;
-    /// The state at barycentrics `l`, the first pixel of a span of `len`
-    /// pixels (modes that look ahead along the span use `len`; the others
-    /// are [`start`](Self::start)).
+    /// The state at `l`.
+    fn start(&self, l: impl PlanePoint) -> Self::Acc;
+    /// The state at `l`, the first pixel of a span of `len` pixels (modes
+    /// that look ahead along the span use `len`; the others are
+    /// [`start`](Self::start)).
     #[inline(always)]
-    fn start_span(&self, l: (i64, i64), len: u32) -> Self::Acc {
+    fn start_span(&self, l: impl PlanePoint, len: u32) -> Self::Acc {
         let _ = len;
         self.start(l)
     }
@@ -254,7 +277,7 @@ impl<const N: usize> FlatVaryings<N> {
 impl<const N: usize> Varyings<N> for FlatVaryings<N> {
     type Acc = ();
     #[inline(always)]
-    fn start(&self, _: (i64, i64)) {}
+    fn start(&self, _: impl PlanePoint) {}
     #[inline(always)]
     fn step(&self, _: &mut ()) {}
     #[inline(always)]
@@ -309,11 +332,11 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
     type Acc = [i32; N];
 
     #[inline(always)]
-    fn start(&self, l: (i64, i64)) -> [i32; N] {
+    fn start(&self, l: impl PlanePoint) -> [i32; N] {
         let half = if self.out > 0 { 1i64 << (self.out - 1) } else { 0 };
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
-            *a = (shift_round(p.at(l), self.down) + half).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+            *a = (shift_round(l.eval(p), self.down) + half).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
         }
         acc
     }
@@ -435,8 +458,8 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
     type Acc = [i64; 3];
 
     #[inline(always)]
-    fn start(&self, l: (i64, i64)) -> [i64; 3] {
-        self.planes.map(|p| p.at(l))
+    fn start(&self, l: impl PlanePoint) -> [i64; 3] {
+        self.planes.map(|p| l.eval(&p))
     }
 
     #[inline(always)]
@@ -542,13 +565,13 @@ impl<const N: usize> Varyings<N> for SubdividedVaryings<N> {
     type Acc = RunAcc;
 
     #[inline(always)]
-    fn start(&self, l: (i64, i64)) -> RunAcc {
+    fn start(&self, l: impl PlanePoint) -> RunAcc {
         // Without the span's length every pixel is a run's last: exact.
         self.start_span(l, 0)
     }
 
     #[inline(always)]
-    fn start_span(&self, l: (i64, i64), len: u32) -> RunAcc {
+    fn start_span(&self, l: impl PlanePoint, len: u32) -> RunAcc {
         let mut c = RunAcc {
             exact: self.exact.start(l),
             run: [0; 2],

@@ -69,7 +69,7 @@ struct SpanCx<'a, const N: usize, V, FS> {
     derivatives: &'a dyn Derivatives<N>,
 }
 
-/// A depth test resolved at compile time for the common cases, so the
+/// A depth test resolved at compile time for the default case, so the
 /// pixel loop holds only that comparison.
 trait DepthTest {
     fn pass<D: DepthFormat>(z: D, stored: D, state: &DepthState) -> bool;
@@ -78,8 +78,6 @@ trait DepthTest {
 
 /// `LESS` with writes.
 struct LessWrite;
-/// `LEQUAL` with writes.
-struct LessEqualWrite;
 /// Any function and write mask, read from the state.
 struct AnyTest;
 
@@ -87,17 +85,6 @@ impl DepthTest for LessWrite {
     #[inline(always)]
     fn pass<D: DepthFormat>(z: D, stored: D, _: &DepthState) -> bool {
         z < stored
-    }
-    #[inline(always)]
-    fn write(_: &DepthState) -> bool {
-        true
-    }
-}
-
-impl DepthTest for LessEqualWrite {
-    #[inline(always)]
-    fn pass<D: DepthFormat>(z: D, stored: D, _: &DepthState) -> bool {
-        z <= stored
     }
     #[inline(always)]
     fn write(_: &DepthState) -> bool {
@@ -228,18 +215,12 @@ where
     let ds = state.depth;
     let has_depth = fb.depth().is_some();
     let replace = state.blend == BlendMode::Replace;
+    // One fast path for the default state, one general loop for the rest:
+    // every extra specialisation is another copy of the span loop per
+    // shader and interpolation mode, which a 256 KiB-flash part pays for.
     match (has_depth, ds.func, ds.write, replace) {
         (true, DepthFunc::Less, true, true) => {
             fill_spans::<N, V, C, D, FS, LessWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
-        }
-        (true, DepthFunc::LessEqual, true, true) => {
-            fill_spans::<N, V, C, D, FS, LessEqualWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
-        }
-        (true, DepthFunc::Less, true, false) => {
-            fill_spans::<N, V, C, D, FS, LessWrite, StateBlend, Z>(varyings, t, fb, shader, state)
-        }
-        (true, DepthFunc::LessEqual, true, false) => {
-            fill_spans::<N, V, C, D, FS, LessEqualWrite, StateBlend, Z>(varyings, t, fb, shader, state)
         }
         _ => fill_spans::<N, V, C, D, FS, AnyTest, StateBlend, Z>(varyings, t, fb, shader, state),
     }
@@ -278,7 +259,7 @@ where
     Spans::within(t, &clip).for_each_span(|span| {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
         let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { return };
-        let l = bary.at(span.x0, span.y);
+        let l = bary.offset(span.x0, span.y);
         let mut z = Z::start(&depth_plane, l);
         let mut acc = varyings.start_span(l, (span.x1 - span.x0) as u32);
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };

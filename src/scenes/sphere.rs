@@ -114,8 +114,10 @@ pub fn index_list() -> &'static [u16] {
 /// The benchmark's model matrix `M = Rx(0.4) Ry(0.7)` (Ry applied first).
 #[must_use]
 pub fn model() -> Mat4 {
-    let a = |r: &str| Angle::from_radians_wide(Fx64::lit(r));
-    Mat4::from_rotation_x(a("0.4")) * Mat4::from_rotation_y(a("0.7"))
+    // Parsed at compile time: a runtime `lit` would link the decimal parser.
+    const RX: Angle = Angle::from_radians_wide(Fx64::lit("0.4"));
+    const RY: Angle = Angle::from_radians_wide(Fx64::lit("0.7"));
+    Mat4::from_rotation_x(RX) * Mat4::from_rotation_y(RY)
 }
 
 /// [`model`] with the `2^-POSITION_SHIFT` scale that undoes the stored

@@ -67,6 +67,13 @@ impl Barycentrics {
         (self.dx1, self.dx2)
     }
 
+    /// Pixel `(i, j)` relative to the origin pixel, where every
+    /// [`LinearPlane`] is evaluated by two small products.
+    #[inline(always)]
+    pub(crate) fn offset(&self, i: i32, j: i32) -> PixelOffset {
+        PixelOffset(i as i64 - self.origin.0 as i64, j as i64 - self.origin.1 as i64)
+    }
+
     /// The change of `(lambda_1, lambda_2)` from one pixel to the next in y.
     #[inline]
     #[must_use]
@@ -75,19 +82,34 @@ impl Barycentrics {
     }
 }
 
+/// A pixel relative to a triangle's origin pixel (see [`Barycentrics`]);
+/// both offsets are below 2^16 in magnitude for any pixel of a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct PixelOffset(pub i64, pub i64);
+
 /// An attribute as a plane over the triangle: `a(p) = a0 + l1 (a1 - a0) +
 /// l2 (a2 - a0)`, evaluated in units of 2^-30 of the attribute's raw value.
 ///
 /// Inside the triangle the value is a convex combination of the vertex
 /// values, so for raw values below 2^32 it stays below 2^62: `i64` holds it.
+/// With the barycentrics integer-linear in the pixel, so is the plane:
+/// `a(i, j) = a(o) + (i - o_x) dx + (j - o_y) dy` exactly (wrapping
+/// arithmetic is exact modulo 2^64, and the true values are bounded), which
+/// [`at_offset`](Self::at_offset) evaluates with two small products.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct LinearPlane {
     base: i64,
     d1: i64,
     d2: i64,
-    /// Per-pixel step in x.
+    /// The value at the origin pixel.
+    at_origin: i64,
+    /// The per-pixel steps in x and y modulo 2^64, for
+    /// [`at_offset`](Self::at_offset).
+    wrapping_step: (i64, i64),
+    /// Per-pixel step in x, saturating (a step that saturates belongs to a
+    /// sliver thinner than a pixel, where it is never taken).
     pub dx: i64,
-    /// Per-pixel step in y (used for derivatives, not for stepping).
+    /// Per-pixel step in y, saturating.
     pub dy: i64,
 }
 
@@ -98,6 +120,14 @@ impl LinearPlane {
         // Wrapping arithmetic: inside the triangle the result is bounded (see
         // the type docs), outside it is never used.
         self.base.wrapping_add(l.0.wrapping_mul(self.d1)).wrapping_add(l.1.wrapping_mul(self.d2))
+    }
+
+    /// The accumulator at a pixel: equal to [`at`](Self::at) of that pixel's
+    /// barycentrics.
+    #[inline(always)]
+    pub fn at_offset(&self, o: PixelOffset) -> i64 {
+        let (sx, sy) = self.wrapping_step;
+        self.at_origin.wrapping_add(o.0.wrapping_mul(sx)).wrapping_add(o.1.wrapping_mul(sy))
     }
 }
 
@@ -251,16 +281,23 @@ impl<const N: usize> TriangleSetup<N> {
 
     /// The plane through per-vertex values `a` (raw integers, |a| < 2^32).
     pub(crate) fn plane(&self, a: [i64; 3]) -> LinearPlane {
-        let (d1, d2) = (a[1] - a[0], a[2] - a[0]);
+        let (d1, d2) = (a[1].wrapping_sub(a[0]), a[2].wrapping_sub(a[0]));
         let (s1, s2) = self.bary.step_x();
         let (t1, t2) = self.bary.step_y();
-        LinearPlane {
-            base: a[0] << BARY_BITS,
+        let mut p = LinearPlane {
+            base: a[0].wrapping_shl(BARY_BITS),
             d1,
             d2,
+            at_origin: 0,
+            wrapping_step: (
+                s1.wrapping_mul(d1).wrapping_add(s2.wrapping_mul(d2)),
+                t1.wrapping_mul(d1).wrapping_add(t2.wrapping_mul(d2)),
+            ),
             dx: s1.saturating_mul(d1).saturating_add(s2.saturating_mul(d2)),
             dy: t1.saturating_mul(d1).saturating_add(t2.saturating_mul(d2)),
-        }
+        };
+        p.at_origin = p.at(self.bary.at_origin);
+        p
     }
 
     /// `1/w` of each vertex, normalised so the largest is in [2^29, 2^30]
@@ -337,5 +374,37 @@ mod tests {
         assert_eq!(t.barycentrics().step_x(), (one / 8, 0));
         let p = t.plane([0, 800, 1600]);
         assert_eq!(p.at(t.barycentrics().at(4, 2)) >> BARY_BITS, 4 * 100 + 2 * 200);
+    }
+
+    #[test]
+    fn planes_at_pixel_offsets_equal_planes_at_barycentrics() {
+        let clip = PixelRect::new(-64, -64, 400, 300).unwrap();
+        let mut st = 0x2468_ace1u32;
+        let mut rnd = move |n: u32| {
+            st ^= st << 13;
+            st ^= st >> 17;
+            st ^= st << 5;
+            st % n
+        };
+        let mut checked = 0;
+        for _ in 0..400 {
+            let scale = 1 << rnd(12);
+            let v: [WindowVertex<0>; 3] = core::array::from_fn(|_| {
+                let mut c = |m: u32| (rnd(m * 256 / scale) * scale) as i32 - 64 * 256;
+                WindowVertex::new(c(464), c(364), Depth(rnd(u32::MAX)), [])
+            });
+            let Some(t) = TriangleSetup::new(v, [], CullMode::None, FrontFace::Ccw, &clip) else { continue };
+            let planes = [t.plane([rnd(1 << 31) as i64, -(rnd(1 << 20) as i64), 7]), t.plane([1, 1 << 32, -5])];
+            let b = t.barycentrics();
+            for j in t.bbox().y0()..t.bbox().y1() {
+                for i in t.bbox().x0()..t.bbox().x1() {
+                    for p in &planes {
+                        assert_eq!(p.at_offset(b.offset(i, j)), p.at(b.at(i, j)));
+                    }
+                    checked += 1;
+                }
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
     }
 }
