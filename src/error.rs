@@ -48,6 +48,10 @@ pub enum Error {
     /// A matrix that must be inverted has none (e.g. a model matrix with a
     /// zero scale, whose normals are undefined).
     SingularMatrix,
+    /// A filter kernel has an even or too large size, a zero or too large
+    /// divisor, or weights too large to be summed exactly (see
+    /// [`Kernel`](crate::antialias::Kernel)).
+    InvalidKernel,
 }
 
 impl fmt::Display for Error {
@@ -71,6 +75,7 @@ impl fmt::Display for Error {
             }
             Self::CapacityExceeded => f.write_str("bounded collection is full"),
             Self::SingularMatrix => f.write_str("matrix has no inverse"),
+            Self::InvalidKernel => f.write_str("filter kernel size, divisor or weights out of range"),
         }
     }
 }

@@ -51,8 +51,10 @@
 //! edge functions) → [`raster`] (span traversal, interpolation) →
 //! [`fragment`] (user fragment shaders) → [`target`] and [`color`] (depth
 //! test, merging, caller-owned buffers). [`pipeline`] wires them together;
-//! [`math`] holds the fixed-point maths they share. `ARCHITECTURE.md` in
-//! the repository explains the design and its measured trade-offs.
+//! [`math`] holds the fixed-point maths they share; [`antialias`] renders
+//! the same draws supersampled or multisampled, and filters finished
+//! images. `ARCHITECTURE.md` in the repository explains the design and its
+//! measured trade-offs.
 //!
 //! ## Conventions
 //!
@@ -79,6 +81,7 @@ extern crate alloc;
 #[cfg(any(test, feature = "std"))]
 extern crate std;
 
+pub mod antialias;
 pub mod band;
 pub mod canvas;
 pub mod clip;

@@ -17,7 +17,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::{ClipSpace, TriangleSetup, Viewport, WindowVertex};
+use crate::setup::{ClipSpace, SampleExtent, TriangleSetup, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::{ClipVertex, VertexShader};
 use crate::{Error, MAX_TARGET_SIZE};
@@ -296,18 +296,21 @@ impl<VS, FS> Pipeline<VS, FS> {
         let vp = self.viewport_for(fb)?;
         let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
         let mut fragments = 0;
-        let mut stats = self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, |t| {
-            fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
-        })?;
+        let centre = SampleExtent::Centre;
+        let mut stats =
+            self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, centre, |t| {
+                fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
+            })?;
         stats.fragments = fragments;
         Ok(stats)
     }
 
     /// The geometry half of a draw: vertex shading (cached), primitive
     /// assembly, trivial rejection, clipping, divide and viewport, and
-    /// triangle setup (culling, edges) against `clip`; every triangle that
-    /// survives is handed to `emit`. The fragment half is
-    /// [`raster::draw_setup`]; splitting them lets a frame be set up once
+    /// triangle setup (culling, edges) against `clip` for samples within
+    /// `extent` of each pixel; every triangle that survives is handed to
+    /// `emit`. The fragment half is [`raster::draw_setup`] (or the
+    /// multisample rasterizer); splitting them lets a frame be set up once
     /// and rasterized band by band.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn for_each_setup<const N: usize, const S: usize>(
@@ -319,6 +322,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
+        extent: SampleExtent,
         mut emit: impl FnMut(&TriangleSetup<N>),
     ) -> Result<DrawStats, Error>
     where
@@ -335,7 +339,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 });
             }
             stats.primitives += 1;
-            self.triangle(vertices, idx, cache, vp, clip, &mut stats, &mut emit);
+            self.triangle(vertices, idx, cache, vp, clip, extent, &mut stats, &mut emit);
         }
         Ok(stats)
     }
@@ -348,6 +352,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
+        extent: SampleExtent,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) where
@@ -375,7 +380,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
                 wv[k] = *s.window.get_or_insert_with(|| vp.project(&s.clip));
             }
-            self.setup(wv, flat, clip, stats, emit);
+            self.setup(wv, flat, clip, extent, stats, emit);
             return;
         }
         stats.clipped += 1;
@@ -389,7 +394,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut prev = vp.project(&pv[1]);
         for v in &pv[2..] {
             let next = vp.project(v);
-            self.setup([first, prev, next], flat, clip, stats, emit);
+            self.setup([first, prev, next], flat, clip, extent, stats, emit);
             prev = next;
         }
     }
@@ -399,11 +404,12 @@ impl<VS, FS> Pipeline<VS, FS> {
         wv: [WindowVertex<N>; 3],
         flat: [Fx; N],
         clip: &PixelRect,
+        extent: SampleExtent,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) {
         stats.triangles_set_up += 1;
-        if let Some(t) = TriangleSetup::new(wv, flat, self.state.cull, self.state.front_face, clip) {
+        if let Some(t) = TriangleSetup::with_extent(wv, flat, self.state.cull, self.state.front_face, clip, extent) {
             stats.triangles_rasterized += 1;
             emit(&t);
         }
@@ -463,6 +469,27 @@ impl<VS, FS> Pipeline<VS, FS> {
     {
         let vp = self.viewport_for(fb)?;
         let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
+        self.for_each_segment(vertices, stream_len, index_of, topology, &vp, |a, b, include_last| {
+            line::draw(fb, a, b, include_last, &clip, &self.fragment, &self.state)
+        })
+    }
+
+    /// The geometry half of a line draw: vertex shading (cached), assembly,
+    /// clipping, divide and viewport. Every visible segment goes to `emit`
+    /// with whether its last pixel belongs to it (not where a strip's next
+    /// segment starts); `emit` returns the fragments it wrote.
+    pub(crate) fn for_each_segment<const N: usize>(
+        &self,
+        vertices: &[VS::Input],
+        stream_len: usize,
+        index_of: impl Fn(usize) -> usize,
+        topology: LineTopology,
+        vp: &Viewport,
+        mut emit: impl FnMut(&WindowVertex<N>, &WindowVertex<N>, bool) -> u32,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+    {
         let mut cache = VertexCache::<N, 4>::new();
         let mut stats = DrawStats::default();
         for n in 0..topology.segment_count(stream_len) {
@@ -479,7 +506,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 continue;
             };
             let (wa, wb) = (vp.project(&a), vp.project(&b));
-            stats.fragments += line::draw(fb, &wa, &wb, include_last, &clip, &self.fragment, &self.state);
+            stats.fragments += emit(&wa, &wb, include_last);
         }
         Ok(stats)
     }

@@ -9,7 +9,7 @@ use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::{Index, Topology};
 use crate::raster::{self, Interpolation, RasterState};
-use crate::setup::TriangleSetup;
+use crate::setup::{SampleExtent, TriangleSetup};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::VertexShader;
 use crate::Error;
@@ -67,6 +67,7 @@ pub struct DisplayList<'a, FS, const N: usize, const DRAWS: usize = 8> {
     draws: heapless::Vec<ListedDraw<FS>, DRAWS>,
     draws_overflowed: bool,
     frame: PixelRect,
+    extent: SampleExtent,
 }
 
 impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
@@ -74,15 +75,31 @@ impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
     /// whose pipeline has none, and the pixels triangles are set up for),
     /// storing triangles in `storage`.
     pub fn new(storage: &'a mut [ListedTriangle<N>], frame: PixelRect) -> Self {
-        Self { triangles: storage, len: 0, needed: 0, draws: heapless::Vec::new(), draws_overflowed: false, frame }
+        Self {
+            triangles: storage,
+            len: 0,
+            needed: 0,
+            draws: heapless::Vec::new(),
+            draws_overflowed: false,
+            frame,
+            extent: SampleExtent::Centre,
+        }
     }
 
-    /// Empties the list for the next frame.
+    /// Empties the list for the next frame (and records triangles for
+    /// single-sample rasterization again, the default).
     pub fn clear(&mut self) {
         self.len = 0;
         self.needed = 0;
         self.draws.clear();
         self.draws_overflowed = false;
+        self.extent = SampleExtent::Centre;
+    }
+
+    /// Records the following triangles for samples within `extent` of each
+    /// pixel (anti-aliased band rendering sets [`SampleExtent::Pixel`]).
+    pub(crate) fn set_extent(&mut self, extent: SampleExtent) {
+        self.extent = extent;
     }
 
     /// The frame rectangle.
@@ -140,9 +157,24 @@ impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
         C: Copy + Merge<FS::Color>,
         D: DepthFormat,
     {
-        self.status()?;
-        let band = fb.color.rect().intersect(&self.frame);
         let mut written = 0;
+        self.for_each_in(fb.color.rect(), |setup, shader, state| {
+            written += raster::draw_setup(fb, setup, shader, state);
+        })?;
+        Ok(written)
+    }
+
+    /// Sets up every stored triangle that touches `target` (a band of the
+    /// frame, or all of it) again for it, in submission order, and hands it
+    /// to `f` with its draw's shader and state. Errors as
+    /// [`rasterize`](Self::rasterize).
+    pub(crate) fn for_each_in(
+        &self,
+        target: PixelRect,
+        mut f: impl FnMut(&TriangleSetup<N>, &FS, &RasterState),
+    ) -> Result<(), Error> {
+        self.status()?;
+        let band = target.intersect(&self.frame);
         for t in self.triangles.get(..self.len).unwrap_or(&[]) {
             if !t.touches_rows(band.y0(), band.y1()) {
                 continue;
@@ -150,10 +182,10 @@ impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
             let Some(draw) = self.draws.get(t.draw()) else { continue };
             let clip = raster::scissored(band, &draw.state);
             if let Some(setup) = t.setup(&clip) {
-                written += raster::draw_setup(fb, &setup, &draw.shader, &draw.state);
+                f(&setup, &draw.shader, &draw.state);
             }
         }
-        Ok(written)
+        Ok(())
     }
 
     /// The draw number for `pipeline`'s shader and state, adding an entry
@@ -220,9 +252,9 @@ where
         VS: VertexShader<N>,
         I: Index,
     {
-        let frame = self.frame;
+        let (frame, extent) = (self.frame, self.extent);
         self.record(pipeline, |clip, emit| {
-            setup_indexed(pipeline, frame, clip, vertices, indices, topology, cache, emit)
+            setup_indexed(pipeline, frame, clip, extent, vertices, indices, topology, cache, emit)
         })
     }
 
@@ -237,6 +269,7 @@ where
         VS: VertexShader<N>,
     {
         let frame = self.frame;
-        self.record(pipeline, |clip, emit| setup_stream(pipeline, frame, clip, vertices, topology, emit))
+        let extent = self.extent;
+        self.record(pipeline, |clip, emit| setup_stream(pipeline, frame, clip, extent, vertices, topology, emit))
     }
 }

@@ -2,7 +2,7 @@
 
 use crate::math::fixed_point::SubPixel;
 use crate::math::{Fx, Reciprocal};
-use crate::setup::{CullMode, FrontFace, TriangleSetup, WindowVertex};
+use crate::setup::{CullMode, FrontFace, SampleExtent, TriangleSetup, WindowVertex};
 use crate::target::{Depth, PixelRect};
 
 /// A triangle of a [`DisplayList`](super::DisplayList): its three window
@@ -20,7 +20,9 @@ use crate::target::{Depth, PixelRect};
 /// original facing, so the new setup neither reorders nor culls them. For a
 /// draw with [`Interpolation::Flat`](crate::raster::Interpolation::Flat) the
 /// vertices' varyings are never read, so the first vertex's slot carries the
-/// flat (provoking-vertex) varyings instead of a separate copy.
+/// flat (provoking-vertex) varyings instead of a separate copy. The
+/// [`SampleExtent`] the triangle was set up for is kept too, so a
+/// multisampled band sees the triangles between pixel centres as well.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ListedTriangle<const N: usize> {
     x: [SubPixel; 3],
@@ -31,6 +33,7 @@ pub struct ListedTriangle<const N: usize> {
     varyings: [[Fx; N]; 3],
     inv_w_shift: [u8; 3],
     front_facing: bool,
+    extent: SampleExtent,
     draw: u16,
     /// The rows `rows[0]..rows[1]` of the triangle's bounding box.
     rows: [i16; 2],
@@ -47,6 +50,7 @@ impl<const N: usize> ListedTriangle<N> {
         varyings: [[Fx::ZERO; N]; 3],
         inv_w_shift: [0; 3],
         front_facing: false,
+        extent: SampleExtent::Centre,
         draw: 0,
         rows: [0; 2],
     };
@@ -70,6 +74,7 @@ impl<const N: usize> ListedTriangle<N> {
             varyings,
             inv_w_shift: v.map(|p| p.inv_w.shift() as u8),
             front_facing: t.front_facing(),
+            extent: t.extent(),
             draw,
             rows: [b.y0() as i16, b.y1() as i16],
         }
@@ -97,7 +102,8 @@ impl<const N: usize> ListedTriangle<N> {
         // Positive area: front facing under `Cw` exactly when it was front
         // facing originally, and never reordered.
         let front = if self.front_facing { FrontFace::Cw } else { FrontFace::Ccw };
-        TriangleSetup::new([vertex(0), vertex(1), vertex(2)], self.varyings[0], CullMode::None, front, clip)
+        let v = [vertex(0), vertex(1), vertex(2)];
+        TriangleSetup::with_extent(v, self.varyings[0], CullMode::None, front, clip, self.extent)
     }
 }
 
@@ -135,5 +141,11 @@ mod tests {
             let band = PixelRect::new(0, 20, 64, 21).unwrap();
             assert_eq!(ListedTriangle::new(&t, 7, false).setup(&band).unwrap().bbox().height(), 1);
         }
+        // A triangle between pixel centres, kept for multisampling, stays so.
+        let v = [wv(140, 1300, 1), wv(370, 1310, 2), wv(200, 1400, 3)];
+        let t = TriangleSetup::with_extent(v, [Fx::ONE], CullMode::None, FrontFace::Ccw, &clip, SampleExtent::Pixel)
+            .unwrap();
+        let back = ListedTriangle::new(&t, 0, false).setup(&clip).unwrap();
+        assert_eq!((back.extent(), back.bbox()), (SampleExtent::Pixel, t.bbox()));
     }
 }

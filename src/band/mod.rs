@@ -91,3 +91,4 @@ pub use display_list::DisplayList;
 pub use listed::ListedTriangle;
 pub use renderer::{BandMode, BandRenderer, BandStats, FrameDraws};
 pub use sink::DrawSink;
+pub(crate) use sink::{setup_indexed, setup_stream};

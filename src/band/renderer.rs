@@ -8,6 +8,7 @@ use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::{Index, Topology};
 use crate::raster;
+use crate::setup::SampleExtent;
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::VertexShader;
 use crate::Error;
@@ -25,6 +26,30 @@ pub enum BandMode {
     /// band's pixels: no display list memory, geometry cost times the band
     /// count.
     Redraw,
+}
+
+impl BandMode {
+    /// Whether the scene is recorded into the display list first.
+    pub(crate) fn records(self) -> bool {
+        self != Self::Redraw
+    }
+
+    /// After recording, with the scene's result and the list's status:
+    /// whether the bands come from the list (`false`: redraw), or the error
+    /// that ends the frame. The list's own status decides, even if the
+    /// scene swallowed the overflow error.
+    pub(crate) fn rasterize_listed(
+        self,
+        recorded: Result<(), Error>,
+        status: Result<(), Error>,
+    ) -> Result<bool, Error> {
+        match (recorded, status) {
+            (Ok(()), Ok(())) => Ok(true),
+            (_, Err(e)) if self == Self::Listed => Err(e),
+            (_, Err(_)) => Ok(false),
+            (Err(e), Ok(())) => Err(e),
+        }
+    }
 }
 
 /// What a banded frame did.
@@ -101,20 +126,8 @@ impl BandRenderer {
         let bands = Bands::new(frame, self.band_height)?;
         let mut stats = BandStats { bands: bands.band_count(), ..BandStats::default() };
         list.clear();
-        let listed = match self.mode {
-            BandMode::Redraw => false,
-            BandMode::Listed | BandMode::ListedOrRedraw => {
-                let recorded = scene(&mut FrameDraws { target: Target::Record(list) });
-                // The list's own status decides, even if the scene swallowed
-                // the overflow error.
-                match (recorded, list.status()) {
-                    (Ok(()), Ok(())) => true,
-                    (_, Err(e)) if self.mode == BandMode::Listed => return Err(e.into()),
-                    (_, Err(_)) => false,
-                    (Err(e), Ok(())) => return Err(e.into()),
-                }
-            }
-        };
+        let listed = self.mode.records()
+            && self.mode.rasterize_listed(scene(&mut FrameDraws { target: Target::Record(list) }), list.status())?;
         stats.listed = listed;
         for band in bands {
             let mut fb = band_framebuffer(&mut *color, &mut *depth, band)?;
@@ -203,7 +216,7 @@ where
             Target::Band { fb, frame, fragments } => {
                 let frame = *frame;
                 draw_into_band(fb, frame, fragments, &pipeline.state, &pipeline.fragment, |clip, emit| {
-                    setup_indexed(pipeline, frame, clip, vertices, indices, topology, cache, emit)
+                    setup_indexed(pipeline, frame, clip, SampleExtent::Centre, vertices, indices, topology, cache, emit)
                 })
             }
         }
@@ -223,7 +236,7 @@ where
             Target::Band { fb, frame, fragments } => {
                 let frame = *frame;
                 draw_into_band(fb, frame, fragments, &pipeline.state, &pipeline.fragment, |clip, emit| {
-                    setup_stream(pipeline, frame, clip, vertices, topology, emit)
+                    setup_stream(pipeline, frame, clip, SampleExtent::Centre, vertices, topology, emit)
                 })
             }
         }

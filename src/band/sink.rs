@@ -5,7 +5,7 @@ use crate::color::Merge;
 use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::{Index, Topology};
-use crate::setup::TriangleSetup;
+use crate::setup::{SampleExtent, TriangleSetup};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::VertexShader;
 use crate::Error;
@@ -80,13 +80,15 @@ where
 
 /// The geometry half of an indexed draw for a frame covering `frame`, with
 /// triangles set up against `clip` (the frame or one band of it, already
-/// narrowed by the scissor) and handed to `emit`. The vertex cache size of
-/// the non-indexed path matches [`Pipeline::draw`].
+/// narrowed by the scissor) for samples within `extent` of each pixel, and
+/// handed to `emit`. The vertex cache size of the non-indexed path matches
+/// [`Pipeline::draw`].
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn setup_indexed<VS, FS, I, const N: usize, const S: usize>(
     pipeline: &Pipeline<VS, FS>,
     frame: PixelRect,
     clip: &PixelRect,
+    extent: SampleExtent,
     vertices: &[VS::Input],
     indices: &[I],
     topology: Topology,
@@ -101,7 +103,8 @@ where
         return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
     }
     let vp = pipeline.viewport_in(frame)?;
-    pipeline.for_each_setup(vertices, indices.len(), |k| indices[k].to_usize(), topology, cache, &vp, clip, emit)
+    let index_of = |k: usize| indices[k].to_usize();
+    pipeline.for_each_setup(vertices, indices.len(), index_of, topology, cache, &vp, clip, extent, emit)
 }
 
 /// [`setup_indexed`] for a non-indexed stream.
@@ -109,6 +112,7 @@ pub(crate) fn setup_stream<VS, FS, const N: usize>(
     pipeline: &Pipeline<VS, FS>,
     frame: PixelRect,
     clip: &PixelRect,
+    extent: SampleExtent,
     vertices: &[VS::Input],
     topology: Topology,
     emit: impl FnMut(&TriangleSetup<N>),
@@ -118,5 +122,5 @@ where
 {
     let vp = pipeline.viewport_in(frame)?;
     let mut cache = VertexCache::<N, 4>::new();
-    pipeline.for_each_setup(vertices, vertices.len(), |k| k, topology, &mut cache, &vp, clip, emit)
+    pipeline.for_each_setup(vertices, vertices.len(), |k| k, topology, &mut cache, &vp, clip, extent, emit)
 }

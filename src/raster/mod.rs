@@ -4,7 +4,8 @@
 //! The stages, one file each: [`span`] walks the exact edge functions of a
 //! [`TriangleSetup`] row by row; `interpolate` steps depth and varyings;
 //! `triangle` runs the early depth test, the fragment shader and the
-//! writes; [`mod@line`] draws Bresenham lines through the same fragment stage.
+//! writes; [`mod@line`] draws Bresenham lines through the same fragment stage;
+//! `msaa` rasterizes into several samples per pixel, shading once per pixel.
 //!
 //! The functions here are the rasterizer's own entry points: they take
 //! vertices already in window coordinates ([`WindowVertex`]: sub-pixel
@@ -14,6 +15,7 @@
 
 pub(crate) mod interpolate;
 pub mod line;
+pub(crate) mod msaa;
 pub mod span;
 mod state;
 mod triangle;

@@ -11,6 +11,6 @@ mod window_vertex;
 
 pub use cull::{CullMode, FrontFace};
 pub use edge::EdgeFunction;
-pub use triangle::{Barycentrics, TriangleSetup};
+pub use triangle::{Barycentrics, SampleExtent, TriangleSetup};
 pub use viewport::{ClipSpace, Viewport};
 pub use window_vertex::WindowVertex;

@@ -85,6 +85,21 @@ impl LinearPlane {
     }
 }
 
+/// Where in a pixel coverage is sampled, which decides the pixels a
+/// [`TriangleSetup`] considers (its bounding box).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum SampleExtent {
+    /// At the pixel centre only (single-sample rasterization): a triangle
+    /// whose vertex bounding box holds no pixel centre is skipped.
+    #[default]
+    Centre,
+    /// Anywhere in the pixel square (multisampling and supersampling, whose
+    /// sample positions lie off the centre): the bounding box holds every
+    /// pixel whose square meets the vertices' bounding box, so a triangle
+    /// between pixel centres is kept for its samples.
+    Pixel,
+}
+
 /// A triangle ready for rasterization: oriented, culled, with exact edge
 /// functions and clipped to a pixel rectangle.
 ///
@@ -100,6 +115,7 @@ pub struct TriangleSetup<const N: usize> {
     bary: Barycentrics,
     bbox: PixelRect,
     front_facing: bool,
+    extent: SampleExtent,
     flat: [Fx; N],
 }
 
@@ -118,6 +134,22 @@ impl<const N: usize> TriangleSetup<N> {
         cull: CullMode,
         front_face: FrontFace,
         clip: &PixelRect,
+    ) -> Option<Self> {
+        Self::with_extent(v, flat, cull, front_face, clip, SampleExtent::Centre)
+    }
+
+    /// [`new`](Self::new) for coverage sampled within `extent` of each
+    /// pixel: with [`SampleExtent::Pixel`] the bounding box (and the
+    /// rejection of triangles outside it) is conservative for any sample
+    /// position inside the pixel square.
+    #[must_use]
+    pub fn with_extent(
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        cull: CullMode,
+        front_face: FrontFace,
+        clip: &PixelRect,
+        extent: SampleExtent,
     ) -> Option<Self> {
         let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
         if v.iter().any(|p| p.x <= -limit || p.x >= limit || p.y <= -limit || p.y >= limit) {
@@ -140,7 +172,8 @@ impl<const N: usize> TriangleSetup<N> {
         }
 
         // Pixel (i, j) is a candidate when its centre lies inside the
-        // vertices' bounding box: 256 i + 128 in [x_min, x_max].
+        // vertices' bounding box: 256 i + 128 in [x_min, x_max]; for the
+        // whole pixel, when [256 i, 256 i + 256) meets [x_min, x_max].
         let (mut xmin, mut xmax, mut ymin, mut ymax) = (i32::MAX, i32::MIN, i32::MAX, i32::MIN);
         for p in &vertices {
             xmin = xmin.min(p.x);
@@ -148,11 +181,14 @@ impl<const N: usize> TriangleSetup<N> {
             ymin = ymin.min(p.y);
             ymax = ymax.max(p.y);
         }
-        let h = SUBPIXEL_HALF - 1;
-        let i0 = (xmin + h) >> SUBPIXEL_BITS;
-        let i1 = ((xmax - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1;
-        let j0 = (ymin + h) >> SUBPIXEL_BITS;
-        let j1 = ((ymax - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1;
+        let (lo, hi) = match extent {
+            SampleExtent::Centre => (SUBPIXEL_HALF - 1, SUBPIXEL_HALF),
+            SampleExtent::Pixel => (0, 0),
+        };
+        let i0 = (xmin + lo) >> SUBPIXEL_BITS;
+        let i1 = ((xmax - hi) >> SUBPIXEL_BITS) + 1;
+        let j0 = (ymin + lo) >> SUBPIXEL_BITS;
+        let j1 = ((ymax - hi) >> SUBPIXEL_BITS) + 1;
         let (bx0, bx1) = (i0.max(clip.x0()), i1.min(clip.x1()));
         let (by0, by1) = (j0.max(clip.y0()), j1.min(clip.y1()));
         if bx0 >= bx1 || by0 >= by1 {
@@ -177,7 +213,7 @@ impl<const N: usize> TriangleSetup<N> {
             dy1: step(edges[1].b),
             dy2: step(edges[2].b),
         };
-        Some(Self { vertices, edges, area2, bary, bbox, front_facing, flat })
+        Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, flat })
     }
 
     /// The vertices, reordered so the signed area is positive.
@@ -198,10 +234,17 @@ impl<const N: usize> TriangleSetup<N> {
         self.area2
     }
 
-    /// The pixels whose centres may be covered, clipped.
+    /// The pixels whose centres (or, set up for [`SampleExtent::Pixel`], any
+    /// of whose points) may be covered, clipped.
     #[must_use]
     pub fn bbox(&self) -> PixelRect {
         self.bbox
+    }
+
+    /// The sample extent the triangle was set up for.
+    #[must_use]
+    pub fn extent(&self) -> SampleExtent {
+        self.extent
     }
 
     /// Whether the triangle faces the viewer.
@@ -297,6 +340,15 @@ mod tests {
                 .unwrap();
         let b = t.bbox();
         assert_eq!((b.x0(), b.x1(), b.y0(), b.y1()), (0, 1, 0, 3));
+        assert_eq!(t.extent(), SampleExtent::Centre);
+        // Between the centres of pixels 0 and 1 (x in 140..370): no centre, so
+        // skipped for centre sampling, kept for samples anywhere in the pixel.
+        let v = [wv(140, 1300), wv(370, 1310), wv(200, 1400)];
+        assert!(TriangleSetup::new(v, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
+        let t =
+            TriangleSetup::with_extent(v, [], CullMode::None, FrontFace::Ccw, &clip(), SampleExtent::Pixel).unwrap();
+        let b = t.bbox();
+        assert_eq!((b.x0(), b.x1(), b.y0(), b.y1(), t.extent()), (0, 2, 5, 6, SampleExtent::Pixel));
     }
 
     #[test]
