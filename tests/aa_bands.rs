@@ -91,7 +91,9 @@ fn bands_equal_the_whole_frame_in_every_mode() {
     for mode in modes() {
         let (whole, fragments) = whole_frame(mode);
         assert!(fragments > 5000, "{mode:?}");
-        for (band_height, band_mode) in [(7, BandMode::Listed), (32, BandMode::Redraw), (H, BandMode::Listed)] {
+        for (band_height, band_mode) in
+            [(7, BandMode::Listed), (32, BandMode::Redraw), (2, BandMode::Redraw), (H, BandMode::Listed)]
+        {
             let (frame, listed) = banded(mode, band_height, band_mode, 2000);
             assert_eq!(listed, band_mode == BandMode::Listed);
             assert!(frame == whole, "{mode:?} in bands of {band_height} ({band_mode:?}) differs");

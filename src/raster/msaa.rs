@@ -9,13 +9,15 @@
 //! -dy_s)`: the moved triangle's edge functions are `E(p + d_s)`, with the
 //! same `A` and `B` (so the same top-left classification) and the constant
 //! shifted. [`sample_setup`] sets the moved triangle up with
-//! [`TriangleSetup::new`], and its [`Spans`] are the pixels whose sample
-//! `s` is covered, row by row. Everything the single-sample rasterizer
-//! guarantees therefore holds at every sample: exact integer edge tests, the
-//! top-left rule, and no gap and no double hit along an edge two triangles
-//! share. The moved triangle's barycentrics at a pixel centre are the
-//! original's at the sample (the edge values are equal), so depth and
-//! varyings at a sample come from the same planes.
+//! [`TriangleSetup::new`] (supersampling rasterizes each sample plane so),
+//! and its [`Spans`](super::span::Spans) are the pixels whose sample `s` is
+//! covered, row by row; `SampleSpans` walks those spans of all samples at
+//! once, with exact integer steps, and equals them. Everything the
+//! single-sample rasterizer guarantees therefore holds at every sample:
+//! exact integer edge tests, the top-left rule, and no gap and no double
+//! hit along an edge two triangles share. Depth and varyings at a sample
+//! come from the triangle's planes at the sample's barycentrics
+//! ([`Barycentrics::at_subpixel`](crate::setup::Barycentrics::at_subpixel)).
 //!
 //! # Shading once per pixel
 //! A pixel whose samples are all covered is shaded at its centre, exactly
@@ -37,12 +39,12 @@
 use super::interpolate::{
     DepthPlane, FlatVaryings, Interpolation, LinearVaryings, PerspectiveVaryings, Varyings, WithBarycentrics,
 };
-use super::span::Spans;
 use super::RasterState;
 use crate::color::Merge;
 use crate::fragment::{Fragment, FragmentShader};
+use crate::math::fixed_point::{SUBPIXEL_BITS, SUBPIXEL_HALF};
 use crate::setup::{CullMode, FrontFace, TriangleSetup};
-use crate::target::{DepthFormat, DepthFunc, Framebuffer, PixelRect};
+use crate::target::{DepthFormat, Framebuffer, PixelRect};
 
 /// `t` moved by `-offset` (sub-pixels), set up for the pixels of `clip`:
 /// its pixel centres are the positions `centre + offset` of the original
@@ -64,13 +66,20 @@ pub(crate) fn sample_setup<const N: usize>(
     TriangleSetup::new(v, *t.flat_varyings(), CullMode::None, front, clip)
 }
 
+/// Most samples per pixel of a multisample pattern.
+pub(crate) const MAX_MSAA_SAMPLES: usize = 8;
+
 /// Rasterizes `t` into the sample `planes` (plane `k` holds the sample at
-/// `offsets[k]` from each pixel centre, in sub-pixels); returns the number
+/// `offsets[k]` from each pixel centre, in sub-pixels; up to
+/// [`MAX_MSAA_SAMPLES`], further planes are left alone); returns the number
 /// of pixels shaded and written. `t` must be set up for
 /// [`SampleExtent::Pixel`](crate::setup::SampleExtent::Pixel) so that its
-/// bounding box holds every pixel with a covered sample. Patterns of 4 and
-/// 8 samples are supported (the loops are compiled for each); other counts
-/// draw nothing.
+/// bounding box holds every pixel with a covered sample.
+///
+/// The loops are compiled once per interpolation mode (the sample count and
+/// the depth test are read at run time): about 13 KB of Cortex-M4 code
+/// each, where specialising them for 4 and 8 samples and three depth tests
+/// as well took 250 KB — more than a small device's flash.
 pub(crate) fn fill<const N: usize, C, D, FS>(
     planes: &mut [Framebuffer<'_, C, D>],
     offsets: &[(i32, i32)],
@@ -85,14 +94,136 @@ where
 {
     match state.interpolation {
         Interpolation::Perspective if N > 0 => {
-            by_count(&PerspectiveVaryings::new(t), planes, offsets, t, shader, state)
+            fill_with(&PerspectiveVaryings::new(t), planes, offsets, t, shader, state)
         }
-        Interpolation::Linear => by_count(&LinearVaryings::new(t), planes, offsets, t, shader, state),
-        _ => by_count(&FlatVaryings::new(t), planes, offsets, t, shader, state),
+        Interpolation::Linear => fill_with(&LinearVaryings::new(t), planes, offsets, t, shader, state),
+        _ => fill_with(&FlatVaryings::new(t), planes, offsets, t, shader, state),
     }
 }
 
-fn by_count<const N: usize, V, C, D, FS>(
+/// One edge of a triangle, stepped row by row for every sample: the
+/// column bound `floor(K_k / den)` of sample `k` as quotient `q[k]` and
+/// remainder `r[k]` (see [`SampleSpans`]); for a horizontal edge (`den`
+/// 0), `q[k]` is the edge value at the sample and `step_q` its row step.
+#[derive(Clone, Copy, Debug)]
+struct EdgeSteps<const S: usize> {
+    left: bool,
+    den: i64,
+    step_q: i64,
+    step_r: i64,
+    q: [i64; S],
+    r: [i64; S],
+}
+
+/// The covered pixels of every sample position, row by row: the spans of
+/// the triangles moved by each sample's offset (see the [module
+/// docs](self)), walked together.
+///
+/// For sample `k` at `(dx, dy)` from the centre, row `j`, and an edge with
+/// `A != 0`, pixel `x0 + i` is inside the edge's half-plane when
+/// `256 A i + K >= 0` with `K = A (128 + dx) + B (256 j + 128 + dy) + C +
+/// bias + 256 A x0` — the centre test of [`Spans`] for the moved triangle.
+/// A left edge (`A > 0`) bounds the span by `i >= -floor(K / 256|A|)`, a
+/// right edge by `i <= floor(K / 256|A|)`; a horizontal edge keeps or drops
+/// the whole row. From one row to the next `K` grows by `256 B` for every
+/// sample, so the quotients and remainders step exactly by the same
+/// `256 B = step_q 256|A| + step_r`: a few additions per edge, sample and
+/// row, no setup per sample and no multiplication per row. Equal to the
+/// moved triangles' [`TriangleSetup::covers`] at every pixel, hence to their
+/// [`Spans`](super::span::Spans) (tested).
+#[derive(Clone, Debug)]
+struct SampleSpans<const S: usize> {
+    edges: [EdgeSteps<S>; 3],
+    /// Samples in use, at most `S`.
+    n: usize,
+    x0: i32,
+    width: i64,
+}
+
+impl<const S: usize> SampleSpans<S> {
+    /// The walker for the first `n` of `offsets`, `t`'s rows from `j0`,
+    /// columns `x0..x0 + width`.
+    fn new<const N: usize>(
+        t: &TriangleSetup<N>,
+        offsets: &[(i32, i32); S],
+        n: usize,
+        x0: i32,
+        j0: i32,
+        width: i64,
+    ) -> Self {
+        let edges = t.edges().map(|e| {
+            let y = ((j0 as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+            let base = e.b * y + e.c + e.bias;
+            let step = e.b << SUBPIXEL_BITS;
+            if e.a == 0 {
+                let q = offsets.map(|(_, dy)| base + e.b * dy as i64);
+                return EdgeSteps { left: false, den: 0, step_q: step, step_r: 0, q, r: [0; S] };
+            }
+            let den = e.a.abs() << SUBPIXEL_BITS;
+            let base = base + e.a * (SUBPIXEL_HALF as i64 + ((x0 as i64) << SUBPIXEL_BITS));
+            let k = offsets.map(|(dx, dy)| base + e.a * dx as i64 + e.b * dy as i64);
+            EdgeSteps {
+                left: e.a > 0,
+                den,
+                step_q: step.div_euclid(den),
+                step_r: step.rem_euclid(den),
+                q: k.map(|k| k.div_euclid(den)),
+                r: k.map(|k| k.rem_euclid(den)),
+            }
+        });
+        Self { edges, n: n.min(S), x0, width }
+    }
+
+    /// The spans `a..b` of each sample on the current row (`(0, 0)` when
+    /// empty), then one row down.
+    #[inline]
+    fn next_row(&mut self) -> [(i32, i32); S] {
+        let mut lo = [0i64; S];
+        let mut hi = [self.width - 1; S];
+        for e in &mut self.edges {
+            for k in 0..self.n {
+                if e.den == 0 {
+                    if e.q[k] < 0 {
+                        hi[k] = -1;
+                    }
+                    e.q[k] += e.step_q;
+                    continue;
+                }
+                if e.left {
+                    lo[k] = lo[k].max(-e.q[k]);
+                } else {
+                    hi[k] = hi[k].min(e.q[k]);
+                }
+                e.q[k] += e.step_q;
+                e.r[k] += e.step_r;
+                if e.r[k] >= e.den {
+                    e.r[k] -= e.den;
+                    e.q[k] += 1;
+                }
+            }
+        }
+        // lo and hi lie within the bounding box when lo <= hi.
+        core::array::from_fn(|k| {
+            if k < self.n && lo[k] <= hi[k] {
+                (self.x0 + lo[k] as i32, self.x0 + hi[k] as i32 + 1)
+            } else {
+                (0, 0)
+            }
+        })
+    }
+}
+
+/// The sub-pixel coordinate of a sample `d` from the centre of pixel
+/// column (or row) `i`.
+#[inline(always)]
+fn sample_x(i: i32, d: i32) -> i64 {
+    ((i as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64 + d as i64
+}
+
+// Not inlined into `fill`: one frame per interpolation mode would
+// otherwise share the stack (4.6 KB on a Cortex-M4 instead of 1.5 KB).
+#[inline(never)]
+fn fill_with<const N: usize, V, C, D, FS>(
     varyings: &V,
     planes: &mut [Framebuffer<'_, C, D>],
     offsets: &[(i32, i32)],
@@ -106,94 +237,57 @@ where
     D: DepthFormat,
     FS: FragmentShader<N>,
 {
-    let cx = Context { varyings, t, shader, state };
-    match (planes.len(), offsets.len()) {
-        (4, 4) => by_test::<N, V, C, D, FS, 4>(&cx, planes, offsets),
-        (8, 8) => by_test::<N, V, C, D, FS, 8>(&cx, planes, offsets),
-        _ => 0,
-    }
-}
-
-/// The triangle-wide inputs of the sample loops.
-struct Context<'a, const N: usize, V, FS> {
-    varyings: &'a V,
-    t: &'a TriangleSetup<N>,
-    shader: &'a FS,
-    state: &'a RasterState,
-}
-
-/// Compiles the loops for the common depth tests; any other test reads the
-/// function at each sample.
-fn by_test<const N: usize, V, C, D, FS, const S: usize>(
-    cx: &Context<'_, N, V, FS>,
-    planes: &mut [Framebuffer<'_, C, D>],
-    offsets: &[(i32, i32)],
-) -> u32
-where
-    V: Varyings<N>,
-    C: Copy + Merge<FS::Color>,
-    D: DepthFormat,
-    FS: FragmentShader<N>,
-{
-    match cx.state.depth.func {
-        DepthFunc::Less => fill_with::<N, V, C, D, FS, S>(cx, planes, offsets, |z, s| z < s),
-        DepthFunc::LessEqual => fill_with::<N, V, C, D, FS, S>(cx, planes, offsets, |z, s| z <= s),
-        f => fill_with::<N, V, C, D, FS, S>(cx, planes, offsets, move |z, s| f.passes(z, s)),
-    }
-}
-
-/// One sample position's view of the triangle.
-struct SampleView<const N: usize> {
-    setup: TriangleSetup<N>,
-    spans: core::iter::Peekable<Spans>,
-}
-
-fn fill_with<const N: usize, V, C, D, FS, const S: usize>(
-    cx: &Context<'_, N, V, FS>,
-    planes: &mut [Framebuffer<'_, C, D>],
-    offsets: &[(i32, i32)],
-    passes: impl Fn(D, D) -> bool,
-) -> u32
-where
-    V: Varyings<N>,
-    C: Copy + Merge<FS::Color>,
-    D: DepthFormat,
-    FS: FragmentShader<N>,
-{
-    let (t, varyings, shader) = (cx.t, cx.varyings, cx.shader);
+    const S: usize = MAX_MSAA_SAMPLES;
+    let n = planes.len().min(offsets.len()).min(S);
+    let func = state.depth.func;
     let Some(first) = planes.first() else { return 0 };
     let clip = t.bbox().intersect(&first.color.rect());
     let ox = first.color.rect().x0();
-    let has_depth = planes.iter().all(|p| p.depth().is_some());
-    let write = has_depth && cx.state.depth.write;
-    let blend = cx.state.blend;
-    let mut views: [Option<SampleView<N>>; S] = core::array::from_fn(|k| {
-        let setup = sample_setup(t, offsets.get(k).copied().unwrap_or((0, 0)), &clip)?;
-        let spans = Spans::within(&setup, &clip).peekable();
-        Some(SampleView { setup, spans })
-    });
+    let has_depth = planes.iter().take(n).all(|p| p.depth().is_some());
+    let write = has_depth && state.depth.write;
+    let blend = state.blend;
+    let mut pos = [(0i32, 0i32); S];
+    for (p, o) in pos.iter_mut().zip(offsets) {
+        *p = *o;
+    }
+    let mut walker = SampleSpans::new(t, &pos, n, clip.x0(), clip.y0(), clip.width() as i64);
     let depth_plane = DepthPlane::new(t);
     let dz = depth_plane.dx();
     let bary = t.barycentrics();
+    let step = bary.step_x();
     let derivatives = WithBarycentrics { bary, varyings };
     let front_facing = t.front_facing();
+    // Barycentrics and depth of sample k minus those of the pixel centre:
+    // triangle-wide constants (from vertex 0, where nothing saturates),
+    // exact modulo 2^64 like every plane evaluation.
+    let v0 = t.vertices()[0];
+    let (vx, vy) = (v0.x as i64, v0.y as i64);
+    let l0 = bary.at_subpixel(vx, vy);
+    let dl: [(i64, i64); S] = core::array::from_fn(|k| {
+        if k >= n {
+            return (0, 0);
+        }
+        let (dx, dy) = pos[k];
+        let l = bary.at_subpixel(vx + dx as i64, vy + dy as i64);
+        (l.0.wrapping_sub(l0.0), l.1.wrapping_sub(l0.1))
+    });
+    let plane = t.plane(t.vertices().map(|p| p.depth.0 as i64));
+    let dzs: [i64; S] = dl.map(|l| plane.at(l).wrapping_sub(plane.at((0, 0))));
     let mut written = 0u32;
 
     for j in clip.y0()..clip.y1() {
         // This row's span a..b of each sample (empty (0, 0) if none), the
         // pixels any sample covers (lo..hi) and those all cover (f0..f1).
-        let mut span = [(0i32, 0i32); S];
+        let span = walker.next_row();
         let (mut lo, mut hi, mut f0, mut f1) = (i32::MAX, i32::MIN, i32::MIN, i32::MAX);
-        for (k, v) in views.iter_mut().enumerate() {
-            match v.as_mut().and_then(|v| v.spans.next_if(|s| s.y == j)) {
-                Some(s) => {
-                    span[k] = (s.x0, s.x1);
-                    lo = lo.min(s.x0);
-                    hi = hi.max(s.x1);
-                    f0 = f0.max(s.x0);
-                    f1 = f1.min(s.x1);
-                }
-                None => f1 = i32::MIN,
+        for &(s0, s1) in &span[..n] {
+            if s0 < s1 {
+                lo = lo.min(s0);
+                hi = hi.max(s1);
+                f0 = f0.max(s0);
+                f1 = f1.min(s1);
+            } else {
+                f1 = i32::MIN;
             }
         }
         if lo >= hi {
@@ -211,21 +305,24 @@ where
             let d = d.and_then(|d| d.row_mut(j)).and_then(|r| r.get_mut(a..b)).unwrap_or(&mut []);
             (c, d)
         });
-        // Sample k's depth accumulator at pixel lo, from its own first
-        // covered pixel (exact inside the triangle), stepped by dz.
-        let mut z = [0i64; S];
-        for (k, v) in views.iter().enumerate() {
-            if let (Some(v), (s0, s1)) = (v, span[k]) {
-                if s0 < s1 {
-                    let z0 = depth_plane.start(v.setup.barycentrics().at(s0, j));
-                    z[k] = z0.wrapping_sub(dz.wrapping_mul((s0 - lo) as i64));
-                }
-            }
-        }
-        // The centre accumulators of the fully covered run f0..f1.
-        let l = bary.at(f0.min(hi - 1), j);
-        let mut acc = varyings.start(l);
-        let mut zc = depth_plane.start(l);
+        // Barycentrics and depth at the centre of pixel lo, from the first
+        // covered sample of the row (inside the triangle, so evaluated
+        // without saturation), kept modulo 2^64: the centre may lie outside
+        // the triangle, but every value read (at a covered sample, or at
+        // the centre of a fully covered pixel) lies inside, so its bits are
+        // exact.
+        let kr = span.iter().position(|&(s0, s1)| s0 < s1).unwrap_or(0);
+        let ((s0, _), (dx, dy)) = (span[kr], pos[kr]);
+        let lr = bary.at_subpixel(sample_x(s0, dx), sample_x(j, dy));
+        let back = (s0 - lo) as i64;
+        let mut lc = (
+            lr.0.wrapping_sub(dl[kr].0).wrapping_sub(back.wrapping_mul(step.0)),
+            lr.1.wrapping_sub(dl[kr].1).wrapping_sub(back.wrapping_mul(step.1)),
+        );
+        let mut zc = depth_plane.start(lr).wrapping_sub(dzs[kr]).wrapping_sub(back.wrapping_mul(dz));
+        // The varyings of the fully covered run f0..f1, stepped from f0 as
+        // in the single-sample rasterizer.
+        let mut acc = if f0 < f1 { Some(varyings.start(bary.at(f0, j))) } else { None };
         // Partly covered pixels lo..f0 and f1..hi, fully covered f0..f1.
         let mut x = lo;
         while x < hi {
@@ -239,40 +336,41 @@ where
             for x in x..end {
                 let i = (x - lo) as usize;
                 let covered = if interior {
-                    (1u32 << S) - 1
+                    (1u32 << n) - 1
                 } else {
                     let mut m = 0;
-                    for (k, &(s0, s1)) in span.iter().enumerate() {
+                    for (k, &(s0, s1)) in span[..n].iter().enumerate() {
                         m |= ((s0 <= x && x < s1) as u32) << k;
                     }
                     m
                 };
                 // Early depth test of each covered sample.
-                let zq: [D; S] = core::array::from_fn(|k| D::from_depth(DepthPlane::value(z[k])));
+                let zq: [D; S] = core::array::from_fn(|k| D::from_depth(DepthPlane::value(zc.wrapping_add(dzs[k]))));
                 let mut pass = covered;
                 if has_depth {
-                    for (k, (q, row)) in zq.iter().zip(&rows).enumerate() {
-                        if !row.1.get(i).is_some_and(|&stored| passes(*q, stored)) {
+                    for (k, (q, row)) in zq.iter().zip(&rows).enumerate().take(n) {
+                        if !row.1.get(i).is_some_and(|&stored| func.passes(*q, stored)) {
                             pass &= !(1 << k);
                         }
                     }
                 }
                 if pass != 0 {
-                    let shaded = if interior {
-                        Some((varyings.value(&acc), DepthPlane::value(zc)))
-                    } else {
-                        // The first covered sample, in pattern order.
-                        let k = covered.trailing_zeros() as usize;
-                        views.get(k).and_then(Option::as_ref).map(|v| {
-                            let l = v.setup.barycentrics().at(x, j);
-                            (varyings.value(&varyings.start(l)), DepthPlane::value(z[k]))
-                        })
+                    let shaded = match (&acc, interior) {
+                        (Some(acc), true) => Some((varyings.value(acc), DepthPlane::value(zc))),
+                        _ => {
+                            // The first covered sample, in pattern order.
+                            let k = covered.trailing_zeros() as usize;
+                            dl.get(k).map(|d| {
+                                let l = (lc.0.wrapping_add(d.0), lc.1.wrapping_add(d.1));
+                                (varyings.value(&varyings.start(l)), DepthPlane::value(zc.wrapping_add(dzs[k])))
+                            })
+                        }
                     };
                     let color = shaded.and_then(|(values, depth)| {
                         shader.shade(&Fragment::with_source(x, j, depth, front_facing, values, &derivatives))
                     });
                     if let Some(col) = color {
-                        for (k, (c, d)) in rows.iter_mut().enumerate() {
+                        for (k, (c, d)) in rows.iter_mut().enumerate().take(n) {
                             if pass & (1 << k) != 0 {
                                 if let Some(c) = c.get_mut(i) {
                                     C::merge(c, col, blend);
@@ -285,12 +383,10 @@ where
                         written += 1;
                     }
                 }
-                for zk in &mut z {
-                    *zk = zk.wrapping_add(dz);
-                }
-                if interior {
-                    varyings.step(&mut acc);
-                    zc = zc.wrapping_add(dz);
+                zc = zc.wrapping_add(dz);
+                lc = (lc.0.wrapping_add(step.0), lc.1.wrapping_add(step.1));
+                if let (Some(acc), true) = (&mut acc, interior) {
+                    varyings.step(acc);
                 }
             }
             x = end;
@@ -308,6 +404,42 @@ mod tests {
     fn setup(p: [(i32, i32); 3], clip: PixelRect) -> Option<TriangleSetup<0>> {
         let v = p.map(|(x, y)| WindowVertex::new(x, y, Depth::NEAR, []));
         TriangleSetup::with_extent(v, [], CullMode::None, FrontFace::Ccw, &clip, SampleExtent::Pixel)
+    }
+
+    #[test]
+    fn sample_spans_equal_the_moved_setups() {
+        let clip = PixelRect::new(-8, -8, 40, 40).unwrap();
+        let mut s = 0x5eed_1234u32;
+        let mut rnd = |m: i32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            (s % (2 * m as u32)) as i32 - m
+        };
+        let pattern4 = [(-32, -96), (96, -32), (-96, 32), (32, 96)];
+        for n in 0..1500 {
+            let scale = [300, 2500, 9000][n % 3];
+            let c = 16 * 256;
+            let p = [(); 3].map(|_| (c + rnd(scale), c + rnd(scale)));
+            let p = if n % 7 == 0 { [p[0], (p[1].0, p[0].1), p[2]] } else { p }; // horizontal edges
+            let Some(t) = setup(p, clip) else { continue };
+            let b = t.bbox();
+            let mut walker = SampleSpans::new(&t, &pattern4, 4, b.x0(), b.y0(), b.width() as i64);
+            for j in b.y0()..b.y1() {
+                let spans = walker.next_row();
+                for (k, &off) in pattern4.iter().enumerate() {
+                    let moved = sample_setup(&t, off, &clip);
+                    for i in b.x0()..b.x1() {
+                        let inside = spans[k].0 <= i && i < spans[k].1;
+                        assert_eq!(
+                            inside,
+                            moved.as_ref().is_some_and(|m| m.covers(i, j)),
+                            "{p:?} sample {k} ({i}, {j})"
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -38,6 +38,14 @@ impl Barycentrics {
     pub fn at(&self, i: i32, j: i32) -> (i64, i64) {
         let x = ((i as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
         let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        self.at_subpixel(x, y)
+    }
+
+    /// `(lambda_1, lambda_2)` at the sub-pixel position `(x, y)` (e.g. a
+    /// multisample position), 0.30 fixed point.
+    #[inline]
+    #[must_use]
+    pub fn at_subpixel(&self, x: i64, y: i64) -> (i64, i64) {
         (
             self.recip_area.mul_floor(self.e1.eval(x, y), BARY_BITS),
             self.recip_area.mul_floor(self.e2.eval(x, y), BARY_BITS),
