@@ -296,6 +296,26 @@ mod tests {
         assert_eq!(&out[5..10], &[50, 100, 44, 6, 0]);
     }
 
+    /// An impulse reproduces the kernel: a single pixel of 255 at the
+    /// centre of a 5 x 5 image gives 255 w / 256 per pixel for the binomial
+    /// kernel, and the notes' 3 x 3 weights (scaled to 255 / 36) around it.
+    #[test]
+    fn an_impulse_draws_the_kernel() {
+        let mut img = [0u8; 25];
+        img[12] = 255;
+        let out = filter(&Kernel::BINOMIAL_5X5, &img, 5, 5);
+        let w = [1u32, 4, 6, 4, 1];
+        for (k, &v) in out.iter().enumerate() {
+            let exact = (255 * w[k / 5] * w[k % 5] * 2 + 256) / 512; // round(255 w / 256)
+            assert_eq!(v as u32, exact, "pixel {k}");
+        }
+        let out = filter(&Kernel::WEIGHTED_3X3, &img, 5, 5);
+        // 255 / 36 x (1, 4, 16): 7.08 -> 7, 28.3 -> 28, 113.3 -> 113.
+        assert_eq!(&out[6..9], &[7, 28, 7]);
+        assert_eq!(&out[11..14], &[28, 113, 28]);
+        assert_eq!((out[0], out[2], out[10]), (0, 0, 0));
+    }
+
     #[test]
     fn separable_equals_full_and_flat_stays_flat() {
         let mut s = 0x9e37_79b9u32;

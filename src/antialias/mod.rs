@@ -52,6 +52,56 @@
 //! A band also needs its display list (see [`crate::band`]) unless the
 //! scene is redrawn per band. On a device, MSAA 4x in bands of 4 rows
 //! needs 20 KiB of samples for a 320-pixel-wide display.
+//!
+//! # Cost (measured)
+//! The gouraud-mesh benchmark scene (557 lit triangles of about 46 pixels:
+//! edges everywhere) and the fill scene (two screen-sized triangles: almost
+//! only interior pixels), Rgb565 with `u16` depth, time for clearing,
+//! drawing and resolving relative to drawing into a plain
+//! [`Framebuffer`](crate::target::Framebuffer). Host: x86-64, 320 x 240,
+//! median of 21 runs of 10 frames (`cargo run --release --example aa_cost`;
+//! the plain frame takes 0.68 ms and 1.14 ms). Cortex-M4: exact instruction
+//! counts under QEMU (mps2-an386), 160 x 120 in bands of 8 rows from a
+//! display list against the plain whole frame (8.8 M and 6.4 M
+//! instructions), so the M4 figures include the banding's own cost, the
+//! "none" row.
+//!
+//! | mode | host, mesh | host, fill | M4, mesh | M4, fill | shader calls (mesh, 320 x 240) |
+//! |---|---|---|---|---|---|
+//! | none (this target) | 1.01 | 1.00 | 1.18 (banded) | 1.03 | 25,709 |
+//! | post-filter 3 x 3 | 1.97 | 1.58 | 1.73 | 1.78 | 25,709 |
+//! | SSAA 2 x 2, box | 4.0 | 4.3 | 3.51 | 4.39 | 102,914 |
+//! | SSAA 2 x 2, weighted or tent | 6.3 | 5.7 | | | 102,914 |
+//! | SSAA 4 x 4, box | 15 | 17 | | | 411,628 |
+//! | SSAA 4 x 4, tent | 24 | 22 | | | 411,628 |
+//! | MSAA 4x | 3.5 | 1.9 | 2.74 | 2.30 | 32,072 |
+//! | MSAA 8x | 5.3 | 2.7 | | | 34,440 |
+//!
+//! Multisampling shades once per pixel and triangle: interior pixels cost
+//! one shader call as without anti-aliasing (fill: 77,120 calls against
+//! 76,800; the rest of its cost is four depth tests and colour writes per
+//! pixel, and the resolve), while a pixel on an edge two triangles share is
+//! shaded by both (mesh: 25% more calls). Supersampling shades every
+//! sample. The weighted and tent resolves read 2k x 2k or (k+2) x (k+2)
+//! samples per pixel and cost more than the box, which averages each
+//! pixel's own samples.
+//!
+//! Edge quality, measured against the exact area each pixel's edge covers
+//! (test `aa_golden::edge_error_against_exact_coverage`; mean error in
+//! 8-bit levels over the pixels edges cross):
+//!
+//! | mode | 60 edge angles | within 10 degrees of an axis |
+//! |---|---|---|
+//! | none | 26.0 | 29.3 |
+//! | post-filter 3 x 3 | 16.8 | 15.6 |
+//! | SSAA 2 x 2, box | 8.8 | 11.9 |
+//! | MSAA 4x | 9.5 | 7.7 |
+//! | MSAA 8x | 5.9 | 4.3 |
+//! | SSAA 4 x 4, box | 3.0 | 4.7 |
+//!
+//! 4x multisampling is as good as 2 x 2 supersampling (the same number of
+//! samples) over all angles and clearly better near the axes, where jaggies
+//! show most; the post-filter only blurs the steps.
 
 mod bands;
 mod channels;

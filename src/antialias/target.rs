@@ -21,6 +21,8 @@ use crate::Error;
 /// Memory: `mode.samples()` colour and depth values per pixel (see
 /// [`AntiAliasing::sample_bytes`]); for a frame larger than the RAM allows,
 /// [`AaBandRenderer`](super::AaBandRenderer) renders it band by band.
+/// Lines are anti-aliased by their own coverage, drawn into the resolved
+/// image ([`line`](super::line)).
 ///
 /// ```
 /// use fixel::antialias::{AaFramebuffer, AntiAliasing};

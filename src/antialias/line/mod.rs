@@ -17,6 +17,25 @@
 //! [`draw_lines`] / [`draw_lines_indexed`] draw a pipeline's line stream
 //! (depth-tested and shaded like
 //! [`Pipeline::draw_lines`](crate::pipeline::Pipeline::draw_lines)) with any style.
+//! Over a multisampled or supersampled frame, draw lines into the resolved
+//! image (for bands, in the band callback, with the pipeline's viewport set
+//! to the whole frame): their coverage already is their anti-aliasing.
+//!
+//! ```
+//! use fixel::antialias::line::{draw_line, LineStyle};
+//! use fixel::color::{Gray8, GrayColor, Rgba8888};
+//! use fixel::target::ColorBuffer;
+//!
+//! let mut px = [Gray8::new(0); 8 * 4];
+//! let mut buf = ColorBuffer::new(&mut px, 8, 4)?;
+//! // From the centre of pixel (0, 1) to that of (7, 1), then a quarter of a
+//! // pixel lower: rows 1 and 2 share the coverage 3 : 1.
+//! let (c, q) = (128, 64);
+//! draw_line(&mut buf, (c, 256 + c + q), (7 * 256 + c, 256 + c + q), LineStyle::Smooth, Rgba8888::WHITE);
+//! assert_eq!((px[8 + 3].luma(), px[16 + 3].luma()), (191, 64));
+//! assert_eq!((px[3].luma(), px[24 + 3].luma()), (0, 0));
+//! # Ok::<(), fixel::Error>(())
+//! ```
 
 mod draw;
 mod wide;
