@@ -239,3 +239,41 @@ fn supersampling_covers_like_the_k_times_image() {
 fn pixel_channels_are_public_for_custom_filters() {
     assert_eq!(<Rgb565 as PixelChannels>::MAX, [31, 63, 31, 0]);
 }
+
+/// Fully covered pixels are shaded at their centre: on the fill scene the
+/// multisampled image equals the single-sample one away from the two
+/// triangles' shared diagonal.
+#[test]
+fn interior_pixels_match_the_single_sample_image() {
+    let (w, h) = (64u32, 48u32);
+    let mut images = Vec::new();
+    for mode in [AntiAliasing::None, AntiAliasing::MSAA_4X] {
+        let n = mode.samples() * (w * h) as usize;
+        let (mut color, mut depth) = (vec![Rgba8888::BLACK; n], vec![0u16; n]);
+        let mut target =
+            AaFramebuffer::new(&mut color, &mut depth, PixelRect::new(0, 0, w as i32, h as i32).unwrap(), mode)
+                .unwrap();
+        target.clear(Rgba8888::BLACK);
+        fixel::scenes::bench::draw_fill::<Rgba8888, _>(&mut target).unwrap();
+        let mut out = vec![Rgba8888::BLACK; (w * h) as usize];
+        target.resolve(&mut ColorBuffer::new(&mut out, w, h).unwrap()).unwrap();
+        images.push(out);
+    }
+    let (mut same, mut differ) = (0, 0);
+    for y in 0..h as i32 {
+        for x in 0..w as i32 {
+            // The diagonal from (0, h) to (w, 0): keep two pixels away.
+            let d = (x as f64 / w as f64 + y as f64 / h as f64 - 1.0).abs() * w as f64;
+            if d < 2.0 {
+                continue;
+            }
+            let k = (y * w as i32 + x) as usize;
+            if images[0][k] == images[1][k] {
+                same += 1
+            } else {
+                differ += 1
+            }
+        }
+    }
+    assert_eq!(differ, 0, "{differ} interior pixels differ ({same} equal)");
+}

@@ -50,7 +50,8 @@ impl AaBandRenderer {
     /// `width` pixels wide: `samples x width x (band_height + 2 margin)`.
     #[must_use]
     pub const fn sample_elements(&self, width: u32) -> usize {
-        self.aa.samples() * width as usize * (self.band_height + 2 * self.aa.margin()) as usize
+        let rows = self.band_height.saturating_add(2 * self.aa.margin()) as usize;
+        (self.aa.samples() * width as usize).saturating_mul(rows)
     }
 
     /// Renders one frame of the list's frame rectangle.

@@ -31,7 +31,9 @@
 //! pipelines and [`DrawSink`](crate::band::DrawSink) scenes render with any
 //! mode. Everything is integer arithmetic: coverage by exact edge
 //! functions, resolves and filters as exact integer sums divided once with
-//! correct rounding.
+//! correct rounding. Samples are averaged as stored (display-encoded
+//! values, as fixel shades), at each format's own channel depth
+//! ([`PixelChannels`]).
 //!
 //! # Memory
 //! For a 320 x 240 Rgb565 frame with a `u16` depth buffer (4 bytes per

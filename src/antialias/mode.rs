@@ -22,6 +22,13 @@ pub enum AntiAliasing {
     None,
     /// Supersampling: every sample of a `k x k` grid rasterized and shaded
     /// as a pixel of the `k`-times image, then filtered down.
+    ///
+    /// Coverage is exactly that of the `k`-times image of the same snapped
+    /// vertices; attributes equal it within interpolation rounding. One
+    /// difference: [`Fragment::derivatives`](crate::fragment::Fragment::derivatives)
+    /// stay per output pixel, so texture level-of-detail is chosen for the
+    /// output pixel (textures come out slightly softer than from a genuine
+    /// `k`-times render, never more aliased).
     Supersample(Supersample),
     /// Multisampling: coverage and depth at every sample of the pattern, the
     /// colour shaded once per pixel and triangle; resolved by averaging.
@@ -95,7 +102,8 @@ impl AntiAliasing {
     /// color_bytes`) comes on top in every mode.
     #[must_use]
     pub const fn sample_bytes(&self, width: u32, rows: u32, color_bytes: usize, depth_bytes: usize) -> usize {
-        self.samples() * width as usize * (rows + 2 * self.margin()) as usize * (color_bytes + depth_bytes)
+        let rows = rows.saturating_add(2 * self.margin()) as usize;
+        (self.samples() * width as usize).saturating_mul(rows).saturating_mul(color_bytes.saturating_add(depth_bytes))
     }
 }
 

@@ -20,19 +20,23 @@
 //! ([`Barycentrics::at_subpixel`](crate::setup::Barycentrics::at_subpixel)).
 //!
 //! # Shading once per pixel
-//! A pixel whose samples are all covered is shaded at its centre, exactly
-//! as without anti-aliasing (the centre lies inside the samples' convex
-//! hull, hence inside the triangle): interior pixels cost one fragment
-//! shader call, as before, and get the same colour. A partly covered pixel
+//! A pixel whose samples are all covered is shaded at its centre, as
+//! without anti-aliasing (the centre lies inside the samples' convex hull,
+//! hence inside the triangle): interior pixels cost one fragment shader
+//! call, as before, and get the same colour (up to the rounding of where a
+//! row's interpolation starts; equal on the fill scene, tested). A partly
+//! covered pixel
 //! is shaded once at its first covered sample (in pattern order), like
 //! Direct3D's centroid sampling, so varyings are never extrapolated outside
 //! the triangle. The colour goes to every covered sample that passes its
 //! depth test.
 //!
 //! # Depth per sample
-//! Each sample's depth is the triangle's depth plane evaluated at the
-//! sample position, stepped along the row from the sample's first covered
-//! pixel; the test is early (before shading, skipping the shader when no
+//! Each sample's depth is the triangle's depth plane at the sample
+//! position: the plane at the pixel centre, stepped along the row, plus the
+//! sample's triangle-wide offset, all modulo 2^64 (exact wherever the value
+//! is read, inside the triangle), from one evaluation per row at a covered
+//! sample. The test is early (before shading, skipping the shader when no
 //! sample passes) and per sample, and a passing sample stores its own
 //! depth.
 

@@ -179,20 +179,23 @@ where
     D: DepthFormat,
 {
     // The parameter t in 0.16 along a -> b of a pixel centre p:
-    // (p - a) . (b - a) / |b - a|^2, clamped to [0, 1].
-    let (ux, uy) = (b.x as i64 - a.x as i64, b.y as i64 - a.y as i64);
+    // (p - a) . (b - a) / |b - a|^2, clamped to [0, 1]. Clipping keeps
+    // window coordinates far inside the +-2^22 sub-pixels the line
+    // iterators clamp to, where these products are exact.
+    let [ax, ay, bx, by] = [a.x, a.y, b.x, b.y].map(super::wu::clamp_coord);
+    let (ux, uy) = (bx as i64 - ax as i64, by as i64 - ay as i64);
     let len2 = (ux * ux + uy * uy).max(1) as u64;
     let recip = Reciprocal::of(len2).unwrap_or(Reciprocal::ONE);
     let lerp = |p: i64, q: i64, t: i64| p + (((q - p) * t + (1 << 15)) >> 16);
     let blend = coverage_blend(state.blend);
     let (color, mut zbuf) = fb.split();
     let mut written = 0;
-    for p in StyledLine::new((a.x, a.y), (b.x, b.y), style) {
+    for p in StyledLine::new((ax, ay), (bx, by), style) {
         if !clip.contains(p.x, p.y) {
             continue;
         }
-        let cx = ((p.x as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64 - a.x as i64;
-        let cy = ((p.y as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64 - a.y as i64;
+        let cx = ((p.x as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64 - ax as i64;
+        let cy = ((p.y as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64 - ay as i64;
         let t = recip.mul_floor(cx * ux + cy * uy, 16).clamp(0, 1 << 16);
         let depth = Depth(lerp(a.depth.0 as i64, b.depth.0 as i64, t).clamp(0, u32::MAX as i64) as u32);
         let zs = D::from_depth(depth);

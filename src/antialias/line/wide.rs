@@ -26,7 +26,8 @@ pub const MAX_LINE_WIDTH: i32 = 256;
 /// last pixel with nonzero coverage in each (two slab intersections per
 /// row), so a long thin diagonal visits about `(width + 2) x length`
 /// pixels, not its bounding box. Width is clamped to
-/// `0..=`[`MAX_LINE_WIDTH`].
+/// `0..=`[`MAX_LINE_WIDTH`], endpoints to
+/// +-[`MAX_WINDOW_COORD`](crate::math::fixed_point::MAX_WINDOW_COORD) pixels.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct WideLine {
     ax: i64,
@@ -53,6 +54,7 @@ impl WideLine {
     /// pixels.
     #[must_use]
     pub fn new(x0: SubPixel, y0: SubPixel, x1: SubPixel, y1: SubPixel, width: Fx) -> Self {
+        let [x0, y0, x1, y1] = [x0, y0, x1, y1].map(super::wu::clamp_coord);
         let (ax, ay) = (x0 as i64, y0 as i64);
         let (ux, uy) = (x1 as i64 - ax, y1 as i64 - ay);
         let len = isqrt_u64((ux * ux + uy * uy) as u64) as i64;
@@ -165,6 +167,8 @@ mod tests {
         let l: Vec<_> = WideLine::new(0, 896, 2048, 896, fx(1.0)).map(|p| p.y).collect();
         assert!(l.iter().all(|&y| y == 3) && l.len() == 8);
         assert_eq!(WideLine::new(5, 5, 5, 5, fx(3.0)).count(), 0);
+        let far = WideLine::new(i32::MIN, 0, i32::MAX, 0, fx(1.0));
+        assert!(far.len > 0); // clamped, no overflow (not iterated: 2^15 pixels)
     }
 
     #[test]

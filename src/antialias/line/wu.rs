@@ -1,7 +1,13 @@
 //! [`WuLine`]: Xiaolin Wu's anti-aliased line, in exact integers.
 
 use super::LinePixel;
-use crate::math::fixed_point::{SubPixel, SUBPIXEL_BITS, SUBPIXEL_HALF, SUBPIXEL_ONE};
+use crate::math::fixed_point::{SubPixel, MAX_WINDOW_COORD, SUBPIXEL_BITS, SUBPIXEL_HALF, SUBPIXEL_ONE};
+
+/// A coordinate clamped to +-`MAX_WINDOW_COORD` pixels (2^22 sub-pixels).
+pub(super) fn clamp_coord(v: SubPixel) -> SubPixel {
+    let m = MAX_WINDOW_COORD << SUBPIXEL_BITS;
+    v.clamp(-m, m)
+}
 
 /// The pixels of a thin anti-aliased line and their coverage, after
 /// Xiaolin Wu ("An efficient antialiasing technique", SIGGRAPH 1991).
@@ -18,7 +24,8 @@ use crate::math::fixed_point::{SubPixel, SUBPIXEL_BITS, SUBPIXEL_HALF, SUBPIXEL_
 /// moves by fractions of a pixel.
 ///
 /// Endpoints are in sub-pixels (1/256 pixel, pixel `(i, j)` centred at
-/// `(256 i + 128, 256 j + 128)`). The line's height at interior columns is
+/// `(256 i + 128, 256 j + 128)`), clamped to +-[`MAX_WINDOW_COORD`] pixels
+/// (the range every product below is exact in). The line's height at interior columns is
 /// stepped exactly, as a quotient and remainder (no division per pixel);
 /// coverage is rounded to 8 bits. A zero-length line has no pixels.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -48,6 +55,7 @@ impl WuLine {
     /// The line from `(x0, y0)` to `(x1, y1)` (sub-pixels).
     #[must_use]
     pub fn new(x0: SubPixel, y0: SubPixel, x1: SubPixel, y1: SubPixel) -> Self {
+        let [x0, y0, x1, y1] = [x0, y0, x1, y1].map(clamp_coord);
         let (dx, dy) = (x1 as i64 - x0 as i64, y1 as i64 - y0 as i64);
         let steep = dy.abs() > dx.abs();
         let (mut a, mut b) = if steep { ((y0, x0), (y1, x1)) } else { ((x0, y0), (x1, y1)) };
@@ -162,6 +170,8 @@ mod tests {
         let l = px(WuLine::new(0, 512 + C + 64, 256, 512 + C + 64));
         assert_eq!(l, [(0, 2, 191), (0, 3, 64)]);
         assert!(px(WuLine::new(5, 5, 5, 5)).is_empty());
+        // Far-out endpoints are clamped, never overflow.
+        assert!(WuLine::new(i32::MIN, 100, i32::MAX, 300).count() > 0);
     }
 
     #[test]
