@@ -58,6 +58,10 @@ pub enum Error {
     /// A model file (STL, OBJ) is malformed, truncated or out of range; the
     /// error names the line or byte offset and what was expected there.
     Parse(crate::geometry::load::ParseError),
+    /// A filter kernel has an even or too large size, a zero or too large
+    /// divisor, or weights too large to be summed exactly (see
+    /// [`Kernel`](crate::antialias::Kernel)).
+    InvalidKernel,
 }
 
 impl fmt::Display for Error {
@@ -84,6 +88,7 @@ impl fmt::Display for Error {
             Self::InvalidOperation => f.write_str("call out of order"),
             Self::SingularMatrix => f.write_str("matrix has no inverse"),
             Self::Parse(e) => write!(f, "model file: {e}"),
+            Self::InvalidKernel => f.write_str("filter kernel size, divisor or weights out of range"),
         }
     }
 }

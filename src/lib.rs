@@ -51,8 +51,10 @@
 //! edge functions) → [`raster`] (span traversal, interpolation) →
 //! [`fragment`] (user fragment shaders) → [`target`] and [`color`] (depth
 //! test, merging, caller-owned buffers). [`pipeline`] wires them together;
-//! [`math`] holds the fixed-point maths they share. `ARCHITECTURE.md` in
-//! the repository explains the design and its measured trade-offs.
+//! [`math`] holds the fixed-point maths they share; [`antialias`] renders
+//! the same draws supersampled or multisampled, and filters finished
+//! images. `ARCHITECTURE.md` in the repository explains the design and its
+//! measured trade-offs.
 //!
 //! On top of the pipeline, the graphics-API layer of lectures 2, 4 and 5:
 //! [`gl`] (matrix stacks, immediate mode), [`scene`] (a scene graph with
@@ -86,6 +88,7 @@ extern crate alloc;
 extern crate std;
 
 pub mod anim;
+pub mod antialias;
 pub mod band;
 pub mod canvas;
 pub mod clip;

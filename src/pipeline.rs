@@ -18,7 +18,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::{ClipSpace, TriangleSetup, Viewport, WindowVertex};
+use crate::setup::{ClipSpace, SampleExtent, TriangleSetup, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::{ClipVertex, VertexShader};
 use crate::{Error, MAX_TARGET_SIZE};
@@ -248,7 +248,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             let vp = self.viewport_for(fb)?;
             let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
             let mut fragments = 0;
-            let mut stats = self.for_each_setup_list(vertices, &vp, &clip, |t| {
+            let mut stats = self.for_each_setup_list(vertices, &vp, &clip, SampleExtent::Centre, |t| {
                 fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
             });
             stats.fragments = fragments;
@@ -314,18 +314,21 @@ impl<VS, FS> Pipeline<VS, FS> {
         let vp = self.viewport_for(fb)?;
         let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
         let mut fragments = 0;
-        let mut stats = self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, |t| {
-            fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
-        })?;
+        let centre = SampleExtent::Centre;
+        let mut stats =
+            self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, centre, |t| {
+                fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
+            })?;
         stats.fragments = fragments;
         Ok(stats)
     }
 
     /// The geometry half of a draw: vertex shading (cached), primitive
     /// assembly, trivial rejection, clipping, divide and viewport, and
-    /// triangle setup (culling, edges) against `clip`; every triangle that
-    /// survives is handed to `emit`. The fragment half is
-    /// [`raster::draw_setup`]; splitting them lets a frame be set up once
+    /// triangle setup (culling, edges) against `clip` for samples within
+    /// `extent` of each pixel; every triangle that survives is handed to
+    /// `emit`. The fragment half is [`raster::draw_setup`] (or the
+    /// multisample rasterizer); splitting them lets a frame be set up once
     /// and rasterized band by band.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn for_each_setup<const N: usize, const S: usize>(
@@ -337,6 +340,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
+        extent: SampleExtent,
         mut emit: impl FnMut(&TriangleSetup<N>),
     ) -> Result<DrawStats, Error>
     where
@@ -354,7 +358,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 });
             }
             stats.primitives += 1;
-            self.triangle(vertices, idx, cache, vp, clip, &mut stats, &mut emit);
+            self.triangle(vertices, idx, cache, vp, clip, extent, &mut stats, &mut emit);
         }
         Ok(stats)
     }
@@ -366,6 +370,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         vertices: &[VS::Input],
         vp: &Viewport,
         clip: &PixelRect,
+        extent: SampleExtent,
         mut emit: impl FnMut(&TriangleSetup<N>),
     ) -> DrawStats
     where
@@ -375,7 +380,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut stats = DrawStats::default();
         for t in vertices.chunks_exact(3) {
             stats.primitives += 1;
-            self.triangle_uncached([&t[0], &t[1], &t[2]], vp, clip, &mut stats, &mut emit);
+            self.triangle_uncached([&t[0], &t[1], &t[2]], vp, clip, extent, &mut stats, &mut emit);
         }
         stats
     }
@@ -388,6 +393,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
+        extent: SampleExtent,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) where
@@ -405,7 +411,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
             *s.window.get_or_insert_with(|| self.window_vertex(vp, &s.clip))
         };
-        self.assemble(cv, codes, window, vp, clip, stats, emit);
+        self.assemble(cv, codes, window, vp, clip, extent, stats, emit);
     }
 
     /// A triangle whose vertices are used once (a non-indexed list): no
@@ -416,6 +422,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         input: [&VS::Input; 3],
         vp: &Viewport,
         clip: &PixelRect,
+        extent: SampleExtent,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) where
@@ -425,7 +432,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let cv = input.map(|v| self.vertex.shade(v));
         stats.vertices_shaded += 3;
         let codes = cv.map(|v| self.volume.outcode(v.position).0);
-        self.assemble(cv, codes, |k, _: &mut DrawStats| self.window_vertex(vp, &cv[k]), vp, clip, stats, emit);
+        self.assemble(cv, codes, |k, _: &mut DrawStats| self.window_vertex(vp, &cv[k]), vp, clip, extent, stats, emit);
     }
 
     /// Trivial rejection, clipping when needed, projection and setup of one
@@ -438,6 +445,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
         vp: &Viewport,
         clip: &PixelRect,
+        extent: SampleExtent,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) where
@@ -454,7 +462,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let crossing = codes[0] | codes[1] | codes[2];
         if crossing == 0 {
             let wv = [window(0, stats), window(1, stats), window(2, stats)];
-            self.setup(wv, flat, clip, stats, emit);
+            self.setup(wv, flat, clip, extent, stats, emit);
             return;
         }
         stats.clipped += 1;
@@ -468,7 +476,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut prev = self.window_vertex(vp, &pv[1]);
         for v in &pv[2..] {
             let next = self.window_vertex(vp, v);
-            self.setup([first, prev, next], flat, clip, stats, emit);
+            self.setup([first, prev, next], flat, clip, extent, stats, emit);
             prev = next;
         }
     }
@@ -490,12 +498,13 @@ impl<VS, FS> Pipeline<VS, FS> {
         mut wv: [WindowVertex<N>; 3],
         flat: [Fx; N],
         clip: &PixelRect,
+        extent: SampleExtent,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&TriangleSetup<N>),
     ) {
         stats.triangles_set_up += 1;
         self.state.polygon_offset.offset_triangle(&mut wv);
-        if let Some(t) = TriangleSetup::new(wv, flat, self.state.cull, self.state.front_face, clip) {
+        if let Some(t) = TriangleSetup::with_extent(wv, flat, self.state.cull, self.state.front_face, clip, extent) {
             stats.triangles_rasterized += 1;
             emit(&t);
         }
@@ -629,6 +638,28 @@ impl<VS, FS> Pipeline<VS, FS> {
     {
         let vp = self.viewport_for(fb)?;
         let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
+        self.for_each_segment(vertices, stream_len, index_of, topology, &vp, |a, b, include_last| {
+            line::draw(fb, a, b, include_last, &clip, &self.fragment, &self.state)
+        })
+    }
+
+    /// The geometry half of a line draw: vertex shading (cached), assembly,
+    /// clipping, divide and viewport. Every visible segment goes to `emit`
+    /// with whether its last pixel belongs to it (not where a strip's next
+    /// segment starts); `emit` returns the fragments it wrote.
+    pub(crate) fn for_each_segment<const N: usize>(
+        &self,
+        vertices: &[VS::Input],
+        stream_len: usize,
+        index_of: impl Fn(usize) -> usize,
+        topology: LineTopology,
+        vp: &Viewport,
+        mut emit: impl FnMut(&WindowVertex<N>, &WindowVertex<N>, bool) -> u32,
+    ) -> Result<DrawStats, Error>
+    where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+    {
         let mut cache = VertexCache::<N, 4>::new();
         let mut stats = DrawStats::default();
         for n in 0..topology.segment_count(stream_len) {
@@ -645,8 +676,8 @@ impl<VS, FS> Pipeline<VS, FS> {
                 continue;
             };
             let (wa, wb) =
-                self.state.polygon_offset.offset_line(self.window_vertex(&vp, &a), self.window_vertex(&vp, &b));
-            stats.fragments += line::draw(fb, &wa, &wb, include_last, &clip, &self.fragment, &self.state);
+                self.state.polygon_offset.offset_line(self.window_vertex(vp, &a), self.window_vertex(vp, &b));
+            stats.fragments += emit(&wa, &wb, include_last);
         }
         Ok(stats)
     }

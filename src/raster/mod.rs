@@ -7,7 +7,8 @@
 //! writes; `fragment_ops` holds the full per-fragment operations (stencil
 //! test, depth test, colour write mask): the span loop of draws that use a
 //! stencil or a mask, and the fragment path of lines and points;
-//! [`mod@line`] draws Bresenham lines and [`point`] square points.
+//! [`mod@line`] draws Bresenham lines and [`point`] square points; `msaa`
+//! rasterizes into several samples per pixel, shading once per pixel.
 //!
 //! The functions here are the rasterizer's own entry points: they take
 //! vertices already in window coordinates ([`WindowVertex`]: sub-pixel
@@ -18,6 +19,7 @@
 mod fragment_ops;
 pub(crate) mod interpolate;
 pub mod line;
+pub(crate) mod msaa;
 pub mod point;
 pub mod span;
 mod state;
@@ -55,7 +57,7 @@ pub(crate) fn scissored(r: PixelRect, state: &RasterState) -> PixelRect {
 /// `state`. A degenerate, culled or out-of-range triangle draws nothing.
 pub fn draw_triangle<const N: usize, C, D, FS>(
     fb: &mut Framebuffer<'_, C, D>,
-    mut vertices: [WindowVertex<N>; 3],
+    vertices: [WindowVertex<N>; 3],
     shader: &FS,
     state: &RasterState,
 ) -> u32
@@ -65,6 +67,7 @@ where
     FS: FragmentShader<N>,
 {
     let clip = clip_rect(fb, state);
+    let mut vertices = vertices.map(|v| prepared(shader, v));
     let flat = match state.provoking {
         ProvokingVertex::First => vertices[0].varyings,
         ProvokingVertex::Last => vertices[2].varyings,
@@ -76,7 +79,21 @@ where
     }
 }
 
+/// `v` with its varyings mapped by the shader's
+/// [`prepare`](FragmentShader::prepare), once per vertex before setup: what
+/// the pipeline and the drawing functions here do to every vertex.
+#[inline]
+pub fn prepared<const N: usize, FS: FragmentShader<N>>(shader: &FS, mut v: WindowVertex<N>) -> WindowVertex<N> {
+    v.varyings = shader.prepare(v.varyings);
+    v
+}
+
 /// Draws an already set-up triangle; returns the number of fragments written.
+///
+/// The setup's varyings are used as they are: a triangle set up by hand
+/// (not by a [`Pipeline`](crate::pipeline::Pipeline)) should hold varyings
+/// passed through the shader's [`prepare`](FragmentShader::prepare) (see
+/// [`prepared`]), as [`draw_triangle`] does.
 pub fn draw_setup<const N: usize, C, D, FS>(
     fb: &mut Framebuffer<'_, C, D>,
     t: &TriangleSetup<N>,
@@ -106,6 +123,6 @@ where
     FS: FragmentShader<N>,
 {
     let clip = clip_rect(fb, state);
-    let (a, b) = state.polygon_offset.offset_line(*a, *b);
+    let (a, b) = state.polygon_offset.offset_line(prepared(shader, *a), prepared(shader, *b));
     line::draw(fb, &a, &b, true, &clip, shader, state)
 }

@@ -130,7 +130,7 @@ where
     FS: FragmentShader<N>,
 {
     let clip = clip_rect(fb, state);
-    draw(fb, v, size, &clip, shader, state)
+    draw(fb, &super::prepared(shader, *v), size, &clip, shader, state)
 }
 
 #[cfg(test)]

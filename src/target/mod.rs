@@ -9,6 +9,7 @@ mod double_buffer;
 mod framebuffer;
 mod polygon_offset;
 mod rect;
+mod sample_buffers;
 pub mod stencil;
 mod surface;
 
@@ -18,6 +19,7 @@ pub use double_buffer::{DoubleBuffer, FrontBuffer};
 pub use framebuffer::Framebuffer;
 pub use polygon_offset::PolygonOffset;
 pub use rect::PixelRect;
+pub use sample_buffers::{SampleBuffers, MAX_SAMPLES};
 pub use stencil::{StencilBuffer, StencilFace, StencilFunc, StencilOp, StencilTest};
 pub use surface::{ColorBuffer, DepthBuffer, Surface};
 #[cfg(feature = "embedded-graphics")]
