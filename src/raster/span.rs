@@ -100,11 +100,112 @@ impl EdgeWalk {
 
 /// The spans of a triangle, top to bottom, clipped to its bounding box.
 ///
-/// Rows `j..split` are bounded by the upper short edge and the long edge,
-/// rows `split..end` by the lower short edge and the long edge; the long
-/// edge's walk continues across the split.
+/// Two exact traversals, chosen per triangle, with the same result (the
+/// edge-function test at every pixel centre, tested against it):
+/// - small triangles (vertex extents of at most [`SCAN_EXTENT`] pixels) are
+///   *scanned*: the three edge functions at the box's first pixel, then
+///   stepped in `i32` along rows and columns, each row's span being the
+///   run of pixels where all three are non-negative. For a triangle of a
+///   dozen pixels this is far cheaper than setting up three edge walks.
+/// - larger ones are *walked* edge by edge (see the [module docs](self)),
+///   visiting only covered pixels.
 #[derive(Clone, Debug)]
 pub struct Spans {
+    kind: Traversal,
+}
+
+/// How a [`Spans`] finds its rows' spans.
+#[derive(Clone, Debug)]
+enum Traversal {
+    Walk(EdgeSpans),
+    Scan(ScanSpans),
+}
+
+/// Largest vertex extent, in pixels, of a triangle whose spans are found
+/// by scanning its box (see [`Spans`]). Edge functions of such a triangle
+/// are below 2^30 in magnitude at every pixel centre of its box: with
+/// extents `w, h <= 2^14` sub-pixels, `|E| <= |A| (w + 256) + |B| (h + 256)
+/// <= 2 * 2^14 * (2^14 + 2^8) < 2^30`.
+pub const SCAN_EXTENT: i32 = 64;
+
+/// The scan of a small triangle's box: edge values at the first pixel of
+/// row `j`, and their steps per column and per row.
+#[derive(Clone, Copy, Debug)]
+struct ScanSpans {
+    row: [i32; 3],
+    dx: [i32; 3],
+    dy: [i32; 3],
+    j: i32,
+    end: i32,
+    x0: i32,
+    width: i32,
+}
+
+impl ScanSpans {
+    /// The scan of `t` over `b` (inside its bounding box), or `None` when
+    /// `t` is too large for `i32` edge values (see [`SCAN_EXTENT`]).
+    #[inline]
+    fn new<const N: usize>(t: &TriangleSetup<N>, b: &PixelRect) -> Option<Self> {
+        let v = t.vertices();
+        let (mut xmin, mut xmax, mut ymin, mut ymax) = (v[0].x, v[0].x, v[0].y, v[0].y);
+        for p in &v[1..] {
+            xmin = xmin.min(p.x);
+            xmax = xmax.max(p.x);
+            ymin = ymin.min(p.y);
+            ymax = ymax.max(p.y);
+        }
+        let limit = (SCAN_EXTENT as i64) << SUBPIXEL_BITS;
+        if xmax as i64 - xmin as i64 > limit || ymax as i64 - ymin as i64 > limit {
+            return None;
+        }
+        let x = ((b.x0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        let y = ((b.y0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
+        let e = t.edges();
+        // In range by the bound above: the box's centres lie within half a
+        // pixel of the vertices' box.
+        let row = [0, 1, 2].map(|k| (e[k].eval(x, y) + e[k].bias) as i32);
+        let dx = [0, 1, 2].map(|k| (e[k].a << SUBPIXEL_BITS) as i32);
+        let dy = [0, 1, 2].map(|k| (e[k].b << SUBPIXEL_BITS) as i32);
+        Some(Self { row, dx, dy, j: b.y0(), end: b.y1(), x0: b.x0(), width: b.width() as i32 })
+    }
+
+    #[inline]
+    fn next(&mut self) -> Option<Span> {
+        while self.j < self.end {
+            let mut e = self.row;
+            let step = |e: &mut [i32; 3], d: &[i32; 3]| {
+                for k in 0..3 {
+                    e[k] = e[k].wrapping_add(d[k]);
+                }
+            };
+            let outside = |e: &[i32; 3]| (e[0] | e[1] | e[2]) < 0;
+            let mut i = 0;
+            while i < self.width && outside(&e) {
+                step(&mut e, &self.dx);
+                i += 1;
+            }
+            let lo = i;
+            while i < self.width && !outside(&e) {
+                step(&mut e, &self.dx);
+                i += 1;
+            }
+            let j = self.j;
+            step(&mut self.row, &self.dy);
+            self.j += 1;
+            // A row of a convex shape is one run: lo..i.
+            if lo < i {
+                return Some(Span { y: j, x0: self.x0 + lo, x1: self.x0 + i });
+            }
+        }
+        None
+    }
+}
+
+/// The edge walk of a triangle: rows `j..split` are bounded by the upper
+/// short edge and the long edge, rows `split..end` by the lower short edge
+/// and the long edge; the long edge's walk continues across the split.
+#[derive(Clone, Debug)]
+struct EdgeSpans {
     j: i32,
     split: i32,
     end: i32,
@@ -126,11 +227,57 @@ impl Spans {
     }
 
     /// The spans of `t` inside `clip` (e.g. one band of the frame the
-    /// triangle was set up for): the walk starts at the first row of the
-    /// overlap, so rows above it cost nothing.
+    /// triangle was set up for): the traversal starts at the first row of
+    /// the overlap, so rows above it cost nothing.
     #[must_use]
     pub fn within<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
         let b = t.bbox().intersect(clip);
+        let kind = match ScanSpans::new(t, &b) {
+            Some(scan) => Traversal::Scan(scan),
+            None => Traversal::Walk(EdgeSpans::new(t, &b)),
+        };
+        Self { kind }
+    }
+
+    /// [`within`](Self::within) always by the edge walk (to test the two
+    /// traversals against each other).
+    #[cfg(test)]
+    fn walked<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
+        Self { kind: Traversal::Walk(EdgeSpans::new(t, &t.bbox().intersect(clip))) }
+    }
+
+    /// Whether the spans are found by scanning (a small triangle).
+    #[cfg(test)]
+    fn is_scan(&self) -> bool {
+        matches!(self.kind, Traversal::Scan(_))
+    }
+
+    /// Calls `f` for every span, top to bottom (the iterator's spans).
+    #[inline(always)]
+    pub fn for_each_span(self, mut f: impl FnMut(Span)) {
+        // One call site of `f`: the span loop it holds is compiled once.
+        for span in self {
+            f(span);
+        }
+    }
+}
+
+impl Iterator for Spans {
+    type Item = Span;
+
+    #[inline]
+    fn next(&mut self) -> Option<Span> {
+        match &mut self.kind {
+            Traversal::Scan(s) => s.next(),
+            Traversal::Walk(w) => w.next(),
+        }
+    }
+}
+
+impl EdgeSpans {
+    /// The walk of `t` over `b` (inside its bounding box).
+    fn new<const N: usize>(t: &TriangleSetup<N>, b: &PixelRect) -> Self {
+        let b = *b;
         let v = t.vertices();
         // Vertices by y (ties by index, for a fixed order).
         let key = |k: usize| (v[k].y, k);
@@ -155,7 +302,8 @@ impl Spans {
         // bottom (y_mid = y_bot) is a bottom edge, which excludes its row:
         // the walk then ends above it.
         let last = if ybot > ymid { ((ybot - SUBPIXEL_HALF) >> SUBPIXEL_BITS) + 1 } else { row_at(ybot) };
-        let end = b.y1().min(last);
+        // Never above the first row (an empty overlap walks nothing).
+        let end = b.y1().min(last).max(j);
         let mut split = if ybot > ymid { row_at(ymid).clamp(j, end) } else { end };
         let width = b.width() as i64;
         let (long_walk, short) = if j >= end || b.is_empty() {
@@ -176,39 +324,7 @@ impl Spans {
     }
 }
 
-impl Spans {
-    /// Calls `f` for every span, top to bottom: the same spans as the
-    /// iterator, with the walk's state kept in registers.
-    #[inline(always)]
-    pub fn for_each_span(mut self, mut f: impl FnMut(Span)) {
-        let (mut l, mut r) = if self.long_left { (self.long, self.short) } else { (self.short, self.long) };
-        let mut j = self.j;
-        while j < self.end {
-            if j == self.split {
-                let lower = EdgeWalk::new(&self.lower, j, self.x0);
-                if self.long_left {
-                    r = lower;
-                } else {
-                    l = lower;
-                }
-            }
-            let lo = (-l.q).max(0);
-            let hi = r.q.min(self.width - 1);
-            l.step();
-            r.step();
-            if lo <= hi {
-                // lo and hi lie within the bounding box, which fits i32.
-                f(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
-            }
-            j += 1;
-        }
-        self.j = j;
-    }
-}
-
-impl Iterator for Spans {
-    type Item = Span;
-
+impl EdgeSpans {
     #[inline]
     fn next(&mut self) -> Option<Span> {
         while self.j < self.end {
@@ -293,6 +409,39 @@ mod tests {
         ] {
             check_against_reference(&setup(p, clip).unwrap());
         }
+    }
+
+    #[test]
+    fn the_scan_equals_the_edge_walk() {
+        let clip = PixelRect::new(-80, -80, 80, 80).unwrap();
+        let mut s = 0x0bad_cafeu32;
+        let mut rnd = |m: i32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            (s % (2 * m as u32 + 1)) as i32 - m
+        };
+        let (mut scanned, mut walked) = (0, 0);
+        for _ in 0..4000 {
+            // Extents around the threshold (64 pixels), anywhere in the clip.
+            let r = [4 * 256, 32 * 256, 48 * 256][(rnd(1) + 1) as usize];
+            let (cx, cy) = (rnd(60 * 256), rnd(60 * 256));
+            let p = [0; 3].map(|_| (cx + rnd(r), cy + rnd(r)));
+            let Some(t) = setup(p, clip) else { continue };
+            for band in [clip, PixelRect::new(-80, cy >> 8, 80, (cy >> 8) + 3).unwrap()] {
+                let fast = Spans::within(&t, &band);
+                if fast.is_scan() {
+                    scanned += 1;
+                } else {
+                    walked += 1;
+                }
+                let a: std::vec::Vec<Span> = fast.collect();
+                let b: std::vec::Vec<Span> = Spans::walked(&t, &band).collect();
+                assert_eq!(a, b, "{p:?} {band:?}");
+            }
+            check_against_reference(&t);
+        }
+        assert!(scanned > 1000 && walked > 100, "{scanned} {walked}");
     }
 
     #[test]

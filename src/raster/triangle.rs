@@ -69,7 +69,7 @@ struct SpanCx<'a, const N: usize, V, FS> {
     derivatives: &'a dyn Derivatives<N>,
 }
 
-/// A depth test resolved at compile time for the default case, so the
+/// A depth test resolved at compile time for the usual cases, so the
 /// pixel loop holds only that comparison.
 trait DepthTest {
     fn pass<D: DepthFormat>(z: D, stored: D, state: &DepthState) -> bool;
@@ -78,6 +78,8 @@ trait DepthTest {
 
 /// `LESS` with writes.
 struct LessWrite;
+/// `LEQUAL` with writes.
+struct LessEqualWrite;
 /// Any function and write mask, read from the state.
 struct AnyTest;
 
@@ -85,6 +87,17 @@ impl DepthTest for LessWrite {
     #[inline(always)]
     fn pass<D: DepthFormat>(z: D, stored: D, _: &DepthState) -> bool {
         z < stored
+    }
+    #[inline(always)]
+    fn write(_: &DepthState) -> bool {
+        true
+    }
+}
+
+impl DepthTest for LessEqualWrite {
+    #[inline(always)]
+    fn pass<D: DepthFormat>(z: D, stored: D, _: &DepthState) -> bool {
+        z <= stored
     }
     #[inline(always)]
     fn write(_: &DepthState) -> bool {
@@ -215,12 +228,15 @@ where
     let ds = state.depth;
     let has_depth = fb.depth().is_some();
     let replace = state.blend == BlendMode::Replace;
-    // One fast path for the default state, one general loop for the rest:
-    // every extra specialisation is another copy of the span loop per
+    // Fast paths for the two usual opaque states, one general loop for the
+    // rest: every extra specialisation is another copy of the span loop per
     // shader and interpolation mode, which a 256 KiB-flash part pays for.
     match (has_depth, ds.func, ds.write, replace) {
         (true, DepthFunc::Less, true, true) => {
             fill_spans::<N, V, C, D, FS, LessWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
+        }
+        (true, DepthFunc::LessEqual, true, true) => {
+            fill_spans::<N, V, C, D, FS, LessEqualWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
         }
         _ => fill_spans::<N, V, C, D, FS, AnyTest, StateBlend, Z>(varyings, t, fb, shader, state),
     }

@@ -67,6 +67,13 @@ impl Barycentrics {
         (self.dx1, self.dx2)
     }
 
+    /// The largest bit length of the four per-pixel steps' magnitudes.
+    #[inline]
+    fn step_bits(&self) -> u32 {
+        let m = self.dx1.unsigned_abs() | self.dx2.unsigned_abs() | self.dy1.unsigned_abs() | self.dy2.unsigned_abs();
+        64 - m.leading_zeros()
+    }
+
     /// Pixel `(i, j)` relative to the origin pixel, where every
     /// [`LinearPlane`] is evaluated by two small products.
     #[inline(always)]
@@ -357,18 +364,25 @@ impl<const N: usize> TriangleSetup<N> {
         let (d1, d2) = (a[1].wrapping_sub(a[0]), a[2].wrapping_sub(a[0]));
         let (s1, s2) = self.bary.step_x();
         let (t1, t2) = self.bary.step_y();
-        let mut p = LinearPlane {
-            base: a[0].wrapping_shl(BARY_BITS),
-            d1,
-            d2,
-            at_origin: 0,
-            wrapping_step: (
-                s1.wrapping_mul(d1).wrapping_add(s2.wrapping_mul(d2)),
-                t1.wrapping_mul(d1).wrapping_add(t2.wrapping_mul(d2)),
-            ),
-            dx: s1.saturating_mul(d1).saturating_add(s2.saturating_mul(d2)),
-            dy: t1.saturating_mul(d1).saturating_add(t2.saturating_mul(d2)),
+        let wrapping_step = (
+            s1.wrapping_mul(d1).wrapping_add(s2.wrapping_mul(d2)),
+            t1.wrapping_mul(d1).wrapping_add(t2.wrapping_mul(d2)),
+        );
+        // The saturating steps equal the wrapping ones unless a product or
+        // the sum may leave i64: |s| < 2^a and |d| < 2^b give |s d| < 2^(a+b),
+        // and a sum of two below 2^62 stays below 2^63. Bit lengths are a
+        // few instructions; the saturating products are long on 32-bit cores.
+        let bits = |v: i64| 64 - v.unsigned_abs().leading_zeros();
+        let d_bits = bits(d1).max(bits(d2));
+        let (dx, dy) = if self.bary.step_bits() + d_bits <= 62 {
+            wrapping_step
+        } else {
+            (
+                s1.saturating_mul(d1).saturating_add(s2.saturating_mul(d2)),
+                t1.saturating_mul(d1).saturating_add(t2.saturating_mul(d2)),
+            )
         };
+        let mut p = LinearPlane { base: a[0].wrapping_shl(BARY_BITS), d1, d2, at_origin: 0, wrapping_step, dx, dy };
         p.at_origin = p.at(self.bary.at_origin);
         p
     }
