@@ -302,6 +302,13 @@ pub(crate) struct LinearVaryings<const N: usize> {
     down: u32,
     /// ...and the accumulators right by `out = 30 - down` to raw 16.16.
     out: u32,
+    /// `2^(down - 1) + 2^(out - 1) 2^down`: the plane's rounding to the
+    /// accumulator and the accumulator's rounding to 16.16 in one addition,
+    /// `start = (plane + bias) >> down` (floor of floors is the floor).
+    bias: i64,
+    /// Whether a varying is beyond the documented range (|raw| >= 2^30), so
+    /// the accumulators saturate.
+    saturate: bool,
     dx: [i32; N],
 }
 
@@ -319,12 +326,16 @@ impl<const N: usize> LinearVaryings<N> {
         }
         // b = bit length of the largest |raw|, in 1..=30 (larger values
         // saturate: the documented range of linear varyings is |v| < 16384).
-        let down = (64 - max.leading_zeros()).clamp(1, 30);
+        let bits = 64 - max.leading_zeros();
+        let down = bits.clamp(1, 30);
+        let out = 30 - down;
         let mut dx = [0; N];
         for (d, p) in dx.iter_mut().zip(planes.iter()) {
             *d = shift_round(p.dx, down).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
         }
-        Self { planes, down, out: 30 - down, dx }
+        let half = if out > 0 { 1i64 << (out - 1) } else { 0 };
+        let bias = (1i64 << (down - 1)) + (half << down);
+        Self { planes, down, out, bias, saturate: bits > 30, dx }
     }
 }
 
@@ -333,10 +344,13 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
 
     #[inline(always)]
     fn start(&self, l: impl PlanePoint) -> [i32; N] {
-        let half = if self.out > 0 { 1i64 << (self.out - 1) } else { 0 };
+        // Inside the triangle a plane of raw values below 2^b is below
+        // 2^(b + 30) (b <= 30 unless saturating), so the sum stays in i64
+        // and the shifted value below 2^30 + 2^29: it fits i32.
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
-            *a = (shift_round(l.eval(p), self.down) + half).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+            let v = l.eval(p).wrapping_add(self.bias) >> self.down;
+            *a = if self.saturate { v.clamp(i32::MIN as i64, i32::MAX as i64) as i32 } else { v as i32 };
         }
         acc
     }
