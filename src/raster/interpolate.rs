@@ -221,7 +221,10 @@ impl Interpolation {
             }
             Interpolation::Subdivided { every } if N > 0 => f.run(&SubdividedVaryings::new(t, every)),
             Interpolation::Linear => f.run(&LinearVaryings::new(t)),
-            _ => f.run(&FlatVaryings::new(t)),
+            // Flat is linear interpolation of the provoking vertex's values
+            // at all three vertices: exactly those values everywhere, with
+            // no span loop of its own (one copy fewer per shader).
+            _ => f.run(&LinearVaryings::flat(t)),
         }
     }
 }
@@ -263,35 +266,6 @@ pub(crate) trait Varyings<const N: usize>: Sized {
     fn affine_derivatives(&self, bary: &Barycentrics, i: usize) -> (Fx, Fx);
 }
 
-/// Flat shading: the provoking vertex's varyings everywhere.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct FlatVaryings<const N: usize>([Fx; N]);
-
-impl<const N: usize> FlatVaryings<N> {
-    /// The provoking vertex's varyings of `t`.
-    pub fn new(t: &TriangleSetup<N>) -> Self {
-        Self(*t.flat_varyings())
-    }
-}
-
-impl<const N: usize> Varyings<N> for FlatVaryings<N> {
-    type Acc = ();
-    #[inline(always)]
-    fn start(&self, _: impl PlanePoint) {}
-    #[inline(always)]
-    fn step(&self, _: &mut ()) {}
-    #[inline(always)]
-    fn value(&self, _: &()) -> [Fx; N] {
-        self.0
-    }
-    fn derivatives(&self, _: (i64, i64), _: usize) -> (Fx, Fx) {
-        (Fx::ZERO, Fx::ZERO)
-    }
-    fn affine_derivatives(&self, _: &Barycentrics, _: usize) -> (Fx, Fx) {
-        (Fx::ZERO, Fx::ZERO)
-    }
-}
-
 /// Screen-linear varyings with narrow block-floating accumulators sharing
 /// one exponent per triangle.
 #[derive(Clone, Copy, Debug)]
@@ -324,6 +298,23 @@ impl<const N: usize> LinearVaryings<N> {
             max = a.iter().fold(max, |m, x| m.max(x.unsigned_abs()));
             *p = t.plane(a);
         }
+        Self::with_planes(planes, max)
+    }
+
+    /// Flat shading: constant planes of the provoking vertex's varyings.
+    /// Every pixel reads them back exactly: the start is `a 2^out + 2^(out -
+    /// 1)` (the bias below 2^down adds nothing under the floor), the step 0,
+    /// and the value `acc >> out = a`.
+    pub fn flat(t: &TriangleSetup<N>) -> Self {
+        let flat = t.flat_varyings();
+        let planes = flat.map(|v| LinearPlane::constant(v.to_bits() as i64));
+        let max = flat.iter().fold(0u64, |m, v| m.max(v.to_bits().unsigned_abs() as u64));
+        Self::with_planes(planes, max)
+    }
+
+    /// The accumulators' exponent and steps for `planes`, whose raw vertex
+    /// values are at most `max` in magnitude.
+    fn with_planes(planes: [LinearPlane; N], max: u64) -> Self {
         // b = bit length of the largest |raw|, in 1..=30 (larger values
         // saturate: the documented range of linear varyings is |v| < 16384).
         let bits = 64 - max.leading_zeros();

@@ -151,6 +151,12 @@ impl LinearPlane {
         self.base.wrapping_add(l.0.wrapping_mul(self.d1)).wrapping_add(l.1.wrapping_mul(self.d2))
     }
 
+    /// The constant plane `a` (a raw integer, |a| < 2^32).
+    pub fn constant(a: i64) -> Self {
+        let base = a.wrapping_shl(BARY_BITS);
+        Self { base, d1: 0, d2: 0, at_origin: base, wrapping_step: (0, 0), dx: 0, dy: 0 }
+    }
+
     /// The accumulator at a pixel: equal to [`at`](Self::at) of that pixel's
     /// barycentrics.
     #[inline(always)]
