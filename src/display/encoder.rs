@@ -76,7 +76,7 @@ impl<'a> DisplayEncoder<'a> {
 /// buffer is kept. Alpha is dropped: use it for opaque geometry (blend into
 /// an 8-bit buffer and [`encode_surface`](DisplayEncoder::encode_surface)
 /// otherwise).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dithered<'a, FS> {
     /// The shader whose colour is encoded.
     pub shader: FS,

@@ -39,7 +39,7 @@ impl VertexShader<12> for TangentSpaceMesh {
 /// varyings, perturbed by the height map's gradient at `u, v`
 /// ([`perturb_normal`], `strength` 0 gives the plain surface), lit by
 /// `lights` (eye space: the eye at the origin) with `material`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BumpShader<'a, F: TexelFormat, const L: usize> {
     /// The heights.
     pub height: HeightMap<'a, F>,

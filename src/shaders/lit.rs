@@ -34,7 +34,7 @@ pub enum Shading {
 /// normals through its [`NormalMatrix`], and `eye` is the camera position.
 /// Meshes are [`MeshVertex`] slices with unit model-space normals (for
 /// averaged vertex normals of a mesh, see [`geometry`](crate::geometry)).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LitObject<'a, const L: usize> {
     /// `projection * view * model`.
     pub mvp: Mat4,

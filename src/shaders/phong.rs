@@ -33,7 +33,7 @@ impl<const L: usize> VertexShader<6> for PhongVertex<'_, L> {
 /// Lights each pixel from [`PhongVertex`]'s varyings. Back-facing fragments
 /// (drawn when culling is off) are lit with the normal reversed, so both
 /// sides of a surface shade (two-sided lighting).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PhongFragment<'a, const L: usize>(pub LitObject<'a, L>);
 
 impl<const L: usize> FragmentShader<6> for PhongFragment<'_, L> {

@@ -50,7 +50,7 @@ impl LitColor {
 /// The level of detail is computed only when the sampler needs it
 /// ([`Sampler::needs_lod`]), from per-pixel or per-triangle derivatives as
 /// `lod` says; fragments without derivatives (lines) use level 0.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct TextureShader<'a, F: TexelFormat> {
     /// The texture and its mip levels.
     pub texture: MipChain<'a, F>,

@@ -29,7 +29,7 @@ use crate::Error;
 /// A height field over texture space: heights in [0, 1] from the red
 /// channel of `texture`, addressed as `sampler` says (its filters are
 /// ignored: heights are always bilinear).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HeightMap<'a, F: TexelFormat> {
     /// The heights (red channel, 0..=255 for 0..=1).
     pub texture: Texture<'a, F>,

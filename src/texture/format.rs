@@ -25,9 +25,9 @@ use embedded_graphics_core::pixelcolor::raw::RawU16;
 /// Implement it for a custom storage layout; decoding must not panic (the
 /// texture guarantees the index is in range, but return
 /// [`Rgba8888::TRANSPARENT`] rather than index out of bounds).
-pub trait TexelFormat: Copy + Debug {
+pub trait TexelFormat: Copy + Debug + PartialEq {
     /// The slice element type.
-    type Element: Copy + Debug;
+    type Element: Copy + Debug + PartialEq;
     /// Elements per texel (at least 1).
     const ELEMENTS: usize;
 
@@ -66,13 +66,19 @@ impl<C> Default for Typed<C> {
         Self::new()
     }
 }
+/// Every `Typed<C>` is the same format.
+impl<C> PartialEq for Typed<C> {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
 impl<C> Debug for Typed<C> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(f, "Typed<{}>", core::any::type_name::<C>())
     }
 }
 
-impl<C: Copy + Debug> TexelFormat for Typed<C>
+impl<C: Copy + Debug + PartialEq> TexelFormat for Typed<C>
 where
     Rgba8888: FromColor<C>,
 {
@@ -85,7 +91,7 @@ where
     }
 }
 
-impl<C: Copy + Debug + FromColor<Rgba8888>> EncodeTexel for Typed<C>
+impl<C: Copy + Debug + PartialEq + FromColor<Rgba8888>> EncodeTexel for Typed<C>
 where
     Rgba8888: FromColor<C>,
 {

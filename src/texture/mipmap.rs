@@ -114,7 +114,7 @@ where
 /// half the size (see the [module docs](self)).
 ///
 /// A chain of one level is a plain texture (no mipmapping).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct MipChain<'a, F: TexelFormat> {
     levels: heapless::Vec<Texture<'a, F>, MAX_LEVELS>,
 }

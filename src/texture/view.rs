@@ -40,7 +40,20 @@ pub struct Texture<'a, F: TexelFormat> {
     stride: usize,
 }
 
-impl<'a, C: Copy + core::fmt::Debug> Texture<'a, Typed<C>>
+/// Two views are equal when they have the same format and layout and view
+/// equal texels (the same memory compares in O(1): how a display list
+/// recognises a draw with the same texture).
+impl<F: TexelFormat> PartialEq for Texture<'_, F> {
+    fn eq(&self, other: &Self) -> bool {
+        self.format == other.format
+            && self.width == other.width
+            && self.height == other.height
+            && self.stride == other.stride
+            && (core::ptr::eq(self.data, other.data) || self.data == other.data)
+    }
+}
+
+impl<'a, C: Copy + core::fmt::Debug + PartialEq> Texture<'a, Typed<C>>
 where
     Rgba8888: FromColor<C>,
 {
@@ -179,6 +192,17 @@ mod tests {
     use super::*;
     use crate::color::{Gray8, Rgb888};
     use crate::texture::format::{Gray8Bytes, Rgb888Bytes};
+
+    #[test]
+    fn views_are_equal_by_layout_and_texels() {
+        let (a, mut b) = ([Gray8::new(7); 12], [Gray8::new(7); 12]);
+        let ta = Texture::from_colors(&a, 4, 3).unwrap();
+        assert_eq!(ta, ta);
+        assert_eq!(ta, Texture::from_colors(&b, 4, 3).unwrap());
+        assert_ne!(ta, Texture::from_colors(&a, 3, 4).unwrap());
+        b[5] = Gray8::new(8);
+        assert_ne!(ta, Texture::from_colors(&b, 4, 3).unwrap());
+    }
 
     #[test]
     fn sizes_are_checked() {
