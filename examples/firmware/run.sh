@@ -3,11 +3,16 @@
 # and Cortex-M4F (mps2-an386), runs it under QEMU, and compares every frame
 # it writes (rendered in bands) byte for byte with the frame the host renders
 # in one piece from the same fixel code (cargo run --example bench_frames).
-# Reports .text/.data/.bss, RAM used and instructions per frame per scene,
-# and ends with "N passed, N failed" (", N skipped" when tools are missing).
+# Each machine runs every image in IMAGES (cargo bins: fixel-firmware draws
+# fill, gouraud-mesh and many-small; fixel-textured the two textured scenes,
+# a separate image because all five do not fit the micro:bit's 256 KiB).
+# Reports .text/.rodata/.data/.bss, RAM used and instructions per frame per
+# scene, and ends with "N passed, N failed" (", N skipped" when tools are
+# missing).
 #
-#   bash examples/firmware/run.sh              # both machines
-#   MACHINES=m4 bash examples/firmware/run.sh  # one
+#   bash examples/firmware/run.sh                          # both machines
+#   MACHINES=m4 bash examples/firmware/run.sh              # one
+#   IMAGES=fixel-textured bash examples/firmware/run.sh    # some images
 #
 # Instructions come from SysTick under `qemu -icount shift=0`, where one tick
 # is 40 instructions on mps2-an386 (25 MHz) and 62.5 on the micro:bit
@@ -23,6 +28,9 @@ QEMU_TIMEOUT="${QEMU_TIMEOUT:-600}"
 export CARGO_TARGET_DIR="${FW_TARGET_DIR:-$HERE/target}"
 OUT="$CARGO_TARGET_DIR/frames"
 W=160; H=120
+# The firmware images (cargo bins); peers' images are named after them.
+IMAGES="${IMAGES:-fixel-firmware fixel-textured}"
+renderer_of() { case "$1" in fixel-*) echo fixel ;; *) echo "${1%%-*}" ;; esac; }
 pass=0; fail=0; skip=0
 ok()   { pass=$((pass+1)); echo "PASS  $*"; }
 ko()   { fail=$((fail+1)); echo "FAIL  $*"; }
@@ -62,68 +70,80 @@ for m in $MACHINES; do
   if ! cargo build -q --release --manifest-path "$HERE/Cargo.toml" --target "$target"; then
     ko "$m firmware build"; continue
   fi
-  elf="$CARGO_TARGET_DIR/$target/release/fixel-firmware"
   ok "$m firmware build"
-  text=?; data=?; bss=?
-  if [ -n "$SIZE" ]; then
-    vt=$("$SIZE" -A "$elf" | awk '$1==".vector_table"{print $2}')
-    if [ -n "$vt" ] && [ "$vt" -gt 0 ]; then ok "$m ELF has a vector table"; else ko "$m ELF has no .vector_table (-Tlink.x lost?)"; fi
-    read -r text data bss < <("$SIZE" "$elf" | awk 'NR==2{print $1, $2, $3}')
-  fi
-
-  run=$(mktemp -d)
-  # shellcheck disable=SC2086
-  log=$(cd "$run" && timeout "$QEMU_TIMEOUT" qemu-system-arm $qemu_args -nographic -monitor none -serial none \
-        -semihosting-config enable=on,target=native -icount shift=0 -kernel "$elf" 2>&1)
-  rc=$?
-  echo "$log" | sed 's/^/      /'
-  case $rc in
-    0)   ok "$m qemu exit 0" ;;
-    124) ko "$m qemu timed out after ${QEMU_TIMEOUT}s" ;;
-    134) ko "$m qemu lockup (rc 134: stack overflow or no vector table)" ;;
-    *)   ko "$m qemu rc=$rc" ;;
-  esac
-  stack=$(sed -n 's/.*stack_bytes=\([0-9]*\).*/\1/p' <<<"$log")
-  for ref in "$OUT"/host/*.bin; do
-    [ -f "$ref" ] || continue
-    scene=$(basename "$ref" .bin)
-    frame="$run/$scene-$m.bin"
-    if [ ! -f "$frame" ]; then ko "$m $scene: no frame written"; continue; fi
-    if cmp -s "$frame" "$ref"; then ok "$m $scene frame == host frame ($(stat -c %s "$frame") bytes)"
-    else ko "$m $scene frame differs from the host frame"; fi
-    cp "$frame" "$OUT/"
-    line=$(grep "^scene=$scene " <<<"$log")
-    ticks=$(sed -n 's/.*systick_ticks=\([0-9]*\).*/\1/p' <<<"$line")
-    frags=$(sed -n 's/.*fragments=\([0-9]*\).*/\1/p' <<<"$line")
-    listed=$(sed -n 's/.*listed=\([0-9]\).*/\1/p' <<<"$line")
-    bands=$(sed -n 's/.*bands=\([0-9]*\).*/\1/p' <<<"$line")
-    if [ -n "$ticks" ]; then
-      insns=$(awk -v t="$ticks" -v f="$factor" 'BEGIN{printf "%.0f", t*f}')
-      per_px=$(awk -v i="$insns" -v n=$((W*H)) 'BEGIN{printf "%.1f", i/n}')
-      per_frag=$(awk -v i="$insns" -v n="$frags" 'BEGIN{if(n>0) printf "%.1f", i/n; else print "-"}')
-      how=$([ "$listed" = 1 ] && echo listed || echo redrawn)
-      summary+=("$m $scene $insns $per_px $per_frag $frags $bands $how")
+  for image in $IMAGES; do
+    elf="$CARGO_TARGET_DIR/$target/release/$image"
+    renderer=$(renderer_of "$image")
+    text=?; rodata=?; data=?; bss=?
+    if [ -n "$SIZE" ]; then
+      vt=$("$SIZE" -A "$elf" | awk '$1==".vector_table"{print $2}')
+      if [ -n "$vt" ] && [ "$vt" -gt 0 ]; then ok "$m $image ELF has a vector table"; else ko "$m $image ELF has no .vector_table (-Tlink.x lost?)"; fi
+      read -r text rodata data bss < <("$SIZE" -A "$elf" | awk '{s[$1]=$2} END{print s[".text"]+s[".vector_table"]+0, s[".rodata"]+0, s[".data"]+0, s[".bss"]+0}')
     fi
+
+    run=$(mktemp -d)
+    t0=$(date +%s)
+    # shellcheck disable=SC2086
+    log=$(cd "$run" && timeout "$QEMU_TIMEOUT" qemu-system-arm $qemu_args -nographic -monitor none -serial none \
+          -semihosting-config enable=on,target=native -icount shift=0 -kernel "$elf" 2>&1)
+    rc=$?
+    echo "$log" | sed 's/^/      /'
+    echo "      ($image on $m: $(( $(date +%s) - t0 )) s of host time)"
+    case $rc in
+      0)   ok "$m $image qemu exit 0" ;;
+      124) ko "$m $image qemu timed out after ${QEMU_TIMEOUT}s" ;;
+      134) ko "$m $image qemu lockup (rc 134: stack overflow or no vector table)" ;;
+      *)   ko "$m $image qemu rc=$rc" ;;
+    esac
+    stack=$(sed -n 's/.*stack_bytes=\([0-9]*\).*/\1/p' <<<"$log")
+    while read -r line; do
+      [ -n "$line" ] || continue
+      scene=$(sed -n 's/^scene=\([^ ]*\) .*/\1/p' <<<"$line")
+      grep -q FAILED <<<"$line" && { ko "$m $image $scene: $line"; continue; }
+      if [ "$renderer" = fixel ]; then
+        ref="$OUT/host/$scene.bin"; frame="$run/$scene-$m.bin"
+        if [ ! -f "$frame" ]; then ko "$m $scene: no frame written"
+        elif [ ! -f "$ref" ]; then ko "$m $scene: no host frame to compare with"
+        elif cmp -s "$frame" "$ref"; then ok "$m $scene frame == host frame ($(stat -c %s "$frame") bytes)"; cp "$frame" "$OUT/"
+        else ko "$m $scene frame differs from the host frame"; cp "$frame" "$OUT/"; fi
+      else
+        # A peer's frames differ from fixel's by design: checked for size only.
+        frame="$run/$renderer-$scene-$m.bin"
+        if [ "$(stat -c %s "$frame" 2>/dev/null)" = $((2*W*H)) ]; then ok "$m $renderer $scene frame written (not compared)"; cp "$frame" "$OUT/"
+        else ko "$m $renderer $scene: no full frame written"; fi
+      fi
+      ticks=$(sed -n 's/.*systick_ticks=\([0-9]*\).*/\1/p' <<<"$line")
+      frags=$(sed -n 's/.*fragments=\([0-9]*\).*/\1/p' <<<"$line")
+      listed=$(sed -n 's/.*listed=\([0-9]\).*/\1/p' <<<"$line")
+      bands=$(sed -n 's/.*bands=\([0-9]*\).*/\1/p' <<<"$line")
+      if [ -n "$ticks" ]; then
+        insns=$(awk -v t="$ticks" -v f="$factor" 'BEGIN{printf "%.0f", t*f}')
+        per_px=$(awk -v i="$insns" -v n=$((W*H)) 'BEGIN{printf "%.1f", i/n}')
+        per_frag=$(awk -v i="$insns" -v n="$frags" 'BEGIN{if(n>0) printf "%.1f", i/n; else print "-"}')
+        how=$([ "$listed" = 1 ] && echo listed || echo redrawn)
+        summary+=("$m $scene $renderer $insns $per_px $per_frag $frags $bands $how")
+      fi
+    done < <(grep '^scene=' <<<"$log")
+    rm -rf "$run"
+    ram=$(awk -v d="$data" -v b="$bss" -v s="${stack:-0}" 'BEGIN{if(d=="?") print "?"; else print d+b+s}')
+    sizes+=("$m $image $text $rodata $data $bss ${stack:-?} $ram")
   done
-  rm -rf "$run"
-  ram=$(awk -v d="$data" -v b="$bss" -v s="${stack:-0}" 'BEGIN{if(d=="?") print "?"; else print d+b+s}')
-  sizes+=("$m $target $text $data $bss ${stack:-?} $ram")
 done
 
 echo
-echo "=== firmware footprint (bytes; RAM = .data + .bss + stack high-water, the band buffer and any display list live on the stack)"
-printf '%-3s %-22s %8s %6s %6s %8s %8s\n' mach target .text .data .bss stack RAM
+echo "=== firmware footprint (bytes; flash = .text (with the vector table) + .rodata; RAM = .data + .bss + stack high-water, the band buffer and any display list live on the stack)"
+printf '%-3s %-15s %8s %8s %6s %6s %8s %8s\n' mach image .text .rodata .data .bss stack RAM
 for s in "${sizes[@]+"${sizes[@]}"}"; do
   # shellcheck disable=SC2086
-  printf '%-3s %-22s %8s %6s %6s %8s %8s\n' $s
+  printf '%-3s %-15s %8s %8s %6s %6s %8s %8s\n' $s
 done
 echo
 echo "=== instructions per ${W}x${H} frame (rendering only, -icount SysTick)"
-printf '%-3s %-13s %14s %9s %10s %10s %6s %s\n' mach scene instructions insn/px insn/frag fragments bands how
+printf '%-3s %-17s %-5s %14s %9s %10s %10s %6s %s\n' mach scene with instructions insn/px insn/frag fragments bands how
 for s in "${summary[@]+"${summary[@]}"}"; do
   # shellcheck disable=SC2086
-  printf '%-3s %-13s %14s %9s %10s %10s %6s %s\n' $s
-done
+  printf '%-3s %-17s %-5s %14s %9s %10s %10s %6s %s\n' $s
+done | sort -s -k1,1 -k2,2
 echo
 if [ $skip -gt 0 ]; then echo "$pass passed, $fail failed, $skip skipped"; else echo "$pass passed, $fail failed"; fi
 [ $fail = 0 ]

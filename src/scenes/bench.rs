@@ -9,11 +9,14 @@
 //!
 //! Adding a scene: a function drawing it into a `DrawSink` (its shader
 //! type and varying count are the sink's parameters), a [`BenchScene`]
-//! variant and its name.
+//! variant and its name. The textured scenes ([`TexturedScene`]) take
+//! their fragment shader from the caller, who owns the texture (in flash,
+//! in RAM, in whatever [`TexelFormat`](crate::texture::TexelFormat) fits).
 
 use super::{fill, many_small, sphere};
 use crate::band::DrawSink;
 use crate::color::{FromColor, Rgb888};
+use crate::fragment::FragmentShader;
 use crate::geometry::MeshVertex;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::Topology;
@@ -21,6 +24,7 @@ use crate::raster::{Interpolation, RasterState};
 use crate::setup::CullMode;
 use crate::shaders::{SolidColor, VertexColor};
 use crate::target::DepthState;
+use crate::texture::Sampler;
 use crate::vertex::{ClipVertex, PassThrough, VertexShader};
 use crate::Error;
 
@@ -53,6 +57,41 @@ impl BenchScene {
             Self::Fill => "fill",
             Self::GouraudMesh => "gouraud-mesh",
             Self::ManySmall => "many-small",
+        }
+    }
+}
+
+/// The two textured scenes: the lit sphere of [`draw_gouraud_mesh`] with
+/// the checker texture ([`checker`](super::checker)) modulated by the
+/// intensity, perspective-correct, drawn by [`draw_textured_sphere`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TexturedScene {
+    /// Nearest-texel sampling.
+    Nearest,
+    /// Bilinear sampling, texel centres at +0.5.
+    Bilinear,
+}
+
+impl TexturedScene {
+    /// Both, in the notes' order.
+    pub const ALL: [Self; 2] = [Self::Nearest, Self::Bilinear];
+
+    /// The scene's name in the notes (`textured-nearest`, `textured-bilinear`).
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Nearest => "textured-nearest",
+            Self::Bilinear => "textured-bilinear",
+        }
+    }
+
+    /// The scene's sampler: [`Sampler::NEAREST`] or [`Sampler::BILINEAR`]
+    /// (repeat addressing, no mipmaps).
+    #[must_use]
+    pub const fn sampler(self) -> Sampler {
+        match self {
+            Self::Nearest => Sampler::NEAREST,
+            Self::Bilinear => Sampler::BILINEAR,
         }
     }
 }
@@ -136,4 +175,26 @@ where
         }
         stats.accumulate(&sink.draw(&pipeline, &batch[..n], Topology::TriangleList)?);
     }
+}
+
+/// A textured scene ([`TexturedScene`]): the lit sphere through
+/// [`LitSphere`](sphere::LitSphere) (`u, v` in varyings 3 and 4, `I` in 5),
+/// back faces culled, perspective-correct interpolation, shaded by
+/// `shader` — normally [`checker::sphere_shader`](super::checker::sphere_shader)
+/// over the checker with the scene's [`sampler`](TexturedScene::sampler).
+/// `cache` as in [`draw_gouraud_mesh`].
+pub fn draw_textured_sphere<FS, S, const CACHE: usize>(
+    sink: &mut S,
+    width: u32,
+    height: u32,
+    shader: FS,
+    cache: &mut VertexCache<6, CACHE>,
+) -> Result<DrawStats, Error>
+where
+    FS: FragmentShader<6>,
+    S: DrawSink<FS, 6>,
+{
+    let state = state(CullMode::Back).with_interpolation(Interpolation::Perspective);
+    let pipeline = Pipeline::new(sphere::LitSphere::new(width, height), shader).with_state(state);
+    sink.draw_indexed_cached(&pipeline, &sphere::VERTICES, sphere::index_list(), Topology::TriangleList, cache)
 }

@@ -1,0 +1,159 @@
+//! What every firmware image shares: the machine's band configuration,
+//! rendering one scene band by band into `<scene>-<machine>.bin`, and the
+//! result line `run.sh` parses.
+
+use crate::host_file::HostFile;
+use crate::meter::Meter;
+use cortex_m_semihosting::hprintln;
+use embedded_graphics_core::pixelcolor::IntoStorage;
+use fixel::band::{BandRenderer, BandStats, DisplayList, FrameDraws, ListedTriangle};
+use fixel::color::{FromColor, Merge, Rgb565};
+use fixel::fragment::FragmentShader;
+use fixel::scenes::bench;
+use fixel::Error;
+
+/// Machine tag from build.rs: `m0` or `m4`.
+pub const MACHINE: &str = env!("FW_MACHINE");
+/// Frame width.
+pub const W: u32 = 160;
+/// Frame height.
+pub const H: u32 = 120;
+
+/// The micro:bit's bands.
+#[cfg(fw_m0)]
+pub mod config {
+    /// Rows per band.
+    pub const BAND_ROWS: u32 = 8;
+    /// Display list capacity (triangles).
+    pub const LIST_TRIANGLES: usize = 0;
+    /// How the frame is banded.
+    pub const MODE: fixel::band::BandMode = fixel::band::BandMode::Redraw;
+    /// Vertex cache slots for the sphere (a grid row is 33 vertices).
+    pub const CACHE: usize = 12;
+}
+/// The mps2-an386's bands.
+#[cfg(not(fw_m0))]
+pub mod config {
+    /// Rows per band.
+    pub const BAND_ROWS: u32 = 16;
+    /// Display list capacity (triangles).
+    pub const LIST_TRIANGLES: usize = 640;
+    /// How the frame is banded.
+    pub const MODE: fixel::band::BandMode = fixel::band::BandMode::ListedOrRedraw;
+    /// Vertex cache slots for the sphere.
+    pub const CACHE: usize = 40;
+}
+pub use config::{BAND_ROWS, CACHE, LIST_TRIANGLES, MODE};
+
+/// Pixels in one band buffer.
+pub const BAND_PIXELS: usize = (W * BAND_ROWS) as usize;
+
+/// Why a scene failed.
+pub enum Failure {
+    /// The renderer returned an error.
+    Render(Error),
+    /// Semihosting could not create or write the file.
+    HostFile,
+}
+
+impl From<Error> for Failure {
+    fn from(e: Error) -> Self {
+        Self::Render(e)
+    }
+}
+
+/// One scene into `<scene>-<machine>.bin`, band by band. Not inlined, so
+/// each scene's locals (list, vertex cache, batches) share the stack with
+/// the next scene's instead of adding up in `main`'s frame.
+#[inline(never)]
+pub fn run<FS, const N: usize>(
+    name: &str,
+    color: &mut [Rgb565],
+    depth: &mut [u16],
+    meter: &mut Meter,
+    mut scene: impl FnMut(&mut FrameDraws<'_, '_, '_, FS, Rgb565, u16, N, 8>) -> Result<(), Error>,
+) -> Result<BandStats, Failure>
+where
+    FS: FragmentShader<N> + Clone + PartialEq,
+    Rgb565: Merge<FS::Color>,
+{
+    // "<scene>-<machine>.bin\0"
+    let mut file_name = [0u8; 40];
+    let parts = [name.as_bytes(), b"-", MACHINE.as_bytes(), b".bin\0"];
+    let mut n = 0;
+    for p in parts {
+        file_name.get_mut(n..n + p.len()).ok_or(Failure::HostFile)?.copy_from_slice(p);
+        n += p.len();
+    }
+    let mut file = HostFile::create(&file_name[..n]).map_err(|_| Failure::HostFile)?;
+
+    let frame = fixel::target::PixelRect::new(0, 0, W as i32, H as i32)?;
+    let mut storage = [ListedTriangle::<N>::EMPTY; LIST_TRIANGLES];
+    let mut list = DisplayList::<FS, N>::new(&mut storage, frame);
+    let clear = Rgb565::from_color(bench::CLEAR);
+    meter.begin();
+    let stats =
+        BandRenderer::new(color.len() as u32 / W, MODE).render(&mut list, color, depth, clear, &mut scene, |band| {
+            meter.end(); // writing the band is not rendering
+            let mut row_bytes = [0u8; 2 * W as usize];
+            for y in band.color.rect().y0()..band.color.rect().y1() {
+                for (b, p) in row_bytes.chunks_exact_mut(2).zip(band.color.row(y).unwrap_or(&[])) {
+                    b.copy_from_slice(&p.into_storage().to_le_bytes());
+                }
+                file.write_all(&row_bytes).map_err(|_| Failure::HostFile)?;
+            }
+            meter.begin();
+            Ok::<(), Failure>(())
+        });
+    meter.end();
+    stats
+}
+
+/// Prints a scene's result line; `false` if it failed.
+pub fn report(name: &str, result: Result<BandStats, Failure>, meter: &Meter) -> bool {
+    let ok = result.is_ok();
+    match result {
+        Ok(s) => hprintln!(
+            "scene={} machine={} fragments={} bands={} listed={} triangles={} systick_ticks={}",
+            name,
+            MACHINE,
+            s.fragments,
+            s.bands,
+            s.listed as u8,
+            s.triangles,
+            meter.ticks
+        ),
+        Err(Failure::Render(e)) => hprintln!("scene={} machine={} FAILED render: {}", name, MACHINE, e),
+        Err(Failure::HostFile) => hprintln!("scene={} machine={} FAILED writing the host file", name, MACHINE),
+    }
+    ok
+}
+
+/// Starts an image: paints the stack (for [`meter::stack_high_water`](crate::meter::stack_high_water))
+/// and starts SysTick; exits with failure if the core peripherals are taken.
+pub fn start() {
+    crate::meter::paint_stack();
+    let Some(mut cp) = cortex_m::Peripherals::take() else {
+        cortex_m_semihosting::debug::exit(cortex_m_semihosting::debug::EXIT_FAILURE);
+        return;
+    };
+    crate::meter::start_systick(&mut cp.SYST);
+}
+
+/// Ends an image: prints the machine line (`band_rows`: the image's band
+/// height) with the stack high-water mark and exits QEMU with success
+/// unless `failed`.
+pub fn finish(band_rows: u32, failed: bool) -> ! {
+    use cortex_m_semihosting::debug;
+    hprintln!(
+        "machine={} band_rows={} list_triangles={} stack_bytes={}",
+        MACHINE,
+        band_rows,
+        LIST_TRIANGLES,
+        crate::meter::stack_high_water()
+    );
+    debug::exit(if failed { debug::EXIT_FAILURE } else { debug::EXIT_SUCCESS });
+    loop {
+        cortex_m::asm::wfi();
+    }
+}
