@@ -8,8 +8,10 @@
 //! compile time, `LitSphere` vertex shader). The fill quad and the
 //! many-small triangles are written here for now, from the f32 scene
 //! definitions converted to fixel's clip space at the API edge (once, not
-//! per frame); the textured scenes use the temporary samplers of
-//! [`crate::fixel_texture`].
+//! per frame); the textured scenes sample the checker with fixel's own
+//! [`TextureShader`](fixel::shaders::TextureShader)
+//! ([`fixel::scenes::checker::sphere_shader`], Rgba8888 texels, repeat,
+//! nearest or bilinear, no mipmaps).
 
 use std::cell::RefCell;
 
@@ -19,18 +21,23 @@ use fixel::prelude::*;
 use fixel::scenes::sphere::{self, LitSphere};
 use fixel::target::DepthFormat;
 
-use crate::fixel_texture::{Bilinear, Checker, Nearest};
 use crate::harness::{Counts, Renderer};
 use crate::limit::Run;
 use crate::scenes::{self, Scene};
+use fixel::scenes::bench::TexturedScene;
+use fixel::scenes::checker;
+use fixel::shaders::TextureShader;
+use fixel::texture::{MipChain, Texture, Typed};
 
 /// The colour formats of the table: what fixel's shaders need of them.
-pub trait Pixel: Copy + Merge<Self> + Merge<Rgb888> + FromColor<Rgb888> + FromUnitRgb + 'static {
+pub trait Pixel:
+    Copy + Merge<Self> + Merge<Rgb888> + Merge<Rgba8888> + FromColor<Rgb888> + FromUnitRgb + 'static
+{
     /// As 8-bit RGB (for `--dump`).
     fn to_rgb8(self) -> [u8; 3];
 }
 
-impl<C: Copy + Merge<C> + Merge<Rgb888> + FromColor<Rgb888> + FromUnitRgb + 'static> Pixel for C
+impl<C: Copy + Merge<C> + Merge<Rgb888> + Merge<Rgba8888> + FromColor<Rgb888> + FromUnitRgb + 'static> Pixel for C
 where
     Rgb888: FromColor<C>,
 {
@@ -65,8 +72,7 @@ impl Mesh {
 enum Draw<C: 'static> {
     Fill(Pipeline<PassThrough, VertexColor<C>>, [ClipVertex<3>; 4]),
     Gouraud(Pipeline<LitSphere, VertexColor<C>>, Mesh),
-    Nearest(Pipeline<LitSphere, Nearest<'static>>),
-    Bilinear(Pipeline<LitSphere, Bilinear<'static>>),
+    Textured(Box<Pipeline<LitSphere, TextureShader<'static, Typed<Rgba8888>>>>),
     ManySmall(Pipeline<PassThrough, SolidColor<C>>, Vec<ClipVertex<0>>),
 }
 
@@ -84,10 +90,20 @@ pub struct Fixel<C: 'static, D> {
     pub stats: DrawStats,
 }
 
-/// The checker, built once and shared by every textured renderer.
-fn checker() -> &'static Checker {
-    static TEX: std::sync::OnceLock<Checker> = std::sync::OnceLock::new();
-    TEX.get_or_init(Checker::new)
+/// The checker's texels, built once and shared by every textured renderer.
+fn checker_texels() -> &'static [Rgba8888] {
+    static TEX: std::sync::OnceLock<Vec<Rgba8888>> = std::sync::OnceLock::new();
+    TEX.get_or_init(|| {
+        let mut t = vec![Rgba8888::BLACK; (checker::SIZE * checker::SIZE) as usize];
+        checker::fill(&mut t).expect("checker size");
+        t
+    })
+}
+
+/// fixel's texture shader of `scene` over the checker.
+fn checker_shader(scene: TexturedScene) -> TextureShader<'static, Typed<Rgba8888>> {
+    let texture = Texture::from_colors(checker_texels(), checker::SIZE, checker::SIZE).expect("checker size");
+    checker::sphere_shader(MipChain::single(texture), scene.sampler())
 }
 
 /// f32 clip coordinates to fixel's 32.32 clip space (round to nearest).
@@ -156,10 +172,12 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
                 Pipeline::new(lit, VertexColor::new()).with_state(gouraud_state(sphere_state())),
                 Mesh::Standard,
             ),
-            Scene::TexturedNearest => Draw::Nearest(Pipeline::new(lit, Nearest(checker())).with_state(sphere_state())),
-            Scene::TexturedBilinear => {
-                Draw::Bilinear(Pipeline::new(lit, Bilinear(checker())).with_state(sphere_state()))
-            }
+            Scene::TexturedNearest => Draw::Textured(Box::new(
+                Pipeline::new(lit, checker_shader(TexturedScene::Nearest)).with_state(sphere_state()),
+            )),
+            Scene::TexturedBilinear => Draw::Textured(Box::new(
+                Pipeline::new(lit, checker_shader(TexturedScene::Bilinear)).with_state(sphere_state()),
+            )),
             Scene::ManySmall => {
                 let color = C::from_color(rgb(scenes::MANY_SMALL_RGB));
                 Draw::ManySmall(
@@ -207,8 +225,7 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
                 let (v, i) = mesh.data();
                 p.draw_indexed_cached(&mut fb, v, i, list, c6)
             }
-            Draw::Nearest(p) => p.draw_indexed_cached(&mut fb, verts, idx, list, c6),
-            Draw::Bilinear(p) => p.draw_indexed_cached(&mut fb, verts, idx, list, c6),
+            Draw::Textured(p) => p.draw_indexed_cached(&mut fb, verts, idx, list, c6),
             Draw::ManySmall(p, tris) => p.draw(&mut fb, tris, list),
         };
         r.expect("fixel draw")
@@ -235,13 +252,7 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
                 let (v, i) = mesh.data();
                 Pipeline::new(p.vertex, &rec).with_state(off(p.state)).draw_indexed(&mut fb, v, i, list)
             }
-            Draw::Nearest(p) => Pipeline::new(p.vertex, &rec).with_state(off(p.state)).draw_indexed(
-                &mut fb,
-                &sphere::VERTICES,
-                sphere::index_list(),
-                list,
-            ),
-            Draw::Bilinear(p) => Pipeline::new(p.vertex, &rec).with_state(off(p.state)).draw_indexed(
+            Draw::Textured(p) => Pipeline::new(p.vertex, &rec).with_state(off(p.state)).draw_indexed(
                 &mut fb,
                 &sphere::VERTICES,
                 sphere::index_list(),

@@ -17,7 +17,6 @@
 mod e3d_side;
 mod euc_side;
 mod fixel_side;
-mod fixel_texture;
 mod harness;
 mod limit;
 mod reference;
