@@ -177,4 +177,14 @@ fn texture_alpha_is_the_fragment_alpha() {
         assert_eq!(p.draw(&mut fb, &quad, Topology::TriangleList).unwrap().fragments, 16);
         assert!(px.iter().all(|c| c.a == expected), "{combine:?}: {:?}", px[0]);
     }
+    // And that alpha blends: red at 64/255 over opaque blue with `Over` is
+    // (255 * 64 + 0 * 191) / 255 = 64 red, (0 * 64 + 255 * 191) / 255 = 191
+    // blue, alpha 64 + 255 * 191 / 255 = 255 (exact quotients, no rounding).
+    let mut px = [Rgba8888::new(0, 0, 255, 255); 16];
+    let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut px, 4, 4).unwrap());
+    let shader =
+        TextureShader::new(chain.clone(), Sampler::NEAREST).with_combine(Combine::Replace).with_lit(LitColor::Rgba(2));
+    let p = Pipeline::new(PassThrough, shader).with_state(RasterState::new().with_blend(fixel::color::BlendMode::Over));
+    assert_eq!(p.draw(&mut fb, &quad, Topology::TriangleList).unwrap().fragments, 16);
+    assert!(px.iter().all(|&c| c == Rgba8888::new(64, 0, 191, 255)), "{:?}", px[0]);
 }

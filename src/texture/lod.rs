@@ -26,7 +26,7 @@
 //! Measured on the trilinear floor of `tests/texture_floor.rs` (320 x 240,
 //! 38,956 fragments, x86-64 release): per pixel 50.7 M instructions per
 //! frame (about 4 ms), per triangle 32.3 M (about 2.3 ms), without mipmaps
-//! 19.8 M; the per-triangle image differs from the per-pixel one in 9,609
+//! 19.8 M; the per-triangle image differs from the per-pixel one in 9,605
 //! pixels (12.5% of the frame), by 30 levels of 255 on average there.
 
 use crate::fragment::Fragment;
