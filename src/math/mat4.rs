@@ -126,17 +126,8 @@ impl Mat4 {
     #[inline]
     #[must_use]
     pub fn mul_vec4(&self, v: Vec4) -> DVec4 {
-        let [c0, c1, c2, c3] = self.cols;
-        let b = [v.x.to_bits(), v.y.to_bits(), v.z.to_bits(), v.w.to_bits()];
-        let row = |a: Fx64, c: Fx64, d: Fx64, e: Fx64| {
-            Fx64::from_bits(super::wide_mul::dot4_shr16([a.to_bits(), c.to_bits(), d.to_bits(), e.to_bits()], b))
-        };
-        DVec4::new(
-            row(c0.x, c1.x, c2.x, c3.x),
-            row(c0.y, c1.y, c2.y, c3.y),
-            row(c0.z, c1.z, c2.z, c3.z),
-            row(c0.w, c1.w, c2.w, c3.w),
-        )
+        let [x, y, z, w] = super::wide_mul::mat_vec_shr16(self, v.to_array().map(Fx::to_bits)).map(Fx64::from_bits);
+        DVec4::new(x, y, z, w)
     }
 
     /// `M * v` for a [`DVec4`], 64 fractional bits rounded once (saturating).
@@ -166,7 +157,11 @@ impl Mat4 {
     #[inline]
     #[must_use]
     pub fn transform_vector(&self, v: Vec3) -> Vec3 {
-        self.mul_vec4(v.to_direction()).truncate()
+        // The rows of mul_vec4 without the unused w row.
+        // The rows of mul_vec4 without the unused w row.
+        let b = v.to_direction().to_array().map(Fx::to_bits);
+        let [x, y, z] = super::wide_mul::mat_vec_shr16(self, b).map(|c| narrow(Fx64::from_bits(c)));
+        Vec3::new(x, y, z)
     }
 
     /// Transforms a point and divides by `w`; `None` when `w` is zero.

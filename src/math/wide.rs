@@ -6,7 +6,7 @@
 //! fractional bits (like an `f32`'s 24-bit mantissa, with margin) and narrow
 //! to [`Fx`] only where a value leaves the geometry path.
 
-use super::fixed_point::{round_shift_i128, saturate_i32, Fx, FX_FRAC_BITS};
+use super::fixed_point::{round_shift, round_shift_i128, saturate_i32, Fx, FX_FRAC_BITS};
 use super::vec::{Vec3, Vec4};
 use core::ops::{Add, Neg, Sub};
 
@@ -29,14 +29,8 @@ pub const fn widen(v: Fx) -> Fx64 {
 #[inline]
 #[must_use]
 pub const fn narrow(v: Fx64) -> Fx {
-    let r = round_shift_i128(v.to_bits() as i128, FX64_FRAC_BITS - FX_FRAC_BITS);
-    Fx::from_bits(saturate_i32(if r > i64::MAX as i128 {
-        i64::MAX
-    } else if r < i64::MIN as i128 {
-        i64::MIN
-    } else {
-        r as i64
-    }))
+    // round_shift cannot overflow (it shifts before adding the carry).
+    Fx::from_bits(saturate_i32(round_shift(v.to_bits(), FX64_FRAC_BITS - FX_FRAC_BITS)))
 }
 
 /// Clamps an `i128` into the `i64` range.

@@ -8,22 +8,112 @@
 //! `umull`). Both forms are exact, so they agree bit for bit; the tests run
 //! the 32-bit form on the host against the `i128` one.
 
-use super::fixed_point::round_shift_i128;
+use super::fixed_point::{round_shift, round_shift_i128};
+use super::mat4::Mat4;
 use super::wide::saturate_i64;
 
-/// `sum(a[i] * b[i])` over four terms, divided by 2^16 and rounded to
-/// nearest (ties towards +inf), saturated to `i64`.
-#[inline]
+/// The first `R` rows of `M * b`: row `i` is `sum_k m[i][k] * b[k]`
+/// divided by 2^16 and rounded to nearest (ties towards +inf), saturated to
+/// `i64` (a 32.32 matrix times a 16.16 vector gives 32.32).
+#[inline(always)]
 #[must_use]
-pub(crate) fn dot4_shr16(a: [i64; 4], b: [i32; 4]) -> i64 {
+pub(crate) fn mat_vec_shr16<const R: usize>(m: &Mat4, b: [i32; 4]) -> [i64; R] {
     #[cfg(target_pointer_width = "64")]
     {
-        dot4_shr16_i128(a, b)
+        mat_vec_shr16_i128(m, b)
     }
     #[cfg(not(target_pointer_width = "64"))]
     {
-        dot4_shr16_halves(a, b)
+        mat_vec_shr16_smlal(m, b)
     }
+}
+
+/// Row `i` of `m` (taken modulo 4) as raw 32.32 bits.
+#[inline(always)]
+fn row_bits(m: &Mat4, i: usize) -> [i64; 4] {
+    [m.get(i, 0).to_bits(), m.get(i, 1).to_bits(), m.get(i, 2).to_bits(), m.get(i, 3).to_bits()]
+}
+
+/// The reference for [`mat_vec_shr16`]: each row exact in `i128`.
+#[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
+pub(crate) fn mat_vec_shr16_i128<const R: usize>(m: &Mat4, b: [i32; 4]) -> [i64; R] {
+    core::array::from_fn(|i| dot4_shr16_i128(row_bits(m, i), b))
+}
+
+/// [`mat_vec_shr16`] from 32x32->64-bit multiply-accumulates (`smlal`):
+/// every row by [`dot4_shr16_smlal`], with one branch at the end to the
+/// exact [`dot4_shr16_halves`] when some input is out of its range.
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+pub(crate) fn mat_vec_shr16_smlal<const R: usize>(m: &Mat4, b: [i32; 4]) -> [i64; R] {
+    // Bit 31 of `v + c` is clear exactly when `v` is in [-c, 2^31 - c).
+    let mut out_of_range = 0u32;
+    for bk in b {
+        out_of_range |= bk.wrapping_add((1 << 30) - 1) as u32;
+    }
+    let rows = core::array::from_fn(|i| {
+        let (v, o) = dot4_shr16_smlal(row_bits(m, i), b);
+        out_of_range |= o;
+        v
+    });
+    if out_of_range >> 31 != 0 {
+        return mat_vec_shr16_halves(m, b);
+    }
+    rows
+}
+
+/// [`mat_vec_shr16`] by [`dot4_shr16_halves`], for inputs outside the range
+/// of [`dot4_shr16_smlal`] (kept out of line: it is never needed by
+/// ordinary matrices and coordinates).
+#[cold]
+#[inline(never)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+fn mat_vec_shr16_halves<const R: usize>(m: &Mat4, b: [i32; 4]) -> [i64; R] {
+    core::array::from_fn(|i| dot4_shr16_halves(row_bits(m, i), b))
+}
+
+/// [`dot4_shr16_i128`] from 32x32->64-bit multiply-accumulates, and bit 31
+/// of the second value set when an input is out of range. The result is
+/// exact whenever every `a[k]` has its integer part (`a[k] >> 32`) in
+/// [-2^30, 2^30) and every `b[k]` lies in [-2^30 + 1, 2^30] (16.16
+/// coordinates up to 16384; the caller checks `b`); otherwise it is
+/// meaningless (but computed without overflow panics).
+///
+/// Each `a = 2^32 ah + al` with `al` the low word read as signed (in
+/// [-2^31, 2^31); `ah` is the high word plus bit 31 of the low one), so
+/// `sum a b = 2^32 H + L` with `H = sum ah b` (`|ah b| <= 2^60`) and
+/// `L = sum al b` (`|al b| <= 2^61`, the four summing within `i64`). The
+/// rounded quotient is `2^16 H + Lr` with `Lr = round(L / 2^16)`, formed as
+/// `2^16 (H + (Lr >> 16)) + (Lr mod 2^16)` so that its range check is one
+/// comparison.
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+pub(crate) fn dot4_shr16_smlal(a: [i64; 4], b: [i32; 4]) -> (i64, u32) {
+    let mut high = 0i64;
+    let mut low = 0i64;
+    let mut out_of_range = 0u32;
+    for k in 0..4 {
+        let hi = (a[k] >> 32) as i32;
+        let lo = a[k] as u32;
+        out_of_range |= hi.wrapping_add(1 << 30) as u32;
+        let ah = hi.wrapping_add((lo >> 31) as i32);
+        // Both products are exact and the sums in range for in-range
+        // inputs (wrapping only so that others cannot panic).
+        high = high.wrapping_add(ah as i64 * b[k] as i64);
+        low = low.wrapping_add(lo as i32 as i64 * b[k] as i64);
+    }
+    // In range, |low| <= 2^63 - 2^33 (+ 2^15 cannot overflow) and
+    // |high| <= 2^62.
+    let low = low.wrapping_add(1 << 15) >> 16;
+    let high = high.wrapping_add(low >> 16);
+    let v = if high >= 1 << 47 {
+        i64::MAX
+    } else if high < -(1 << 47) {
+        i64::MIN
+    } else {
+        (high << 16) | (low & 0xFFFF)
+    };
+    (v, out_of_range)
 }
 
 /// The reference: exact in `i128`.
@@ -117,31 +207,85 @@ pub(crate) fn mul_shift_i128(y: i64, m: u64, s: i32, round: bool) -> i64 {
     saturate_i64(v)
 }
 
-/// The same from 32-bit halves for the common case `32 <= s <= 95`:
-/// `y m = 2^32 A + B` with `A = (y >> 32) m` and `B = (y mod 2^32) m`,
-/// then `floor((2^32 A + B) / 2^s) = (A + (B >> 32)) >> (s - 32)`.
+/// The same from 32-bit halves for `0 <= s <= 95` (anything else takes
+/// the `i128` form): `y m = 2^32 A + B` with `A = (y >> 32) m` and
+/// `B = (y mod 2^32) m` (plus the rounding bias `2^(s-1)` when `s <= 32`).
+/// For `s >= 32`, `floor(y m / 2^s) = (A + (B >> 32)) >> (s - 32)`; for
+/// `s < 32` it is `c 2^(32-s) + ((B mod 2^32) >> s)` with
+/// `c = A + (B >> 32)`, whose second term is below `2^(32-s)`, so the
+/// result fits exactly when `c` is within `+-2^(31+s)` and saturates
+/// otherwise.
 #[inline]
 #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
 pub(crate) fn mul_shift_halves(y: i64, m: u64, s: i32, round: bool) -> i64 {
-    if !(32..=95).contains(&s) || m > 1 << 32 || m == 0 {
+    if !(0..=95).contains(&s) || m > 1 << 32 || m == 0 {
         return mul_shift_i128(y, m, s, round);
     }
-    let k = (s - 32) as u32;
+    let s = s as u32;
     if m == 1 << 32 {
-        // y m / 2^s = y / 2^k.
-        return if round { super::fixed_point::round_shift(y, k) } else { y >> k.min(63) };
+        // y m / 2^s = y 2^(32 - s).
+        if s >= 32 {
+            let k = s - 32;
+            return if round { round_shift(y, k) } else { y >> k.min(63) };
+        }
+        let k = 32 - s;
+        let v = y << k;
+        return if v >> k == y {
+            v
+        } else if y < 0 {
+            i64::MIN
+        } else {
+            i64::MAX
+        };
     }
-    let mu = m as u32 as i64;
-    let a = (y >> 32) * mu; // |A| < 2^63 - 2^32
-    let b = (y as u32 as u64) * mu as u64;
-    if !round {
-        // A + (B >> 32) < 2^63 cannot overflow.
-        let c = a + (b >> 32) as i64;
-        return if k >= 64 { c >> 63 } else { c >> k };
+    let mu = m as u32;
+    let a = ((y >> 32) as i32 as i64) * mu as i64; // |A| < 2^63 - 2^31
+    let b = (y as u32 as u64) * mu as u64; // B <= (2^32 - 1)^2
+    if s <= 32 {
+        // B + 2^31 still fits a u64.
+        let b = if round && s > 0 { b + (1 << (s - 1)) } else { b };
+        let c = a + (b >> 32) as i64; // fits: |A| + 2^32 < 2^63
+        if s == 32 {
+            return c;
+        }
+        let k = 32 - s; // 1..=32
+        let limit = 1i64 << (63 - k);
+        return if c >= limit {
+            i64::MAX
+        } else if c < -limit {
+            i64::MIN
+        } else {
+            (c << k) | ((b as u32) >> s) as i64
+        };
     }
-    // + 2^(s-1) for rounding; the sum may need 64 bits plus a sign.
-    let c = ((a as i128) << 32) + b as i128 + (1i128 << (s - 1));
-    saturate_i64(c >> s)
+    // s - 32 in 1..=63; with rounding, 2^(s-1) adds 2^(s-33) to c, applied
+    // as the bit below the cut (c + 2^(s-33) itself might overflow).
+    let k = s - 32;
+    let c = a + (b >> 32) as i64;
+    if round {
+        (c >> k) + ((c >> (k - 1)) & 1)
+    } else {
+        c >> k
+    }
+}
+
+/// `y m` saturated to `i64`, for `m < 2^32`, without a 64x64-bit multiply
+/// on 32-bit targets.
+#[inline]
+#[must_use]
+pub(crate) fn saturating_mul_u32(y: i64, m: u32) -> i64 {
+    #[cfg(target_pointer_width = "64")]
+    {
+        y.saturating_mul(m as i64)
+    }
+    #[cfg(not(target_pointer_width = "64"))]
+    {
+        if m == 0 {
+            0
+        } else {
+            mul_shift_halves(y, m as u64, 0, false)
+        }
+    }
 }
 
 #[cfg(test)]
@@ -181,6 +325,128 @@ mod tests {
             for round in [false, true] {
                 assert_eq!(mul_shift_halves(y, m, sh, round), mul_shift_i128(y, m, sh, round), "{y} {m} {sh} {round}");
             }
+        }
+    }
+    /// Entries around the edges of the fast path's ranges, and typical ones.
+    fn entry(r: u64) -> i64 {
+        let hi: [i64; 9] =
+            [0, -1, 1, 1 << 30, (1 << 30) - 1, -(1 << 30), -(1 << 30) - 1, i32::MAX as i64, i32::MIN as i64];
+        let lo: [u32; 6] = [0, 1, u32::MAX, 1 << 31, (1 << 31) - 1, r as u32];
+        match r % 5 {
+            0 => (hi[(r >> 8) as usize % hi.len()] << 32) | lo[(r >> 16) as usize % lo.len()] as i64,
+            1 => r as i64,
+            2 => (r as i64) >> (r >> 58),
+            _ => (r as i64) >> 28, // |entry| < 2^4: what matrices hold
+        }
+    }
+
+    fn coordinate(r: u64) -> i32 {
+        let edge = [0, 1, -1, 1 << 30, (1 << 30) + 1, -(1 << 30), -(1 << 30) + 1, i32::MIN, i32::MAX, 1 << 16];
+        match r % 4 {
+            0 => edge[(r >> 8) as usize % edge.len()],
+            1 => r as i32,
+            _ => (r as i32) >> 8, // |b| < 2^23: up to 128 units
+        }
+    }
+
+    fn matrix(a: [[i64; 4]; 4]) -> Mat4 {
+        Mat4::from_rows_wide(a.map(|r| r.map(Fx64::from_bits)))
+    }
+
+    use super::super::wide::Fx64;
+
+    #[test]
+    fn smlal_rows_equal_i128() {
+        let mut s = 0x0DDB_1A5E_5BAD_5EEDu64;
+        let mut fast = 0;
+        for _ in 0..100_000 {
+            let a: [[i64; 4]; 4] = core::array::from_fn(|_| core::array::from_fn(|_| entry(rng(&mut s))));
+            let b: [i32; 4] = core::array::from_fn(|_| coordinate(rng(&mut s)));
+            let m = matrix(a);
+            assert_eq!(mat_vec_shr16_smlal::<4>(&m, b), mat_vec_shr16_i128::<4>(&m, b), "{a:?} {b:?}");
+            assert_eq!(mat_vec_shr16_smlal::<3>(&m, b), mat_vec_shr16_i128::<3>(&m, b), "{a:?} {b:?}");
+            // Where the fast path claims its range, it must be exact itself.
+            let b_ok = b.iter().all(|&v| (-(1 << 30) + 1..=1 << 30).contains(&v));
+            for row in a {
+                let (v, o) = dot4_shr16_smlal(row, b);
+                let a_ok = row.iter().all(|&e| (-(1 << 30)..1 << 30).contains(&(e >> 32)));
+                assert_eq!(o >> 31 == 0, a_ok, "{row:?}");
+                if a_ok && b_ok {
+                    fast += 1;
+                    assert_eq!(v, dot4_shr16_i128(row, b), "{row:?} {b:?}");
+                }
+            }
+        }
+        assert!(fast > 20_000, "fast path taken {fast} times");
+    }
+
+    #[test]
+    fn smlal_extremes_of_the_fast_range() {
+        // Every product at its largest, both signs: the sums just fit.
+        let top = ((1i64 << 30) - 1) << 32 | 0x7FFF_FFFF; // ah = 2^30 - 1, al = 2^31 - 1
+        let bottom = -(1i64 << 62) | 0x8000_0000; // ah = -2^30 + 1, al = -2^31
+        let low_min = -(1i64 << 62); // ah = -2^30, al = 0
+        for e in [top, bottom, low_min, (1 << 62) - 1, -(1 << 62) + (1 << 31)] {
+            for bk in [1 << 30, -(1 << 30) + 1, 1, -1, 0] {
+                for signs in 0..16u32 {
+                    let a: [i64; 4] = core::array::from_fn(|k| if signs >> k & 1 == 1 { e } else { top });
+                    let (v, o) = dot4_shr16_smlal(a, [bk; 4]);
+                    assert_eq!(o >> 31, 0);
+                    assert_eq!(v, dot4_shr16_i128(a, [bk; 4]), "{a:?} {bk}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn mul_shift_edges() {
+        let ys = [0, 1, -1, i64::MAX, i64::MIN, 1 << 32, -(1 << 32), (1 << 32) - 1, 1 << 62, -(1 << 62), 12345 << 20];
+        let ms = [1u64, 2, 3, 1 << 31, (1 << 31) + 1, (1 << 32) - 1, 1 << 32, 0xDEAD_BEEF];
+        for y in ys {
+            for m in ms {
+                for s in -70..=100 {
+                    for round in [false, true] {
+                        assert_eq!(
+                            mul_shift_halves(y, m, s, round),
+                            mul_shift_i128(y, m, s, round),
+                            "{y} {m} {s} {round}"
+                        );
+                    }
+                }
+                if m < 1 << 32 {
+                    assert_eq!(mul_shift_halves(y, m, 0, false), y.saturating_mul(m as i64), "{y} {m}");
+                    assert_eq!(saturating_mul_u32(y, m as u32), y.saturating_mul(m as i64), "{y} {m}");
+                }
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn smlal_rows_equal_i128_prop(
+            a in proptest::array::uniform4(proptest::array::uniform4(proptest::prop_oneof![
+                proptest::num::i64::ANY,
+                -(1i64 << 62)..(1i64 << 62),
+                -(1i64 << 36)..(1i64 << 36),
+            ])),
+            b in proptest::array::uniform4(proptest::prop_oneof![
+                proptest::num::i32::ANY,
+                -(1i32 << 30)..=(1i32 << 30),
+                -(1i32 << 24)..(1i32 << 24),
+            ]),
+        ) {
+            let m = matrix(a);
+            proptest::prop_assert_eq!(mat_vec_shr16_smlal::<4>(&m, b), mat_vec_shr16_i128::<4>(&m, b));
+        }
+
+        #[test]
+        fn mul_shift_halves_equal_i128_prop(
+            y in proptest::num::i64::ANY,
+            m in 1u64..=(1u64 << 32),
+            s in -70i32..100,
+            round in proptest::bool::ANY,
+        ) {
+            proptest::prop_assert_eq!(mul_shift_halves(y, m, s, round), mul_shift_i128(y, m, s, round));
         }
     }
 }

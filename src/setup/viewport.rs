@@ -3,6 +3,7 @@
 
 use super::WindowVertex;
 use crate::math::fixed_point::SUBPIXEL_BITS;
+use crate::math::wide_mul::saturating_mul_u32;
 use crate::math::Reciprocal;
 use crate::target::{Depth, PixelRect};
 use crate::vertex::ClipVertex;
@@ -60,18 +61,21 @@ impl Viewport {
         let p = v.position;
         let w = p.w.to_bits().max(crate::math::wide::widen(crate::clip::W_MIN).to_bits());
         let r = Reciprocal::of(w as u64).unwrap_or(Reciprocal::ONE);
-        let half_w = self.rect.width() as i64 * (1 << (SUBPIXEL_BITS - 1)); // width/2 in sub-pixels
-        let half_h = self.rect.height() as i64 * (1 << (SUBPIXEL_BITS - 1));
+        // width/2 and height/2 in sub-pixels: at most 4096 * 128 (a
+        // PixelRect is at most MAX_TARGET_SIZE wide), so a u32.
+        let half_w = self.rect.width() * (1 << (SUBPIXEL_BITS - 1));
+        let half_h = self.rect.height() * (1 << (SUBPIXEL_BITS - 1));
         // x_ndc = x / w with 40 fractional bits (x and w are both 32.32),
-        // then x_ndc * width/2 in sub-pixels, rounded half to even.
-        let snap = |c: i64, half: i64| {
+        // then x_ndc * width/2 in sub-pixels (saturating), rounded half to
+        // even.
+        let snap = |c: i64, half: u32| {
             let ndc = r.mul_floor(c, NDC_BITS);
-            round_half_even(ndc.saturating_mul(half), NDC_BITS)
+            round_half_even(saturating_mul_u32(ndc, half), NDC_BITS)
         };
         let dx = snap(p.x.to_bits(), half_w);
         let dy = snap(p.y.to_bits(), half_h);
-        let cx = ((self.rect.x0() as i64) << SUBPIXEL_BITS) + half_w;
-        let cy = ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h;
+        let cx = ((self.rect.x0() as i64) << SUBPIXEL_BITS) + half_w as i64;
+        let cy = ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h as i64;
         let clamp = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
         let z = p.z.to_bits();
         let depth = match self.clip_space {
