@@ -3,6 +3,7 @@
 use crate::math::{DVec4, Fx, Vec4};
 use crate::setup::ClipSpace;
 use crate::Error;
+use core::ops::{Mul, Neg, Shl};
 
 /// Guard-band factor: x and y are clipped against `|x|, |y| <= 2 w`, twice
 /// the viewport's half-size around its centre.
@@ -133,19 +134,15 @@ impl ClipVolume {
     #[inline]
     #[must_use]
     pub fn outcode(&self, p: DVec4) -> Outcode {
-        let (x, y, z, w) = (p.x.to_bits() as i128, p.y.to_bits() as i128, p.z.to_bits() as i128, p.w.to_bits() as i128);
-        let g = GUARD_BAND as i128 * w;
-        let near = match self.space {
-            ClipSpace::NegOneToOne => z < -w,
-            ClipSpace::ZeroToOne => z < 0,
+        let (x, y, z, w) = (p.x.to_bits(), p.y.to_bits(), p.z.to_bits(), p.w.to_bits());
+        // With |w| <= 2^61, `G w` and `-w` fit an i64 (G <= 4); otherwise
+        // the same comparisons in i128.
+        const { assert!(GUARD_BAND > 0 && GUARD_BAND <= 4) };
+        let mut code = if (w >> 61).wrapping_add(1) as u64 <= 1 {
+            builtin_outcode(self.space, x, y, z, w)
+        } else {
+            builtin_outcode(self.space, x as i128, y as i128, z as i128, w as i128)
         };
-        let mut code = (w < (W_MIN.to_bits() as i128) << 16) as u16
-            | (near as u16) << 1
-            | ((z > w) as u16) << 2
-            | ((x < -g) as u16) << 3
-            | ((x > g) as u16) << 4
-            | ((y < -g) as u16) << 5
-            | ((y > g) as u16) << 6;
         for (k, u) in self.user.iter().enumerate() {
             if u.distance(p) < 0 {
                 code |= 1 << (BUILTIN_PLANES + k);
@@ -155,9 +152,31 @@ impl ClipVolume {
     }
 }
 
+/// The built-in planes' bits of [`ClipVolume::outcode`] for coordinates in
+/// an integer type wide enough that `G w` and `-w` do not overflow.
+#[inline(always)]
+fn builtin_outcode<T>(space: ClipSpace, x: T, y: T, z: T, w: T) -> u16
+where
+    T: Copy + Ord + Default + From<i32> + Neg<Output = T> + Mul<Output = T> + Shl<u32, Output = T>,
+{
+    let g = T::from(GUARD_BAND) * w;
+    let near = match space {
+        ClipSpace::NegOneToOne => z < -w,
+        ClipSpace::ZeroToOne => z < T::default(),
+    };
+    (w < T::from(W_MIN.to_bits()) << 16) as u16
+        | (near as u16) << 1
+        | ((z > w) as u16) << 2
+        | ((x < -g) as u16) << 3
+        | ((x > g) as u16) << 4
+        | ((y < -g) as u16) << 5
+        | ((y > g) as u16) << 6
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Fx64;
 
     fn p(x: f32, y: f32, z: f32, w: f32) -> DVec4 {
         DVec4::from_vec4(Vec4::from_f32(x, y, z, w))
@@ -184,6 +203,39 @@ mod tests {
             }
             // On-plane points are inside.
             assert_eq!(v.outcode(p(2.0, -2.0, 1.0, 1.0)).0 & 0x7F, 0);
+        }
+    }
+
+    #[test]
+    fn outcode_i64_path_equals_i128_at_extremes() {
+        let edge =
+            [0, 1, -1, i64::MAX, i64::MIN, 1 << 61, (1 << 61) - 1, -(1 << 61), -(1 << 61) - 1, 1 << 62, -(1 << 62)];
+        let mut s = 0x2468_ACE0u64;
+        let mut pick = |k: usize| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            match s % 3 {
+                0 => edge[(s >> 8) as usize % edge.len()],
+                1 => s as i64 >> (s >> 58),
+                _ => edge[k % edge.len()].wrapping_add((s >> 40) as i64 - (1 << 23)),
+            }
+        };
+        for space in [ClipSpace::NegOneToOne, ClipSpace::ZeroToOne] {
+            let v = ClipVolume::new(space);
+            for n in 0..50_000 {
+                let [x, y, z, w] = [pick(n), pick(n / 3), pick(n / 7), pick(n / 11)];
+                let q = DVec4::new(Fx64::from_bits(x), Fx64::from_bits(y), Fx64::from_bits(z), Fx64::from_bits(w));
+                let wide = builtin_outcode(space, x as i128, y as i128, z as i128, w as i128);
+                assert_eq!(v.outcode(q).0, wide, "{q:?}");
+                // x against 2w and y against -2w with x, y one step either side.
+                for d in [-1, 0, 1] {
+                    let e = DVec4::new(Fx64::from_bits(w.wrapping_mul(2).wrapping_add(d)), q.y, q.z, q.w);
+                    let (ex, ey, ez, ew) = (e.x.to_bits(), e.y.to_bits(), e.z.to_bits(), e.w.to_bits());
+                    let wide = builtin_outcode(space, ex as i128, ey as i128, ez as i128, ew as i128);
+                    assert_eq!(v.outcode(e).0, wide, "{e:?}");
+                }
+            }
         }
     }
 
