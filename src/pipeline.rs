@@ -69,7 +69,6 @@ struct Slot<const N: usize> {
     index: usize,
     clip: ClipVertex<N>,
     outcode: Outcode,
-    window: Option<WindowVertex<N>>,
 }
 
 /// A direct-mapped post-transform vertex cache of `S` entries, in caller
@@ -81,6 +80,10 @@ struct Slot<const N: usize> {
 #[derive(Clone, Debug)]
 pub struct VertexCache<const N: usize, const S: usize> {
     slots: [Slot<N>; S],
+    /// Each slot's vertex after the divide, projected on first use (a
+    /// separate array so that it can be filled while the clip vertices are
+    /// borrowed).
+    windows: [Option<WindowVertex<N>>; S],
 }
 
 impl<const N: usize, const S: usize> Default for VertexCache<N, S> {
@@ -94,20 +97,41 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         index: usize::MAX,
         clip: ClipVertex { position: crate::math::DVec4::ZERO, varyings: [Fx::ZERO; N] },
         outcode: Outcode::INSIDE,
-        window: None,
     };
 
     /// An empty cache. `S` must be at least 1 (checked at compile time).
     #[must_use]
     pub const fn new() -> Self {
         const { assert!(S > 0, "a VertexCache needs at least one slot") };
-        Self { slots: [Self::EMPTY; S] }
+        Self { slots: [Self::EMPTY; S], windows: [None; S] }
     }
 
     fn clear(&mut self) {
         for s in &mut self.slots {
             s.index = usize::MAX;
         }
+    }
+
+    /// Makes slot `k = i % S` hold vertex `i` (shading it on a miss) and
+    /// returns `k`.
+    #[inline(always)]
+    fn fill<VS: VertexShader<N>>(
+        &mut self,
+        i: usize,
+        input: &VS::Input,
+        shader: &VS,
+        volume: &ClipVolume,
+        stats: &mut DrawStats,
+    ) -> usize {
+        let k = i % S;
+        let s = &mut self.slots[k];
+        if s.index != i {
+            let clip = shader.shade(input);
+            stats.vertices_shaded += 1;
+            *s = Slot { index: i, clip, outcode: volume.outcode(clip.position) };
+            self.windows[k] = None;
+        }
+        k
     }
 
     fn slot<VS: VertexShader<N>>(
@@ -117,15 +141,22 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         shader: &VS,
         volume: &ClipVolume,
         stats: &mut DrawStats,
-    ) -> &mut Slot<N> {
-        let k = i % S;
-        let s = &mut self.slots[k];
-        if s.index != i {
-            let clip = shader.shade(input);
-            stats.vertices_shaded += 1;
-            *s = Slot { index: i, clip, outcode: volume.outcode(clip.position), window: None };
-        }
-        s
+    ) -> &Slot<N> {
+        let k = self.fill(i, input, shader, volume, stats);
+        &self.slots[k]
+    }
+
+    /// The window vertex of slot `k < S`, projected by `project` on first
+    /// use. Takes the two arrays apart so the caller may keep borrowing
+    /// the clip vertices.
+    #[inline(always)]
+    fn window_of(
+        slots: &[Slot<N>; S],
+        windows: &mut [Option<WindowVertex<N>>; S],
+        k: usize,
+        project: impl FnOnce(&ClipVertex<N>) -> WindowVertex<N>,
+    ) -> WindowVertex<N> {
+        *windows[k].get_or_insert_with(|| project(&slots[k].clip))
     }
 }
 
@@ -400,7 +431,45 @@ impl<VS, FS> Pipeline<VS, FS> {
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
     {
-        let mut cv = [cache.slots[0].clip; 3];
+        let ks = idx.map(|i| i % S);
+        if ks[0] == ks[1] || ks[1] == ks[2] || ks[0] == ks[2] {
+            // Two vertices share a slot: one may evict the other mid-way.
+            self.triangle_sharing_slots(vertices, idx, cache, vp, clip, extent, stats, emit);
+            return;
+        }
+        // Each vertex has a slot of its own for the whole triangle.
+        for i in idx {
+            cache.fill(i, &vertices[i], &self.vertex, &self.volume, stats);
+        }
+        let VertexCache { slots, windows } = cache;
+        let s = ks.map(|k| &slots[k]);
+        let codes = s.map(|s| s.outcode.0);
+        let window =
+            |k: usize, _: &mut DrawStats| VertexCache::window_of(slots, windows, ks[k], |c| self.window_vertex(vp, c));
+        self.assemble(s.map(|s| &s.clip), codes, window, vp, clip, extent, stats, emit);
+    }
+
+    /// [`triangle`](Self::triangle) when two of its vertices map to the same
+    /// cache slot: the clip vertices are copied out first, and a vertex
+    /// evicted by another one of the triangle is shaded again when it is
+    /// projected.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn triangle_sharing_slots<const N: usize, const S: usize>(
+        &self,
+        vertices: &[VS::Input],
+        idx: [usize; 3],
+        cache: &mut VertexCache<N, S>,
+        vp: &Viewport,
+        clip: &PixelRect,
+        extent: SampleExtent,
+        stats: &mut DrawStats,
+        emit: &mut impl FnMut(&TriangleSetup<N>),
+    ) where
+        VS: VertexShader<N>,
+        FS: FragmentShader<N>,
+    {
+        let mut cv = [VertexCache::<N, S>::EMPTY.clip; 3];
         let mut codes = [0u16; 3];
         for k in 0..3 {
             let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
@@ -408,10 +477,10 @@ impl<VS, FS> Pipeline<VS, FS> {
             codes[k] = s.outcode.0;
         }
         let window = |k: usize, stats: &mut DrawStats| {
-            let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
-            *s.window.get_or_insert_with(|| self.window_vertex(vp, &s.clip))
+            let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
+            VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c| self.window_vertex(vp, c))
         };
-        self.assemble(cv, codes, window, vp, clip, extent, stats, emit);
+        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, extent, stats, emit);
     }
 
     /// A triangle whose vertices are used once (a non-indexed list): no
@@ -432,7 +501,8 @@ impl<VS, FS> Pipeline<VS, FS> {
         let cv = input.map(|v| self.vertex.shade(v));
         stats.vertices_shaded += 3;
         let codes = cv.map(|v| self.volume.outcode(v.position).0);
-        self.assemble(cv, codes, |k, _: &mut DrawStats| self.window_vertex(vp, &cv[k]), vp, clip, extent, stats, emit);
+        let window = |k: usize, _: &mut DrawStats| self.window_vertex(vp, &cv[k % 3]);
+        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, extent, stats, emit);
     }
 
     /// Trivial rejection, clipping when needed, projection and setup of one
@@ -440,7 +510,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     #[allow(clippy::too_many_arguments)]
     fn assemble<const N: usize>(
         &self,
-        cv: [ClipVertex<N>; 3],
+        cv: [&ClipVertex<N>; 3],
         codes: [u16; 3],
         mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
         vp: &Viewport,
@@ -466,7 +536,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             return;
         }
         stats.clipped += 1;
-        let mut poly = ClipPolygon::triangle(cv[0], cv[1], cv[2]);
+        let mut poly = ClipPolygon::triangle(*cv[0], *cv[1], *cv[2]);
         poly.clip(&self.volume, crossing);
         let pv = poly.vertices();
         if pv.len() < 3 {
