@@ -5,7 +5,9 @@
 # in one piece from the same fixel code (cargo run --example bench_frames).
 # Each machine runs every image in IMAGES (cargo bins: fixel-firmware draws
 # fill, gouraud-mesh and many-small; fixel-textured the two textured scenes,
-# a separate image because all five do not fit the micro:bit's 256 KiB).
+# a separate image because all five do not fit the micro:bit's 256 KiB;
+# e3d-firmware is the peer embedded-3dgfx 0.7 drawing the scenes it can, its
+# frames checked for size only and its counts listed beside fixel's).
 # Reports .text/.rodata/.data/.bss, RAM used and instructions per frame per
 # scene, and ends with "N passed, N failed" (", N skipped" when tools are
 # missing).
@@ -29,7 +31,7 @@ export CARGO_TARGET_DIR="${FW_TARGET_DIR:-$HERE/target}"
 OUT="$CARGO_TARGET_DIR/frames"
 W=160; H=120
 # The firmware images (cargo bins); peers' images are named after them.
-IMAGES="${IMAGES:-fixel-firmware fixel-textured}"
+IMAGES="${IMAGES:-fixel-firmware fixel-textured e3d-firmware}"
 renderer_of() { case "$1" in fixel-*) echo fixel ;; *) echo "${1%%-*}" ;; esac; }
 pass=0; fail=0; skip=0
 ok()   { pass=$((pass+1)); echo "PASS  $*"; }
@@ -100,6 +102,8 @@ for m in $MACHINES; do
       [ -n "$line" ] || continue
       scene=$(sed -n 's/^scene=\([^ ]*\) .*/\1/p' <<<"$line")
       grep -q FAILED <<<"$line" && { ko "$m $image $scene: $line"; continue; }
+      # A scene the peer cannot draw: a table row saying so, nothing to check.
+      grep -q ' unsupported' <<<"$line" && { summary+=("$m $scene $renderer - - - - - unsupported"); continue; }
       if [ "$renderer" = fixel ]; then
         ref="$OUT/host/$scene.bin"; frame="$run/$scene-$m.bin"
         if [ ! -f "$frame" ]; then ko "$m $scene: no frame written"

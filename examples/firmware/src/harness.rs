@@ -62,6 +62,30 @@ impl From<Error> for Failure {
     }
 }
 
+/// Creates `<renderer><scene>-<machine>.bin` on the host (`renderer` is
+/// empty for fixel, `"<peer>-"` for a peer: the names `run.sh` expects).
+pub fn frame_file(renderer: &str, scene: &str) -> Result<HostFile, Failure> {
+    let mut file_name = [0u8; 48];
+    let parts = [renderer.as_bytes(), scene.as_bytes(), b"-", MACHINE.as_bytes(), b".bin\0"];
+    let mut n = 0;
+    for p in parts {
+        file_name.get_mut(n..n + p.len()).ok_or(Failure::HostFile)?.copy_from_slice(p);
+        n += p.len();
+    }
+    HostFile::create(&file_name[..n]).map_err(|_| Failure::HostFile)
+}
+
+/// Appends one frame row (at most [`W`] pixels), Rgb565 little-endian.
+pub fn write_row(file: &mut HostFile, row: &[Rgb565]) -> Result<(), Failure> {
+    let mut bytes = [0u8; 2 * W as usize];
+    let mut n = 0;
+    for (b, p) in bytes.chunks_exact_mut(2).zip(row) {
+        b.copy_from_slice(&p.into_storage().to_le_bytes());
+        n += 2;
+    }
+    file.write_all(&bytes[..n]).map_err(|_| Failure::HostFile)
+}
+
 /// One scene into `<scene>-<machine>.bin`, band by band. Not inlined, so
 /// each scene's locals (list, vertex cache, batches) share the stack with
 /// the next scene's instead of adding up in `main`'s frame.
@@ -77,15 +101,7 @@ where
     FS: FragmentShader<N> + Clone + PartialEq,
     Rgb565: Merge<FS::Color>,
 {
-    // "<scene>-<machine>.bin\0"
-    let mut file_name = [0u8; 40];
-    let parts = [name.as_bytes(), b"-", MACHINE.as_bytes(), b".bin\0"];
-    let mut n = 0;
-    for p in parts {
-        file_name.get_mut(n..n + p.len()).ok_or(Failure::HostFile)?.copy_from_slice(p);
-        n += p.len();
-    }
-    let mut file = HostFile::create(&file_name[..n]).map_err(|_| Failure::HostFile)?;
+    let mut file = frame_file("", name)?;
 
     let frame = fixel::target::PixelRect::new(0, 0, W as i32, H as i32)?;
     let mut storage = [ListedTriangle::<N>::EMPTY; LIST_TRIANGLES];
@@ -95,12 +111,8 @@ where
     let stats =
         BandRenderer::new(color.len() as u32 / W, MODE).render(&mut list, color, depth, clear, &mut scene, |band| {
             meter.end(); // writing the band is not rendering
-            let mut row_bytes = [0u8; 2 * W as usize];
             for y in band.color.rect().y0()..band.color.rect().y1() {
-                for (b, p) in row_bytes.chunks_exact_mut(2).zip(band.color.row(y).unwrap_or(&[])) {
-                    b.copy_from_slice(&p.into_storage().to_le_bytes());
-                }
-                file.write_all(&row_bytes).map_err(|_| Failure::HostFile)?;
+                write_row(&mut file, band.color.row(y).unwrap_or(&[]))?;
             }
             meter.begin();
             Ok::<(), Failure>(())
