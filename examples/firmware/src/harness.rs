@@ -24,6 +24,10 @@ pub const H: u32 = 120;
 pub mod config {
     /// Rows per band.
     pub const BAND_ROWS: u32 = 8;
+    /// Rows per band of the textured scenes: the 8-row band leaves too
+    /// little of the 16 KiB for the stack of fixel's 6-varying pipeline
+    /// (136 bytes measured), so 6 rows (peers use the same, for equal bands).
+    pub const TEXTURED_BAND_ROWS: u32 = 6;
     /// Display list capacity (triangles).
     pub const LIST_TRIANGLES: usize = 0;
     /// How the frame is banded.
@@ -36,6 +40,8 @@ pub mod config {
 pub mod config {
     /// Rows per band.
     pub const BAND_ROWS: u32 = 16;
+    /// Rows per band of the textured scenes.
+    pub const TEXTURED_BAND_ROWS: u32 = BAND_ROWS;
     /// Display list capacity (triangles).
     pub const LIST_TRIANGLES: usize = 640;
     /// How the frame is banded.
@@ -43,7 +49,7 @@ pub mod config {
     /// Vertex cache slots for the sphere.
     pub const CACHE: usize = 40;
 }
-pub use config::{BAND_ROWS, CACHE, LIST_TRIANGLES, MODE};
+pub use config::{BAND_ROWS, CACHE, LIST_TRIANGLES, MODE, TEXTURED_BAND_ROWS};
 
 /// Pixels in one band buffer.
 pub const BAND_PIXELS: usize = (W * BAND_ROWS) as usize;

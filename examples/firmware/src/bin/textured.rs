@@ -17,12 +17,8 @@ use fixel_firmware::harness::{self, report, run, Failure, CACHE, H, W};
 use fixel_firmware::meter::Meter;
 use panic_semihosting as _;
 
-/// Rows per band: the M0's 8-row band leaves too little of its 16 KiB for
-/// the stack of the 6-varying pipeline (136 bytes measured), so 6 rows there.
-#[cfg(fw_m0)]
-const ROWS: u32 = 6;
-#[cfg(not(fw_m0))]
-const ROWS: u32 = harness::BAND_ROWS;
+/// Rows per band (6 on the M0: see `harness::config`).
+const ROWS: u32 = harness::TEXTURED_BAND_ROWS;
 const BAND_PIXELS: usize = (W * ROWS) as usize;
 
 #[entry]

@@ -25,12 +25,13 @@ use cortex_m_semihosting::hprintln;
 use embedded_3dgfx::pipeline::rasterize::texture::TextureManager;
 use embedded_3dgfx::{ZDepth, Z_MAX_VALUE};
 use embedded_graphics_core::pixelcolor::Rgb565;
-use fixel_firmware::harness::{self, report, BAND_PIXELS, BAND_ROWS, H, MACHINE, W};
+use fixel_firmware::harness::{self, report, BAND_PIXELS, BAND_ROWS, H, MACHINE, TEXTURED_BAND_ROWS, W};
 use fixel_firmware::meter::Meter;
 use panic_semihosting as _;
 use scene::Scene;
 
 const _: () = assert!(scene::FRAME.0 == W && scene::FRAME.1 == H, "build.rs FRAME != harness frame");
+const _: () = assert!(TEXTURED_BAND_ROWS <= BAND_ROWS, "the textured band must fit the band buffer");
 
 #[entry]
 fn main() -> ! {
@@ -45,7 +46,10 @@ fn main() -> ! {
     let mut failed = false;
     for scene in Scene::ALL {
         let mut meter = Meter::default();
-        let result = bands::run(scene, &mut color, &mut depth, &textures, texture_id, &mut meter);
+        // fixel's band height for the scene, so both redraw as often.
+        let rows = if scene == Scene::TexturedNearest { TEXTURED_BAND_ROWS } else { BAND_ROWS };
+        let n = (rows * W) as usize;
+        let result = bands::run(scene, &mut color[..n], &mut depth[..n], &textures, texture_id, &mut meter);
         failed |= !report(scene.name(), result, &meter);
     }
     hprintln!("scene=textured-bilinear machine={} unsupported (embedded-3dgfx samples nearest only)", MACHINE);
