@@ -24,6 +24,10 @@ pub const H: u32 = 120;
 pub mod config {
     /// Rows per band.
     pub const BAND_ROWS: u32 = 8;
+    /// Rows per band of the textured scenes: the 8-row band leaves too
+    /// little of the 16 KiB for the stack of fixel's 6-varying pipeline
+    /// (136 bytes measured), so 6 rows (peers use the same, for equal bands).
+    pub const TEXTURED_BAND_ROWS: u32 = 6;
     /// Display list capacity (triangles).
     pub const LIST_TRIANGLES: usize = 0;
     /// How the frame is banded.
@@ -36,6 +40,8 @@ pub mod config {
 pub mod config {
     /// Rows per band.
     pub const BAND_ROWS: u32 = 16;
+    /// Rows per band of the textured scenes.
+    pub const TEXTURED_BAND_ROWS: u32 = BAND_ROWS;
     /// Display list capacity (triangles).
     pub const LIST_TRIANGLES: usize = 640;
     /// How the frame is banded.
@@ -43,7 +49,7 @@ pub mod config {
     /// Vertex cache slots for the sphere.
     pub const CACHE: usize = 40;
 }
-pub use config::{BAND_ROWS, CACHE, LIST_TRIANGLES, MODE};
+pub use config::{BAND_ROWS, CACHE, LIST_TRIANGLES, MODE, TEXTURED_BAND_ROWS};
 
 /// Pixels in one band buffer.
 pub const BAND_PIXELS: usize = (W * BAND_ROWS) as usize;
@@ -62,6 +68,30 @@ impl From<Error> for Failure {
     }
 }
 
+/// Creates `<renderer><scene>-<machine>.bin` on the host (`renderer` is
+/// empty for fixel, `"<peer>-"` for a peer: the names `run.sh` expects).
+pub fn frame_file(renderer: &str, scene: &str) -> Result<HostFile, Failure> {
+    let mut file_name = [0u8; 48];
+    let parts = [renderer.as_bytes(), scene.as_bytes(), b"-", MACHINE.as_bytes(), b".bin\0"];
+    let mut n = 0;
+    for p in parts {
+        file_name.get_mut(n..n + p.len()).ok_or(Failure::HostFile)?.copy_from_slice(p);
+        n += p.len();
+    }
+    HostFile::create(&file_name[..n]).map_err(|_| Failure::HostFile)
+}
+
+/// Appends one frame row (at most [`W`] pixels), Rgb565 little-endian.
+pub fn write_row(file: &mut HostFile, row: &[Rgb565]) -> Result<(), Failure> {
+    let mut bytes = [0u8; 2 * W as usize];
+    let mut n = 0;
+    for (b, p) in bytes.chunks_exact_mut(2).zip(row) {
+        b.copy_from_slice(&p.into_storage().to_le_bytes());
+        n += 2;
+    }
+    file.write_all(&bytes[..n]).map_err(|_| Failure::HostFile)
+}
+
 /// One scene into `<scene>-<machine>.bin`, band by band. Not inlined, so
 /// each scene's locals (list, vertex cache, batches) share the stack with
 /// the next scene's instead of adding up in `main`'s frame.
@@ -77,15 +107,7 @@ where
     FS: FragmentShader<N> + Clone + PartialEq,
     Rgb565: Merge<FS::Color>,
 {
-    // "<scene>-<machine>.bin\0"
-    let mut file_name = [0u8; 40];
-    let parts = [name.as_bytes(), b"-", MACHINE.as_bytes(), b".bin\0"];
-    let mut n = 0;
-    for p in parts {
-        file_name.get_mut(n..n + p.len()).ok_or(Failure::HostFile)?.copy_from_slice(p);
-        n += p.len();
-    }
-    let mut file = HostFile::create(&file_name[..n]).map_err(|_| Failure::HostFile)?;
+    let mut file = frame_file("", name)?;
 
     let frame = fixel::target::PixelRect::new(0, 0, W as i32, H as i32)?;
     let mut storage = [ListedTriangle::<N>::EMPTY; LIST_TRIANGLES];
@@ -95,12 +117,8 @@ where
     let stats =
         BandRenderer::new(color.len() as u32 / W, MODE).render(&mut list, color, depth, clear, &mut scene, |band| {
             meter.end(); // writing the band is not rendering
-            let mut row_bytes = [0u8; 2 * W as usize];
             for y in band.color.rect().y0()..band.color.rect().y1() {
-                for (b, p) in row_bytes.chunks_exact_mut(2).zip(band.color.row(y).unwrap_or(&[])) {
-                    b.copy_from_slice(&p.into_storage().to_le_bytes());
-                }
-                file.write_all(&row_bytes).map_err(|_| Failure::HostFile)?;
+                write_row(&mut file, band.color.row(y).unwrap_or(&[]))?;
             }
             meter.begin();
             Ok::<(), Failure>(())

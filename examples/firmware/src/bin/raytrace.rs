@@ -64,7 +64,9 @@ fn main() -> ! {
     meter::paint_stack();
     let Some(mut cp) = cortex_m::Peripherals::take() else {
         debug::exit(debug::EXIT_FAILURE);
-        loop {}
+        loop {
+            cortex_m::asm::wfi();
+        }
     };
     meter::start_systick(&mut cp.SYST);
     match trace() {
