@@ -39,11 +39,12 @@
 //! Memory on a 320 x 240 frame: the output colour buffer (150 KiB in
 //! Rgb565, the input must stay intact while it is read) and the tile
 //! maxima, [`DepthOfField::tile_len`] `u16`s (2.4 KiB); the CoC is
-//! recomputed from depth, not stored. The convolution filters of the
-//! anti-aliasing work use a fixed kernel; this gather's window changes
-//! per pixel, so it is its own loop (channel access should move to the
-//! anti-aliasing module's `PixelChannels` once both are in one tree, for
-//! rounding at the format's own depth).
+//! recomputed from depth, not stored. The anti-aliasing module's
+//! convolution filters use a fixed kernel; this gather's window changes
+//! per pixel, so it is its own loop. It averages in 8-bit channels
+//! (`FromColor<Rgba8888>`); reading through
+//! [`PixelChannels`](crate::antialias::PixelChannels) would round at the
+//! format's own depth instead (not done yet).
 
 use super::tile_max::{tile_count, TileMax};
 use crate::color::{FromColor, Rgba8888};

@@ -29,6 +29,20 @@
 //! Hit points are accurate to about `t 2^-15` and secondary rays are offset
 //! to clear that; see [`range`] for the derivation.
 //!
+//! # Measured
+//! The Whitted scene at 160 x 120 (45,315 rays, 17,655 of them shadow
+//! rays) as Cortex-M firmware (`examples/firmware/src/bin/raytrace.rs`,
+//! exact counts under QEMU): 12,876 instructions per ray on a Cortex-M4,
+//! 31,760 on a Cortex-M0, 10.7 KB of stack; the frame hashes to
+//! `ac262254c9cdfb6f` on the host, the M4 and the M0. On the host
+//! (`cargo run --release --example raytrace`, a loaded machine, so the
+//! times are rough): the Whitted scene at 1.7 Mrays/s, 3.0 intersection
+//! tests per ray; a 4,096-triangle torus on a plane tests 4,017 items per
+//! ray by brute force (2.95 s per frame), 4.5 with the uniform grid
+//! (49 ms) and 4.4 with the octree (59 ms). Per-triangle bounding boxes
+//! alone (1.9 primitive tests per ray, box tests not counted) are slower
+//! than brute force (4.0 s): a box per triangle only moves the work.
+//!
 //! # Example
 //! ```
 //! use fixel::color::{Rgb888, RgbColor, RgbFx};

@@ -22,11 +22,11 @@
 //! [`ink_edges`] writes an ink colour into a colour buffer wherever the
 //! strength passes a threshold: no memory besides the buffers already
 //! there, composable after any pass. These stencils read values through a
-//! function rather than a fixed kernel over pixel channels; once the
-//! anti-aliasing module's `Kernel`/`PixelChannels` are in the same tree,
-//! the channel access (`depth_value`, `normal_value`) is what should move
-//! onto `PixelChannels` (it already covers `u16` depth), keeping these
-//! signed, unclamped stencils, which its clamping kernels do not provide.
+//! function rather than a fixed kernel over pixel channels: they are
+//! signed and unclamped, which the anti-aliasing module's clamping
+//! [`Kernel`](crate::antialias::Kernel)s do not provide. (Their channel
+//! access, `depth_value` and `normal_value`, could share
+//! [`PixelChannels`](crate::antialias::PixelChannels); not done yet.)
 
 use crate::color::{unorm8, Rgb888, RgbColor};
 use crate::fragment::{Fragment, FragmentShader};
