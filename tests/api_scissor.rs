@@ -8,8 +8,11 @@ use fixel::raster::{draw_line, draw_point, draw_triangle};
 const W: u32 = 24;
 const H: u32 = 18;
 
+/// One way of drawing into a framebuffer under a state.
+type Draw<'d> = &'d dyn Fn(&mut Framebuffer<'_, u8, u16>, &RasterState);
+
 /// The pixels `draw` writes (1) into a cleared buffer under `state`.
-fn written(state: &RasterState, draw: impl Fn(&mut Framebuffer<'_, u8, u16>, &RasterState)) -> Vec<u8> {
+fn written(state: &RasterState, draw: Draw<'_>) -> Vec<u8> {
     let mut color = vec![0u8; (W * H) as usize];
     let mut fb = Framebuffer::color_only(ColorBuffer::new(&mut color, W, H).unwrap());
     draw(&mut fb, state);
@@ -19,7 +22,7 @@ fn written(state: &RasterState, draw: impl Fn(&mut Framebuffer<'_, u8, u16>, &Ra
 #[test]
 fn only_pixels_inside_the_scissor_are_written() {
     let px = |x: i32, y: i32| WindowVertex::<0>::new(x * 256 + 37, y * 256 + 91, Depth(1 << 31), []);
-    let draws: [(&str, &dyn Fn(&mut Framebuffer<'_, u8, u16>, &RasterState)); 4] = [
+    let draws: [(&str, Draw<'_>); 4] = [
         ("triangle", &|fb, s| {
             draw_triangle(fb, [px(-3, -2), px(27, 4), px(5, 21)], &SolidColor(1u8), s);
         }),
