@@ -5,10 +5,13 @@
 //! - `geometry_stl_goblet`: tests/data/goblet.stl loaded, welded, Gouraud;
 //! - `geometry_coons_terrain`: a terrain grid as Coons patches (lecture 13);
 //! - `geometry_bezier_construction`: a Bezier curve, its control polygon and
-//!   de Casteljau's construction at mu = 0.6 (lecture 12's figure).
+//!   de Casteljau's construction at mu = 0.6 (lecture 12's figure);
+//! - `geometry_bezier_smooth`: the same drawing with anti-aliased (Wu) line
+//!   strips through the same pipeline.
 
 mod common;
 
+use fixel::antialias::line::{self as aa_line, LineStyle};
 use fixel::geometry::curves::{sample, Bezier};
 use fixel::geometry::load::{build_mesh, MeshMemory, Stl, STL_WELD};
 use fixel::geometry::primitives::{teapot, teapot_size};
@@ -169,8 +172,11 @@ impl VertexShader<3> for Flat {
     }
 }
 
-#[test]
-fn bezier_curve_with_de_casteljau_construction() {
+/// The Bezier curve of the notes with its control polygon and the de
+/// Casteljau construction at mu = 0.6, every line strip drawn in `style`
+/// (aliased: the pipeline's Bresenham lines; otherwise anti-aliased lines
+/// through the same pipeline). Returns the image and the curve's pixels.
+fn bezier_drawing(style: LineStyle) -> (Vec<Rgb888>, u32) {
     let control = [[1.0, 1.0], [2.0, 4.0], [6.0, 4.5], [7.0, 1.5]].map(|[x, y]| Vec3::from_f32(x, y, 0.0));
     let curve = Bezier::new(&control).unwrap();
     let mut pixels = vec![Rgb888::new(0x20, 0x20, 0x20); (W * H) as usize];
@@ -178,7 +184,10 @@ fn bezier_curve_with_de_casteljau_construction() {
     let mvp = Mat4::try_orthographic_rh_gl(fx(0.0), fx(8.0), fx(0.0), fx(6.0), fx(-1.0), fx(1.0)).unwrap();
     let strip = |points: &[Vec3], rgb: [f32; 3], fb: &mut Framebuffer<'_, Rgb888, u16>| {
         let p = Pipeline::new(Flat { mvp, color: rgb.map(fx) }, VertexColor::<Rgb888>::new());
-        p.draw_lines(fb, points, LineTopology::LineStrip).unwrap().fragments
+        match style {
+            LineStyle::Aliased => p.draw_lines(fb, points, LineTopology::LineStrip).unwrap().fragments,
+            _ => aa_line::draw_lines(&p, fb, points, LineTopology::LineStrip, style).unwrap().fragments,
+        }
     };
     let mark = |p: Vec3| {
         let d = fx(0.08);
@@ -208,8 +217,26 @@ fn bezier_curve_with_de_casteljau_construction() {
     let mut pts = [Vec3::ZERO; 65];
     let n = sample(&curve, 64, &mut pts).unwrap();
     let curve_fragments = strip(&pts[..n], [1.0, 0.85, 0.2], &mut fb);
-    assert!(curve_fragments > 150, "{curve_fragments}");
     assert_eq!(levels[3][0], curve.bernstein(mu));
     strip(&mark(levels[3][0]), [1.0, 0.25, 0.2], &mut fb);
+    drop(fb);
+    (pixels, curve_fragments)
+}
+
+#[test]
+fn bezier_curve_with_de_casteljau_construction() {
+    let (pixels, curve_fragments) = bezier_drawing(LineStyle::Aliased);
+    assert!(curve_fragments > 150, "{curve_fragments}");
     common::check_golden("geometry_bezier_construction", W, H, &common::to_rgba(&pixels));
+}
+
+/// The same drawing with anti-aliased (Wu) line strips: the curve covers
+/// more pixels, most of them partly.
+#[test]
+fn bezier_curve_drawn_anti_aliased() {
+    let (aliased, aliased_fragments) = bezier_drawing(LineStyle::Aliased);
+    let (pixels, curve_fragments) = bezier_drawing(LineStyle::Smooth);
+    assert!(curve_fragments > aliased_fragments + aliased_fragments / 2, "{curve_fragments} vs {aliased_fragments}");
+    assert_ne!(pixels, aliased);
+    common::check_golden("geometry_bezier_smooth", W, H, &common::to_rgba(&pixels));
 }
