@@ -219,7 +219,6 @@ fn bezier_drawing(style: LineStyle) -> (Vec<Rgb888>, u32) {
     let curve_fragments = strip(&pts[..n], [1.0, 0.85, 0.2], &mut fb);
     assert_eq!(levels[3][0], curve.bernstein(mu));
     strip(&mark(levels[3][0]), [1.0, 0.25, 0.2], &mut fb);
-    drop(fb);
     (pixels, curve_fragments)
 }
 
