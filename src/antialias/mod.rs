@@ -61,23 +61,30 @@
 //! only interior pixels), Rgb565 with `u16` depth, time for clearing,
 //! drawing and resolving relative to drawing into a plain
 //! [`Framebuffer`](crate::target::Framebuffer). Host: x86-64, 320 x 240,
-//! median of 21 runs of 10 frames (`cargo run --release --example aa_cost`;
-//! the plain frame takes 0.68 ms and 1.14 ms). Cortex-M4: exact instruction
-//! counts under QEMU (mps2-an386), 160 x 120 in bands of 8 rows from a
-//! display list against the plain whole frame (8.8 M and 6.4 M
-//! instructions), so the M4 figures include the banding's own cost, the
-//! "none" row.
+//! median of 15 runs of 20 frames (`cargo run --release --example
+//! aa_cost`; the plain frame takes 0.43 ms and 0.25 ms). Cortex-M4: exact
+//! instruction counts under QEMU (mps2-an386), 160 x 120 in bands of 8 rows
+//! from a display list against the plain whole frame, measured before the
+//! single-sample span loop's last speed-ups (so against a slower plain
+//! frame: 8.8 M and 6.4 M instructions then); they include the banding's
+//! own cost, the "none" row.
 //!
 //! | mode | host, mesh | host, fill | M4, mesh | M4, fill | shader calls (mesh, 320 x 240) |
 //! |---|---|---|---|---|---|
-//! | none (this target) | 1.01 | 1.00 | 1.18 (banded) | 1.03 | 25,709 |
-//! | post-filter 3 x 3 | 1.97 | 1.58 | 1.73 | 1.78 | 25,709 |
-//! | SSAA 2 x 2, box | 4.0 | 4.3 | 3.51 | 4.39 | 102,914 |
-//! | SSAA 2 x 2, weighted or tent | 6.3 | 5.7 | | | 102,914 |
-//! | SSAA 4 x 4, box | 15 | 17 | | | 411,628 |
-//! | SSAA 4 x 4, tent | 24 | 22 | | | 411,628 |
-//! | MSAA 4x | 3.5 | 1.9 | 2.74 | 2.30 | 32,072 |
-//! | MSAA 8x | 5.3 | 2.7 | | | 34,440 |
+//! | none (this target) | 0.99 | 1.00 | 1.18 (banded) | 1.03 | 25,709 |
+//! | post-filter 3 x 3 | 2.5 | 3.7 | 1.73 | 1.78 | 25,709 |
+//! | SSAA 2 x 2, box | 4.3 | 5.4 | 3.51 | 4.39 | 102,914 |
+//! | SSAA 2 x 2, weighted or tent | 8.1 | 12 | | | 102,914 |
+//! | SSAA 4 x 4, box | 15 | 20 | | | 411,628 |
+//! | SSAA 4 x 4, tent | 29 | 45 | | | 411,628 |
+//! | MSAA 4x | 4.9 | 6.6 | 2.74 | 2.30 | 32,072 |
+//! | MSAA 8x | 7.6 | 11 | | | 34,440 |
+//!
+//! The single-sample span loop has specialised fast paths that the
+//! multisample loop (one generic loop per interpolation mode, with four or
+//! eight depth tests and colour writes per pixel) does not, so MSAA's
+//! ratios grew as the plain frame got faster (they were 3.5 and 1.9 when
+//! both loops were generic).
 //!
 //! Multisampling shades once per pixel and triangle: interior pixels cost
 //! one shader call as without anti-aliasing (fill: 77,120 calls against
