@@ -106,7 +106,8 @@ impl EdgeWalk {
 ///   *scanned*: the three edge functions at the box's first pixel, then
 ///   stepped in `i32` along rows and columns, each row's span being the
 ///   run of pixels where all three are non-negative. For a triangle of a
-///   dozen pixels this is far cheaper than setting up three edge walks.
+///   dozen pixels this is cheaper than setting up three edge walks on a
+///   32-bit core (their start is two 64-bit divisions per edge).
 /// - larger ones are *walked* edge by edge (see the [module docs](self)),
 ///   visiting only covered pixels.
 #[derive(Clone, Debug)]
@@ -122,11 +123,17 @@ enum Traversal {
 }
 
 /// Largest vertex extent, in pixels, of a triangle whose spans are found
-/// by scanning its box (see [`Spans`]). Edge functions of such a triangle
-/// are below 2^30 in magnitude at every pixel centre of its box: with
-/// extents `w, h <= 2^14` sub-pixels, `|E| <= |A| (w + 256) + |B| (h + 256)
-/// <= 2 * 2^14 * (2^14 + 2^8) < 2^30`.
-pub const SCAN_EXTENT: i32 = 64;
+/// by scanning its box (see [`Spans`]).
+///
+/// Measured on the gouraud-mesh scene: on a Cortex-M4 at 160 x 120
+/// (triangles of about 12 pixels) scanning up to 12 pixels saves 7% of
+/// the frame's instructions against always walking, and larger limits
+/// save no more; on x86-64 at 320 x 240 the scan costs as much as the walk
+/// for small triangles and more for large ones (a 64-pixel limit was 12%
+/// slower), so the limit is kept small. Edge functions of such a triangle
+/// stay far inside `i32` over its box: with extents `w, h <= 2^12`
+/// sub-pixels, `|E| <= |A| (w + 256) + |B| (h + 256) < 2^26`.
+pub const SCAN_EXTENT: i32 = 12;
 
 /// The scan of a small triangle's box: edge values at the first pixel of
 /// row `j`, and their steps per column and per row.
@@ -423,8 +430,9 @@ mod tests {
         };
         let (mut scanned, mut walked) = (0, 0);
         for _ in 0..4000 {
-            // Extents around the threshold (64 pixels), anywhere in the clip.
-            let r = [4 * 256, 32 * 256, 48 * 256][(rnd(1) + 1) as usize];
+            // Extents below, around and above the threshold, anywhere in
+            // the clip.
+            let r = [2 * 256, SCAN_EXTENT * 128, SCAN_EXTENT * 256][(rnd(1) + 1) as usize];
             let (cx, cy) = (rnd(60 * 256), rnd(60 * 256));
             let p = [0; 3].map(|_| (cx + rnd(r), cy + rnd(r)));
             let Some(t) = setup(p, clip) else { continue };
