@@ -64,18 +64,41 @@ fn time(frames: u32, runs: usize, mut draw: impl FnMut() -> u32) -> (f64, u32) {
     (per_frame[runs / 2], fragments)
 }
 
+/// The benchmark sphere with `LitSphere`'s six varyings (Gouraud colour).
 fn sphere_draw<'t, FS: FragmentShader<6, Color = Rgba8888> + 't>(
     t: &'t mut Target,
     shader: FS,
     mode: Interpolation,
 ) -> impl FnMut() -> u32 + 't {
+    sphere_draw_with(t, sphere::LitSphere::new, shader, mode)
+}
+
+/// The benchmark sphere with `TexturedSphere`'s three varyings (`u, v, I`).
+fn textured_draw<'t, FS: FragmentShader<3, Color = Rgba8888> + 't>(
+    t: &'t mut Target,
+    shader: FS,
+    mode: Interpolation,
+) -> impl FnMut() -> u32 + 't {
+    sphere_draw_with(t, sphere::TexturedSphere::new, shader, mode)
+}
+
+fn sphere_draw_with<'t, VS, FS, const N: usize>(
+    t: &'t mut Target,
+    vertex: fn(u32, u32) -> VS,
+    shader: FS,
+    mode: Interpolation,
+) -> impl FnMut() -> u32 + 't
+where
+    VS: VertexShader<N, Input = fixel::geometry::MeshVertex> + 't,
+    FS: FragmentShader<N, Color = Rgba8888> + 't,
+{
     let state =
         RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(mode);
-    let p = Pipeline::new(sphere::LitSphere::new(t.w, t.h), shader).with_state(state);
+    let p = Pipeline::new(vertex(t.w, t.h), shader).with_state(state);
     move || {
         let mut fb = t.framebuffer();
         fb.clear(Rgba8888::opaque(0x20, 0x20, 0x20));
-        let mut cache = VertexCache::<6, 64>::new();
+        let mut cache = VertexCache::<N, 64>::new();
         p.draw_indexed_cached(&mut fb, &sphere::VERTICES, sphere::index_list(), Topology::TriangleList, &mut cache)
             .map_or(0, |s| s.fragments)
     }
@@ -151,11 +174,11 @@ fn once(scene: &str, frames: u32, texture: &MipChain<'_, Typed<Rgba8888>>) {
             (0..frames).for_each(|_| n = d());
         }
         "nearest" => {
-            let mut d = sphere_draw(&mut t, checker::sphere_shader(texture.clone(), Sampler::NEAREST), mode);
+            let mut d = textured_draw(&mut t, checker::sphere_shader(texture.clone(), Sampler::NEAREST), mode);
             (0..frames).for_each(|_| n = d());
         }
         "bilinear" => {
-            let mut d = sphere_draw(&mut t, checker::sphere_shader(texture.clone(), Sampler::BILINEAR), mode);
+            let mut d = textured_draw(&mut t, checker::sphere_shader(texture.clone(), Sampler::BILINEAR), mode);
             (0..frames).for_each(|_| n = d());
         }
         floor if floor.starts_with("floor-") => {
@@ -209,9 +232,9 @@ fn main() {
             };
             row("gouraud-mesh", time(frames, runs, sphere_draw(&mut t, VertexColor::<Rgba8888>::new(), mode)));
             let nearest = checker::sphere_shader(texture.clone(), Sampler::NEAREST);
-            row("textured-nearest", time(frames, runs, sphere_draw(&mut t, nearest, mode)));
+            row("textured-nearest", time(frames, runs, textured_draw(&mut t, nearest, mode)));
             let bilinear = checker::sphere_shader(texture.clone(), Sampler::BILINEAR);
-            row("textured-bilinear", time(frames, runs, sphere_draw(&mut t, bilinear, mode)));
+            row("textured-bilinear", time(frames, runs, textured_draw(&mut t, bilinear, mode)));
         }
     }
 

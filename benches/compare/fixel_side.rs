@@ -18,7 +18,7 @@ use std::cell::RefCell;
 use fixel::color::{FromUnitRgb, Merge};
 use fixel::math::Fx64;
 use fixel::prelude::*;
-use fixel::scenes::sphere::{self, LitSphere};
+use fixel::scenes::sphere::{self, LitSphere, TexturedSphere};
 use fixel::target::DepthFormat;
 
 use crate::harness::{Counts, Renderer};
@@ -72,7 +72,7 @@ impl Mesh {
 enum Draw<C: 'static> {
     Fill(Pipeline<PassThrough, VertexColor<C>>, [ClipVertex<3>; 4]),
     Gouraud(Pipeline<LitSphere, VertexColor<C>>, Mesh),
-    Textured(Box<Pipeline<LitSphere, TextureShader<'static, Typed<Rgba8888>>>>),
+    Textured(Box<Pipeline<TexturedSphere, TextureShader<'static, Typed<Rgba8888>>>>),
     ManySmall(Pipeline<PassThrough, SolidColor<C>>, Vec<ClipVertex<0>>),
 }
 
@@ -173,10 +173,10 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
                 Mesh::Standard,
             ),
             Scene::TexturedNearest => Draw::Textured(Box::new(
-                Pipeline::new(lit, checker_shader(TexturedScene::Nearest)).with_state(sphere_state()),
+                Pipeline::new(TexturedSphere(lit), checker_shader(TexturedScene::Nearest)).with_state(sphere_state()),
             )),
             Scene::TexturedBilinear => Draw::Textured(Box::new(
-                Pipeline::new(lit, checker_shader(TexturedScene::Bilinear)).with_state(sphere_state()),
+                Pipeline::new(TexturedSphere(lit), checker_shader(TexturedScene::Bilinear)).with_state(sphere_state()),
             )),
             Scene::ManySmall => {
                 let color = C::from_color(rgb(scenes::MANY_SMALL_RGB));
@@ -225,7 +225,7 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
                 let (v, i) = mesh.data();
                 p.draw_indexed_cached(&mut fb, v, i, list, c6)
             }
-            Draw::Textured(p) => p.draw_indexed_cached(&mut fb, verts, idx, list, c6),
+            Draw::Textured(p) => p.draw_indexed_cached(&mut fb, verts, idx, list, c3),
             Draw::ManySmall(p, tris) => p.draw(&mut fb, tris, list),
         };
         r.expect("fixel draw")

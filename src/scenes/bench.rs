@@ -178,7 +178,8 @@ where
 }
 
 /// A textured scene ([`TexturedScene`]): the lit sphere through
-/// [`LitSphere`](sphere::LitSphere) (`u, v` in varyings 3 and 4, `I` in 5),
+/// [`TexturedSphere`](sphere::TexturedSphere) (`u, v` in varyings 0 and 1,
+/// `I` in 2),
 /// back faces culled, perspective-correct interpolation, shaded by
 /// `shader` — normally [`checker::sphere_shader`](super::checker::sphere_shader)
 /// over the checker with the scene's [`sampler`](TexturedScene::sampler).
@@ -188,13 +189,13 @@ pub fn draw_textured_sphere<FS, S, const CACHE: usize>(
     width: u32,
     height: u32,
     shader: FS,
-    cache: &mut VertexCache<6, CACHE>,
+    cache: &mut VertexCache<3, CACHE>,
 ) -> Result<DrawStats, Error>
 where
-    FS: FragmentShader<6>,
-    S: DrawSink<FS, 6>,
+    FS: FragmentShader<3>,
+    S: DrawSink<FS, 3>,
 {
     let state = state(CullMode::Back).with_interpolation(Interpolation::Perspective);
-    let pipeline = Pipeline::new(sphere::LitSphere::new(width, height), shader).with_state(state);
+    let pipeline = Pipeline::new(sphere::TexturedSphere::new(width, height), shader).with_state(state);
     sink.draw_indexed_cached(&pipeline, &sphere::VERTICES, sphere::index_list(), Topology::TriangleList, cache)
 }

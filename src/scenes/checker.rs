@@ -4,8 +4,8 @@
 //! Texel `(x, y)` (row `y = floor(v * 256)`) is `(0xF0, 0xF0, 0xF0)` when
 //! `((x >> 4) ^ (y >> 4)) & 1 == 0`, else `(0x20, 0x40, 0xA0)`: 16-texel
 //! squares, repeat addressing. The fragment is `texel(u, v) * I` with the
-//! sphere's intensity `I` ([`LitSphere`](super::sphere::LitSphere): `u, v`
-//! in varyings 3 and 4, `I` in varying 5).
+//! sphere's intensity `I` ([`TexturedSphere`](super::sphere::TexturedSphere):
+//! `u, v` in varyings 0 and 1, `I` in varying 2).
 
 use crate::color::{FromColor, Rgba8888};
 use crate::shaders::{LitColor, TextureShader};
@@ -47,8 +47,8 @@ pub fn fill<C: FromColor<Rgba8888>>(out: &mut [C]) -> Result<(), Error> {
 /// The fragment shader of textured-nearest ([`Sampler::NEAREST`]) or
 /// textured-bilinear ([`Sampler::BILINEAR`]) over `texture`:
 /// `texel(u, v) * I` with `u, v` and `I` from
-/// [`LitSphere`](super::sphere::LitSphere)'s varyings.
+/// [`TexturedSphere`](super::sphere::TexturedSphere)'s varyings 0..3.
 #[must_use]
 pub fn sphere_shader<F: TexelFormat>(texture: MipChain<'_, F>, sampler: Sampler) -> TextureShader<'_, F> {
-    TextureShader::new(texture, sampler).with_uv(3).with_lit(LitColor::Intensity(5)).with_combine(Combine::Modulate)
+    TextureShader::new(texture, sampler).with_uv(0).with_lit(LitColor::Intensity(2)).with_combine(Combine::Modulate)
 }

@@ -180,6 +180,34 @@ impl VertexShader<6> for LitSphere {
     }
 }
 
+/// The textured scenes' vertex shader: [`LitSphere`]'s texture coordinates
+/// and intensity only, `u, v` in varyings 0..2 and `I` in varying 2 (the
+/// same values as `LitSphere`'s varyings 3..6, without the Gouraud colour a
+/// texture shader does not read: every varying is interpolated, so unused
+/// ones cost per pixel).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TexturedSphere(pub LitSphere);
+
+impl TexturedSphere {
+    /// The benchmark's shader for a `width x height` target.
+    #[must_use]
+    pub fn new(width: u32, height: u32) -> Self {
+        Self(LitSphere::new(width, height))
+    }
+}
+
+impl VertexShader<3> for TexturedSphere {
+    type Input = MeshVertex;
+
+    fn shade(&self, v: &MeshVertex) -> ClipVertex<3> {
+        let i = self.0.intensity(v.normal);
+        ClipVertex::new(
+            self.0.mvp.mul_vec4(Vec4::new(v.position.x, v.position.y, v.position.z, Fx::ONE)),
+            [v.uv.x, v.uv.y, i],
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

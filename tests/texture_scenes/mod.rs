@@ -178,19 +178,45 @@ pub fn checker(size: u32, square: u32, a: Rgba8888, b: Rgba8888) -> Vec<Rgba8888
 }
 
 /// The benchmark sphere (bench-scene notes: back-face culling, `LEQUAL`
-/// with writes, background 0x202020) drawn with `shader` in `mode`.
+/// with writes, background 0x202020) drawn with `shader` in `mode`,
+/// through `LitSphere` (six varyings: colour, `u, v`, `I`).
 pub fn bench_sphere<FS: FragmentShader<6, Color = Rgba8888>>(
     w: u32,
     h: u32,
     mode: Interpolation,
     shader: FS,
 ) -> (Frame, DrawStats) {
+    bench_sphere_with(fixel::scenes::sphere::LitSphere::new(w, h), w, h, mode, shader)
+}
+
+/// [`bench_sphere`] through `TexturedSphere` (three varyings: `u, v`, `I`),
+/// the textured scenes' vertex shader.
+pub fn textured_sphere<FS: FragmentShader<3, Color = Rgba8888>>(
+    w: u32,
+    h: u32,
+    mode: Interpolation,
+    shader: FS,
+) -> (Frame, DrawStats) {
+    bench_sphere_with(fixel::scenes::sphere::TexturedSphere::new(w, h), w, h, mode, shader)
+}
+
+fn bench_sphere_with<VS, FS, const N: usize>(
+    vertex: VS,
+    w: u32,
+    h: u32,
+    mode: Interpolation,
+    shader: FS,
+) -> (Frame, DrawStats)
+where
+    VS: VertexShader<N, Input = fixel::geometry::MeshVertex>,
+    FS: FragmentShader<N, Color = Rgba8888>,
+{
     use fixel::scenes::sphere;
     let mut frame = Frame::new(w, h, Rgba8888::opaque(0x20, 0x20, 0x20));
     let state =
         RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(mode);
-    let p = Pipeline::new(sphere::LitSphere::new(w, h), shader).with_state(state);
-    let mut cache = VertexCache::<6, 64>::new();
+    let p = Pipeline::new(vertex, shader).with_state(state);
+    let mut cache = VertexCache::<N, 64>::new();
     let stats = p
         .draw_indexed_cached(
             &mut frame.fb(),

@@ -150,7 +150,7 @@ impl PartialEq for SphereShader {
     }
 }
 
-impl FragmentShader<6> for SphereShader {
+impl FragmentShader<3> for SphereShader {
     type Color = Rgba8888;
 
     /// Out of line on the M0: the raster stage has a span loop per
@@ -158,12 +158,12 @@ impl FragmentShader<6> for SphereShader {
     /// each would not fit the micro:bit's flash (see the module docs).
     #[cfg_attr(fw_m0, inline(never))]
     #[cfg_attr(not(fw_m0), inline(always))]
-    fn shade(&self, f: &Fragment<'_, 6>) -> Option<Rgba8888> {
+    fn shade(&self, f: &Fragment<'_, 3>) -> Option<Rgba8888> {
         self.0.shade(f)
     }
 
     #[inline(always)]
-    fn prepare(&self, varyings: [Fx; 6]) -> [Fx; 6] {
+    fn prepare(&self, varyings: [Fx; 3]) -> [Fx; 3] {
         self.0.prepare(varyings)
     }
 }

@@ -31,7 +31,7 @@ fn main() -> ! {
         let mut meter = Meter::default();
         let result = SphereShader::new(scene.sampler()).map_err(Failure::from).and_then(|shader| {
             run(scene.name(), &mut color, &mut depth, &mut meter, |f| {
-                let mut cache = VertexCache::<6, CACHE>::new();
+                let mut cache = VertexCache::<3, CACHE>::new();
                 bench::draw_textured_sphere(f, W, H, shader.clone(), &mut cache).map(|_| ())
             })
         });
