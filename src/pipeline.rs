@@ -558,9 +558,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         FS: FragmentShader<N>,
     {
-        let mut w = vp.project(v);
-        w.varyings = self.fragment.prepare(w.varyings);
-        w
+        raster::prepared(&self.fragment, vp.project(v))
     }
 
     fn setup<const N: usize>(

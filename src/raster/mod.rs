@@ -82,7 +82,7 @@ where
 /// `v` with its varyings mapped by the shader's
 /// [`prepare`](FragmentShader::prepare), once per vertex before setup: what
 /// the pipeline and the drawing functions here do to every vertex.
-#[inline]
+#[inline(always)]
 pub fn prepared<const N: usize, FS: FragmentShader<N>>(shader: &FS, mut v: WindowVertex<N>) -> WindowVertex<N> {
     v.varyings = shader.prepare(v.varyings);
     v
