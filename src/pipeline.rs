@@ -525,16 +525,21 @@ impl<VS, FS> Pipeline<VS, FS> {
             stats.rejected += 1;
             return;
         }
-        let flat = self.fragment.prepare(match self.state.provoking {
-            ProvokingVertex::First => cv[0].varyings,
-            ProvokingVertex::Last => cv[2].varyings,
-        });
+        let provoking = match self.state.provoking {
+            ProvokingVertex::First => 0,
+            ProvokingVertex::Last => 2,
+        };
         let crossing = codes[0] | codes[1] | codes[2];
         if crossing == 0 {
             let wv = [window(0, stats), window(1, stats), window(2, stats)];
+            // The provoking vertex's prepared varyings: projection passes
+            // varyings through unchanged, so they are `prepare` of its
+            // clip varyings, already computed.
+            let flat = wv[provoking].varyings;
             self.setup(wv, flat, clip, extent, stats, emit);
             return;
         }
+        let flat = self.fragment.prepare(cv[provoking].varyings);
         stats.clipped += 1;
         let mut poly = ClipPolygon::triangle(*cv[0], *cv[1], *cv[2]);
         poly.clip(&self.volume, crossing);

@@ -332,11 +332,14 @@ impl EdgeSpans {
 }
 
 impl EdgeSpans {
-    #[inline]
+    // Out of line, and the switch to the lower edge in a function of its
+    // own: inlined, the compiler hoisted part of that once-per-triangle
+    // setup into every call (measured: 3.5% of the host gouraud frame).
+    #[inline(never)]
     fn next(&mut self) -> Option<Span> {
         while self.j < self.end {
-            if self.j == self.split && self.j < self.end {
-                self.short = EdgeWalk::new(&self.lower, self.j, self.x0);
+            if self.j == self.split {
+                self.switch_to_lower();
             }
             let j = self.j;
             let (l, r) = if self.long_left { (&self.long, &self.short) } else { (&self.short, &self.long) };
@@ -352,6 +355,13 @@ impl EdgeSpans {
             }
         }
         None
+    }
+
+    /// Continues the short side along the lower edge from row `j`.
+    #[cold]
+    #[inline(never)]
+    fn switch_to_lower(&mut self) {
+        self.short = EdgeWalk::new(&self.lower, self.j, self.x0);
     }
 }
 

@@ -224,6 +224,7 @@ impl<const N: usize> TriangleSetup<N> {
     /// rejection of triangles outside it) is conservative for any sample
     /// position inside the pixel square.
     #[must_use]
+    #[inline]
     pub fn with_extent(
         v: [WindowVertex<N>; 3],
         flat: [Fx; N],
@@ -232,6 +233,8 @@ impl<const N: usize> TriangleSetup<N> {
         clip: &PixelRect,
         extent: SampleExtent,
     ) -> Option<Self> {
+        // The rejections first, inline in the caller: a culled triangle
+        // (half of a closed mesh) costs no call and no copy of its vertices.
         let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
         if v.iter().any(|p| p.x <= -limit || p.x >= limit || p.y <= -limit || p.y >= limit) {
             return None;
@@ -245,6 +248,20 @@ impl<const N: usize> TriangleSetup<N> {
         if cull.culls(front_facing) {
             return None;
         }
+        Self::accepted(v, flat, area2, front_facing, clip, extent)
+    }
+
+    /// [`with_extent`](Self::with_extent) after the rejections: `area2` is
+    /// the non-zero signed area of `v`, every vertex within range.
+    #[inline(never)]
+    fn accepted(
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        area2: i64,
+        front_facing: bool,
+        clip: &PixelRect,
+        extent: SampleExtent,
+    ) -> Option<Self> {
         let (mut vertices, area2) = if area2 > 0 { (v, area2) } else { ([v[0], v[2], v[1]], -area2) };
         // Keep interpolated depth inside [0, 2^32) without per-pixel clamps
         // (see raster::interpolate).
