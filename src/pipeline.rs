@@ -577,9 +577,10 @@ impl<VS, FS> Pipeline<VS, FS> {
     ) {
         stats.triangles_set_up += 1;
         self.state.polygon_offset.offset_triangle(&mut wv);
-        if let Some(t) = TriangleSetup::with_extent(wv, flat, self.state.cull, self.state.front_face, clip, extent) {
+        // By reference: moving the setup out of the option copied it.
+        if let Some(t) = &TriangleSetup::with_extent(wv, flat, self.state.cull, self.state.front_face, clip, extent) {
             stats.triangles_rasterized += 1;
-            emit(&t);
+            emit(t);
         }
     }
 

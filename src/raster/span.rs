@@ -17,13 +17,18 @@
 //! On row `j` the bound of one edge is `floor(K'(j) / 256|A|)`, measured
 //! from the box's left column (`K' = K + 256 A x0`), and from row to row
 //! `K'` grows by `256 B`: a Bresenham-style walk with an integer quotient and
-//! remainder (`q += dq; r += dr; if r >= den { r -= den; q += 1 }`). The
-//! two divisions per edge that start the walk have small quotients (the
-//! edge crosses its half's rows within the frame, and `|dq|` is the edge's
-//! slope), so each is one multiplication by the edge's [`Reciprocal`] and a
-//! remainder correction: no division instruction, a few additions per edge
-//! and row, and exactly the result of the edge-function test of
-//! [`TriangleSetup::covers`] (proven by the tests against it).
+//! remainder (`q += dq; r += dr; if r >= den { r -= den; q += 1 }`): a few
+//! additions per edge and row, and exactly the result of the edge-function
+//! test of [`TriangleSetup::covers`] (proven by the tests against it).
+//!
+//! The two divisions per edge that start the walk are 32-bit for triangles
+//! within [`WALK32_EXTENT`] pixels (all of a mesh's small triangles; the
+//! walk then steps in `i32` too), and otherwise 64-bit with small quotients
+//! (the edge crosses its half's rows within the frame, and `|dq|` is the
+//! edge's slope), each one multiplication by the edge's [`Reciprocal`] and
+//! a remainder correction. Measured: with the 32-bit walk, scanning the
+//! boxes of small triangles instead (tried up to 12-pixel extents) no
+//! longer pays on a Cortex-M4 or on x86-64.
 
 use crate::math::fixed_point::{SUBPIXEL_BITS, SUBPIXEL_HALF};
 use crate::math::Reciprocal;
@@ -63,53 +68,102 @@ fn floor_div(n: i64, den: i64, recip: Reciprocal) -> (i64, i64) {
     (q, r)
 }
 
-/// One edge's column bound `floor(K'(j) / den)` on successive rows.
+/// One edge's column bound `floor(K'(j) / den)` on successive rows, in
+/// `T` (`i64` for any triangle, `i32` for one within [`WALK32_EXTENT`]).
 #[derive(Clone, Copy, Debug)]
-struct EdgeWalk {
-    q: i64,
-    r: i64,
-    den: i64,
-    dq: i64,
-    dr: i64,
+struct EdgeWalk<T> {
+    q: T,
+    r: T,
+    den: T,
+    dq: T,
+    dr: T,
 }
 
-impl EdgeWalk {
+/// The integer an edge walk steps in.
+trait WalkInt:
+    Copy + Ord + core::ops::Add<Output = Self> + core::ops::Sub<Output = Self> + core::ops::Neg<Output = Self>
+{
+    const ZERO: Self;
+    const ONE: Self;
+    /// `v`, which the caller has proven in range.
+    fn narrow(v: i64) -> Self;
+    /// `(floor(n / den), n mod den)` for `den > 0` (any result for others,
+    /// which no walk reads).
+    fn floor_div(n: i64, den: i64) -> (Self, Self);
+    /// The value as an `i32` (a column offset inside the box).
+    fn to_i32(self) -> i32;
+}
+
+impl WalkInt for i64 {
+    const ZERO: Self = 0;
+    const ONE: Self = 1;
+    #[inline(always)]
+    fn narrow(v: i64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn floor_div(n: i64, den: i64) -> (Self, Self) {
+        // den >= 256 for every edge a walk reads, so the reciprocal exists.
+        floor_div(n, den, Reciprocal::of(den as u64).unwrap_or(Reciprocal::ONE))
+    }
+    #[inline(always)]
+    fn to_i32(self) -> i32 {
+        self as i32
+    }
+}
+
+impl WalkInt for i32 {
+    const ZERO: Self = 0;
+    const ONE: Self = 1;
+    #[inline(always)]
+    fn narrow(v: i64) -> Self {
+        v as i32
+    }
+    #[inline(always)]
+    fn floor_div(n: i64, den: i64) -> (Self, Self) {
+        // One hardware division on cores that have it (a 64-bit quotient
+        // by reciprocal is a dozen multiplications on a 32-bit core).
+        let (n, den) = (n as i32, (den as i32).max(1));
+        (n.div_euclid(den), n.rem_euclid(den))
+    }
+    #[inline(always)]
+    fn to_i32(self) -> i32 {
+        self
+    }
+}
+
+impl<T: WalkInt> EdgeWalk<T> {
+    const NONE: Self = Self { q: T::ZERO, r: T::ZERO, den: T::ONE, dq: T::ZERO, dr: T::ZERO };
+
     /// The walk of `e` from row `j`, columns measured from `x0`.
     #[inline]
     fn new(e: &EdgeFunction, j: i32, x0: i32) -> Self {
         let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
         let k = e.a * (SUBPIXEL_HALF as i64 + ((x0 as i64) << SUBPIXEL_BITS)) + e.b * y + e.c + e.bias;
         let den = e.a.abs() << SUBPIXEL_BITS;
-        // den >= 256, so the reciprocal exists.
-        let recip = Reciprocal::of(den as u64).unwrap_or(Reciprocal::ONE);
-        let (q, r) = floor_div(k, den, recip);
-        let (dq, dr) = floor_div(e.b << SUBPIXEL_BITS, den, recip);
-        Self { q, r, den, dq, dr }
+        let (q, r) = T::floor_div(k, den);
+        let (dq, dr) = T::floor_div(e.b << SUBPIXEL_BITS, den);
+        Self { q, r, den: T::narrow(den), dq, dr }
     }
 
     #[inline(always)]
     fn step(&mut self) {
-        self.q += self.dq;
-        self.r += self.dr;
+        self.q = self.q + self.dq;
+        self.r = self.r + self.dr;
         if self.r >= self.den {
-            self.r -= self.den;
-            self.q += 1;
+            self.r = self.r - self.den;
+            self.q = self.q + T::ONE;
         }
     }
 }
 
 /// The spans of a triangle, top to bottom, clipped to its bounding box.
 ///
-/// Two exact traversals, chosen per triangle, with the same result (the
-/// edge-function test at every pixel centre, tested against it):
-/// - small triangles (vertex extents of at most [`SCAN_EXTENT`] pixels) are
-///   *scanned*: the three edge functions at the box's first pixel, then
-///   stepped in `i32` along rows and columns, each row's span being the
-///   run of pixels where all three are non-negative. For a triangle of a
-///   dozen pixels this is cheaper than setting up three edge walks on a
-///   32-bit core (their start is two 64-bit divisions per edge).
-/// - larger ones are *walked* edge by edge (see the [module docs](self)),
-///   visiting only covered pixels.
+/// Found by walking each edge exactly (see the [module docs](self)),
+/// visiting only covered pixels; in `i32` with one division per walk start
+/// for triangles within [`WALK32_EXTENT`] pixels, in `i64` (division by
+/// reciprocal) beyond. Both give the edge-function test at every pixel
+/// centre (tested against it and against each other).
 #[derive(Clone, Debug)]
 pub struct Spans {
     kind: Traversal,
@@ -118,112 +172,47 @@ pub struct Spans {
 /// How a [`Spans`] finds its rows' spans.
 #[derive(Clone, Debug)]
 enum Traversal {
-    Walk(EdgeSpans),
-    Scan(ScanSpans),
+    Walk(EdgeSpans<i64>),
+    Walk32(EdgeSpans<i32>),
 }
 
-/// Largest vertex extent, in pixels, of a triangle whose spans are found
-/// by scanning its box (see [`Spans`]).
-///
-/// Measured on the gouraud-mesh scene: on a Cortex-M4 at 160 x 120
-/// (triangles of about 12 pixels) scanning up to 12 pixels saves 7% of
-/// the frame's instructions against always walking, and larger limits
-/// save no more; on x86-64 at 320 x 240 the scan costs as much as the walk
-/// for small triangles and more for large ones (a 64-pixel limit was 12%
-/// slower), so the limit is kept small. Edge functions of such a triangle
-/// stay far inside `i32` over its box: with extents `w, h <= 2^12`
-/// sub-pixels, `|E| <= |A| (w + 256) + |B| (h + 256) < 2^26`.
-pub const SCAN_EXTENT: i32 = 12;
+/// Largest vertex extent, in pixels, of a triangle walked in `i32` (see
+/// [`Spans`]). With extents `E <= 2^14` sub-pixels, `|A|, |B| <= E`; the
+/// walk's start `|K'| <= |A| (E + 256) + |B| (E + 256) + 1 < 2^30`, its
+/// denominator `256 |A| <= 2^22`, and its quotient moves by at most
+/// `|B| <= 2^14` columns per row over at most 65 rows: every value stays
+/// below `2^23` in magnitude.
+pub const WALK32_EXTENT: i32 = 64;
 
-/// The scan of a small triangle's box: edge values at the first pixel of
-/// row `j`, and their steps per column and per row.
-#[derive(Clone, Copy, Debug)]
-struct ScanSpans {
-    row: [i32; 3],
-    dx: [i32; 3],
-    dy: [i32; 3],
-    j: i32,
-    end: i32,
-    x0: i32,
-    width: i32,
-}
-
-impl ScanSpans {
-    /// The scan of `t` over `b` (inside its bounding box), or `None` when
-    /// `t` is too large for `i32` edge values (see [`SCAN_EXTENT`]).
-    #[inline]
-    fn new<const N: usize>(t: &TriangleSetup<N>, b: &PixelRect) -> Option<Self> {
-        let v = t.vertices();
-        let (mut xmin, mut xmax, mut ymin, mut ymax) = (v[0].x, v[0].x, v[0].y, v[0].y);
-        for p in &v[1..] {
-            xmin = xmin.min(p.x);
-            xmax = xmax.max(p.x);
-            ymin = ymin.min(p.y);
-            ymax = ymax.max(p.y);
-        }
-        let limit = (SCAN_EXTENT as i64) << SUBPIXEL_BITS;
-        if xmax as i64 - xmin as i64 > limit || ymax as i64 - ymin as i64 > limit {
-            return None;
-        }
-        let x = ((b.x0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
-        let y = ((b.y0() as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
-        let e = t.edges();
-        // In range by the bound above: the box's centres lie within half a
-        // pixel of the vertices' box.
-        let row = [0, 1, 2].map(|k| (e[k].eval(x, y) + e[k].bias) as i32);
-        let dx = [0, 1, 2].map(|k| (e[k].a << SUBPIXEL_BITS) as i32);
-        let dy = [0, 1, 2].map(|k| (e[k].b << SUBPIXEL_BITS) as i32);
-        Some(Self { row, dx, dy, j: b.y0(), end: b.y1(), x0: b.x0(), width: b.width() as i32 })
+/// The larger of a triangle's vertex extents along x and y, in sub-pixels.
+fn extent<const N: usize>(t: &TriangleSetup<N>) -> i64 {
+    let v = t.vertices();
+    let (mut xmin, mut xmax, mut ymin, mut ymax) = (v[0].x, v[0].x, v[0].y, v[0].y);
+    for p in &v[1..] {
+        xmin = xmin.min(p.x);
+        xmax = xmax.max(p.x);
+        ymin = ymin.min(p.y);
+        ymax = ymax.max(p.y);
     }
-
-    #[inline]
-    fn next(&mut self) -> Option<Span> {
-        while self.j < self.end {
-            let mut e = self.row;
-            let step = |e: &mut [i32; 3], d: &[i32; 3]| {
-                for k in 0..3 {
-                    e[k] = e[k].wrapping_add(d[k]);
-                }
-            };
-            let outside = |e: &[i32; 3]| (e[0] | e[1] | e[2]) < 0;
-            let mut i = 0;
-            while i < self.width && outside(&e) {
-                step(&mut e, &self.dx);
-                i += 1;
-            }
-            let lo = i;
-            while i < self.width && !outside(&e) {
-                step(&mut e, &self.dx);
-                i += 1;
-            }
-            let j = self.j;
-            step(&mut self.row, &self.dy);
-            self.j += 1;
-            // A row of a convex shape is one run: lo..i.
-            if lo < i {
-                return Some(Span { y: j, x0: self.x0 + lo, x1: self.x0 + i });
-            }
-        }
-        None
-    }
+    (xmax as i64 - xmin as i64).max(ymax as i64 - ymin as i64)
 }
 
 /// The edge walk of a triangle: rows `j..split` are bounded by the upper
 /// short edge and the long edge, rows `split..end` by the lower short edge
 /// and the long edge; the long edge's walk continues across the split.
 #[derive(Clone, Debug)]
-struct EdgeSpans {
+struct EdgeSpans<T> {
     j: i32,
     split: i32,
     end: i32,
-    long: EdgeWalk,
-    short: EdgeWalk,
+    long: EdgeWalk<T>,
+    short: EdgeWalk<T>,
     /// The lower short edge, walked from `split` (unused if there is none).
     lower: EdgeFunction,
     /// Whether the long edge bounds the rows from the left.
     long_left: bool,
     x0: i32,
-    width: i64,
+    width: T,
 }
 
 impl Spans {
@@ -239,9 +228,11 @@ impl Spans {
     #[must_use]
     pub fn within<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
         let b = t.bbox().intersect(clip);
-        let kind = match ScanSpans::new(t, &b) {
-            Some(scan) => Traversal::Scan(scan),
-            None => Traversal::Walk(EdgeSpans::new(t, &b)),
+        let e = extent(t);
+        let kind = if e <= (WALK32_EXTENT as i64) << SUBPIXEL_BITS {
+            Traversal::Walk32(EdgeSpans::new(t, &b))
+        } else {
+            Traversal::Walk(EdgeSpans::new(t, &b))
         };
         Self { kind }
     }
@@ -253,10 +244,11 @@ impl Spans {
         Self { kind: Traversal::Walk(EdgeSpans::new(t, &t.bbox().intersect(clip))) }
     }
 
-    /// Whether the spans are found by scanning (a small triangle).
+    /// [`within`](Self::within) by the `i32` edge walk (for `t` within
+    /// [`WALK32_EXTENT`]).
     #[cfg(test)]
-    fn is_scan(&self) -> bool {
-        matches!(self.kind, Traversal::Scan(_))
+    fn walked32<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
+        Self { kind: Traversal::Walk32(EdgeSpans::new(t, &t.bbox().intersect(clip))) }
     }
 
     /// Calls `f` for every span, top to bottom (the iterator's spans).
@@ -272,16 +264,16 @@ impl Spans {
 impl Iterator for Spans {
     type Item = Span;
 
-    #[inline]
+    #[inline(always)]
     fn next(&mut self) -> Option<Span> {
         match &mut self.kind {
-            Traversal::Scan(s) => s.next(),
+            Traversal::Walk32(w) => w.next(),
             Traversal::Walk(w) => w.next(),
         }
     }
 }
 
-impl EdgeSpans {
+impl<T: WalkInt> EdgeSpans<T> {
     /// The walk of `t` over `b` (inside its bounding box).
     fn new<const N: usize>(t: &TriangleSetup<N>, b: &PixelRect) -> Self {
         let b = *b;
@@ -312,11 +304,10 @@ impl EdgeSpans {
         // Never above the first row (an empty overlap walks nothing).
         let end = b.y1().min(last).max(j);
         let mut split = if ybot > ymid { row_at(ymid).clamp(j, end) } else { end };
-        let width = b.width() as i64;
+        let width = T::narrow(b.width() as i64);
         let (long_walk, short) = if j >= end || b.is_empty() {
             // Nothing to walk.
-            let none = EdgeWalk { q: 0, r: 0, den: 1, dq: 0, dr: 0 };
-            (none, none)
+            (EdgeWalk::NONE, EdgeWalk::NONE)
         } else {
             let short = if j < split {
                 EdgeWalk::new(&upper, j, b.x0())
@@ -331,7 +322,7 @@ impl EdgeSpans {
     }
 }
 
-impl EdgeSpans {
+impl<T: WalkInt> EdgeSpans<T> {
     // Out of line, and the switch to the lower edge in a function of its
     // own: inlined, the compiler hoisted part of that once-per-triangle
     // setup into every call (measured: 3.5% of the host gouraud frame).
@@ -344,14 +335,14 @@ impl EdgeSpans {
             let j = self.j;
             let (l, r) = if self.long_left { (&self.long, &self.short) } else { (&self.short, &self.long) };
             // Columns relative to the box: lo..=hi within 0..width.
-            let lo = (-l.q).max(0);
-            let hi = r.q.min(self.width - 1);
+            let lo = (-l.q).max(T::ZERO);
+            let hi = r.q.min(self.width - T::ONE);
             self.long.step();
             self.short.step();
             self.j += 1;
             if lo <= hi {
                 // lo and hi lie within the bounding box, which fits i32.
-                return Some(Span { y: j, x0: self.x0 + lo as i32, x1: self.x0 + hi as i32 + 1 });
+                return Some(Span { y: j, x0: self.x0 + lo.to_i32(), x1: self.x0 + hi.to_i32() + 1 });
             }
         }
         None
@@ -428,8 +419,13 @@ mod tests {
         }
     }
 
+    /// Whether the spans are walked in `i32`.
+    fn is_walk32(s: &Spans) -> bool {
+        matches!(s.kind, Traversal::Walk32(_))
+    }
+
     #[test]
-    fn the_scan_equals_the_edge_walk() {
+    fn both_walks_agree() {
         let clip = PixelRect::new(-80, -80, 80, 80).unwrap();
         let mut s = 0x0bad_cafeu32;
         let mut rnd = |m: i32| {
@@ -438,28 +434,48 @@ mod tests {
             s ^= s << 5;
             (s % (2 * m as u32 + 1)) as i32 - m
         };
-        let (mut scanned, mut walked) = (0, 0);
-        for _ in 0..4000 {
+        let (mut walked32, mut walked) = (0, 0);
+        for _ in 0..6000 {
             // Extents below, around and above the threshold, anywhere in
             // the clip.
-            let r = [2 * 256, SCAN_EXTENT * 128, SCAN_EXTENT * 256][(rnd(1) + 1) as usize];
+            let r = [2 * 256, 12 * 256, WALK32_EXTENT * 128, WALK32_EXTENT * 256][(rnd(2) + 2) as usize % 4];
             let (cx, cy) = (rnd(60 * 256), rnd(60 * 256));
             let p = [0; 3].map(|_| (cx + rnd(r), cy + rnd(r)));
             let Some(t) = setup(p, clip) else { continue };
             for band in [clip, PixelRect::new(-80, cy >> 8, 80, (cy >> 8) + 3).unwrap()] {
                 let fast = Spans::within(&t, &band);
-                if fast.is_scan() {
-                    scanned += 1;
+                if is_walk32(&fast) {
+                    walked32 += 1;
                 } else {
                     walked += 1;
                 }
                 let a: std::vec::Vec<Span> = fast.collect();
                 let b: std::vec::Vec<Span> = Spans::walked(&t, &band).collect();
                 assert_eq!(a, b, "{p:?} {band:?}");
+                if extent(&t) <= (WALK32_EXTENT as i64) << SUBPIXEL_BITS {
+                    let c: std::vec::Vec<Span> = Spans::walked32(&t, &band).collect();
+                    assert_eq!(c, b, "{p:?} {band:?}");
+                }
             }
             check_against_reference(&t);
         }
-        assert!(scanned > 1000 && walked > 100, "{scanned} {walked}");
+        assert!(walked32 > 1000 && walked > 100, "{walked32} {walked}");
+        // Slivers at the i32 walk's largest extent: the largest edge values,
+        // the steepest and the flattest edges it takes.
+        let m = WALK32_EXTENT * 256;
+        for p in [
+            [(0, 0), (m, 1), (1, m)],
+            [(-m / 2, -m / 2), (m / 2, -m / 2 + 1), (-m / 2 + 1, m / 2)],
+            [(0, 0), (m, m), (m - 1, m)],
+            [(0, 0), (600, m), (0, m)],
+            [(-40 * 256, 0), (-40 * 256 + m, 3), (-40 * 256 + m / 2, m / 3)],
+        ] {
+            let t = setup(p, clip).expect("covers pixels");
+            assert!(extent(&t) == m as i64 && is_walk32(&Spans::new(&t)), "{p:?}");
+            let c: std::vec::Vec<Span> = Spans::walked32(&t, &clip).collect();
+            assert_eq!(c, Spans::walked(&t, &clip).collect::<std::vec::Vec<Span>>(), "{p:?}");
+            check_against_reference(&t);
+        }
     }
 
     #[test]
