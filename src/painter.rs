@@ -12,6 +12,7 @@ use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::Index;
 use crate::raster;
+use crate::setup::triangle::FullSetup;
 use crate::setup::SampleExtent;
 use crate::target::{DepthFormat, Framebuffer};
 use crate::vertex::VertexShader;
@@ -77,9 +78,18 @@ impl<VS, FS> Pipeline<VS, FS> {
             let t = key.triangle as usize;
             let idx = [0, 1, 2].map(|k| indices[3 * t + k].to_usize());
             stats.primitives += 1;
-            self.triangle(vertices, idx, &mut cache, &vp, &clip, SampleExtent::Centre, &mut stats, &mut |s| {
-                fragments += raster::draw_setup(fb, s, &self.fragment, &self.state);
-            });
+            self.triangle(
+                vertices,
+                idx,
+                &mut cache,
+                &vp,
+                &clip,
+                FullSetup(SampleExtent::Centre),
+                &mut stats,
+                &mut |s| {
+                    fragments += raster::draw_setup(fb, s, &self.fragment, &self.state);
+                },
+            );
         }
         stats.fragments = fragments;
         Ok(stats)

@@ -18,7 +18,8 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::{ClipSpace, SampleExtent, TriangleSetup, Viewport, WindowVertex};
+use crate::setup::triangle::{FullSetup, SetupStage};
+use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::{ClipVertex, VertexShader};
 use crate::{Error, MAX_TARGET_SIZE};
@@ -279,7 +280,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             let vp = self.viewport_for(fb)?;
             let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
             let mut fragments = 0;
-            let mut stats = self.for_each_setup_list(vertices, &vp, &clip, SampleExtent::Centre, |t| {
+            let mut stats = self.for_each_setup_list(vertices, &vp, &clip, FullSetup(SampleExtent::Centre), |t| {
                 fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
             });
             stats.fragments = fragments;
@@ -347,7 +348,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut fragments = 0;
         let centre = SampleExtent::Centre;
         let mut stats =
-            self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, centre, |t| {
+            self.for_each_setup(vertices, stream_len, index_of, topology, cache, &vp, &clip, FullSetup(centre), |t| {
                 fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
             })?;
         stats.fragments = fragments;
@@ -356,13 +357,13 @@ impl<VS, FS> Pipeline<VS, FS> {
 
     /// The geometry half of a draw: vertex shading (cached), primitive
     /// assembly, trivial rejection, clipping, divide and viewport, and
-    /// triangle setup (culling, edges) against `clip` for samples within
-    /// `extent` of each pixel; every triangle that survives is handed to
-    /// `emit`. The fragment half is [`raster::draw_setup`] (or the
+    /// triangle setup (culling, edges) against `clip` as far as `stage`
+    /// says (the full setup, or the oriented triangle a display list
+    /// stores); every triangle that survives is handed to `emit`. The fragment half is [`raster::draw_setup`] (or the
     /// multisample rasterizer); splitting them lets a frame be set up once
     /// and rasterized band by band.
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn for_each_setup<const N: usize, const S: usize>(
+    pub(crate) fn for_each_setup<const N: usize, const S: usize, St: SetupStage<N>>(
         &self,
         vertices: &[VS::Input],
         stream_len: usize,
@@ -371,8 +372,8 @@ impl<VS, FS> Pipeline<VS, FS> {
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
-        extent: SampleExtent,
-        mut emit: impl FnMut(&TriangleSetup<N>),
+        stage: St,
+        mut emit: impl FnMut(&St::Output),
     ) -> Result<DrawStats, Error>
     where
         VS: VertexShader<N>,
@@ -389,20 +390,20 @@ impl<VS, FS> Pipeline<VS, FS> {
                 });
             }
             stats.primitives += 1;
-            self.triangle(vertices, idx, cache, vp, clip, extent, &mut stats, &mut emit);
+            self.triangle(vertices, idx, cache, vp, clip, stage, &mut stats, &mut emit);
         }
         Ok(stats)
     }
 
     /// [`for_each_setup`](Self::for_each_setup) for a non-indexed triangle
     /// list, whose vertices are never shared: no cache.
-    pub(crate) fn for_each_setup_list<const N: usize>(
+    pub(crate) fn for_each_setup_list<const N: usize, St: SetupStage<N>>(
         &self,
         vertices: &[VS::Input],
         vp: &Viewport,
         clip: &PixelRect,
-        extent: SampleExtent,
-        mut emit: impl FnMut(&TriangleSetup<N>),
+        stage: St,
+        mut emit: impl FnMut(&St::Output),
     ) -> DrawStats
     where
         VS: VertexShader<N>,
@@ -411,22 +412,22 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut stats = DrawStats::default();
         for t in vertices.chunks_exact(3) {
             stats.primitives += 1;
-            self.triangle_uncached([&t[0], &t[1], &t[2]], vp, clip, extent, &mut stats, &mut emit);
+            self.triangle_uncached([&t[0], &t[1], &t[2]], vp, clip, stage, &mut stats, &mut emit);
         }
         stats
     }
 
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn triangle<const N: usize, const S: usize>(
+    pub(crate) fn triangle<const N: usize, const S: usize, St: SetupStage<N>>(
         &self,
         vertices: &[VS::Input],
         idx: [usize; 3],
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
-        extent: SampleExtent,
+        stage: St,
         stats: &mut DrawStats,
-        emit: &mut impl FnMut(&TriangleSetup<N>),
+        emit: &mut impl FnMut(&St::Output),
     ) where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
@@ -434,7 +435,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let ks = idx.map(|i| i % S);
         if ks[0] == ks[1] || ks[1] == ks[2] || ks[0] == ks[2] {
             // Two vertices share a slot: one may evict the other mid-way.
-            self.triangle_sharing_slots(vertices, idx, cache, vp, clip, extent, stats, emit);
+            self.triangle_sharing_slots(vertices, idx, cache, vp, clip, stage, stats, emit);
             return;
         }
         // Each vertex has a slot of its own for the whole triangle.
@@ -446,7 +447,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let codes = s.map(|s| s.outcode.0);
         let window =
             |k: usize, _: &mut DrawStats| VertexCache::window_of(slots, windows, ks[k], |c| self.window_vertex(vp, c));
-        self.assemble(s.map(|s| &s.clip), codes, window, vp, clip, extent, stats, emit);
+        self.assemble(s.map(|s| &s.clip), codes, window, vp, clip, stage, stats, emit);
     }
 
     /// [`triangle`](Self::triangle) when two of its vertices map to the same
@@ -455,16 +456,16 @@ impl<VS, FS> Pipeline<VS, FS> {
     /// projected.
     #[allow(clippy::too_many_arguments)]
     #[inline(never)]
-    fn triangle_sharing_slots<const N: usize, const S: usize>(
+    fn triangle_sharing_slots<const N: usize, const S: usize, St: SetupStage<N>>(
         &self,
         vertices: &[VS::Input],
         idx: [usize; 3],
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
-        extent: SampleExtent,
+        stage: St,
         stats: &mut DrawStats,
-        emit: &mut impl FnMut(&TriangleSetup<N>),
+        emit: &mut impl FnMut(&St::Output),
     ) where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
@@ -480,20 +481,20 @@ impl<VS, FS> Pipeline<VS, FS> {
             let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
             VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c| self.window_vertex(vp, c))
         };
-        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, extent, stats, emit);
+        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, stage, stats, emit);
     }
 
     /// A triangle whose vertices are used once (a non-indexed list): no
     /// cache, the three vertices shaded and projected directly.
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn triangle_uncached<const N: usize>(
+    pub(crate) fn triangle_uncached<const N: usize, St: SetupStage<N>>(
         &self,
         input: [&VS::Input; 3],
         vp: &Viewport,
         clip: &PixelRect,
-        extent: SampleExtent,
+        stage: St,
         stats: &mut DrawStats,
-        emit: &mut impl FnMut(&TriangleSetup<N>),
+        emit: &mut impl FnMut(&St::Output),
     ) where
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
@@ -502,22 +503,22 @@ impl<VS, FS> Pipeline<VS, FS> {
         stats.vertices_shaded += 3;
         let codes = cv.map(|v| self.volume.outcode(v.position).0);
         let window = |k: usize, _: &mut DrawStats| self.window_vertex(vp, &cv[k % 3]);
-        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, extent, stats, emit);
+        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, stage, stats, emit);
     }
 
     /// Trivial rejection, clipping when needed, projection and setup of one
     /// triangle; `window(k)` projects vertex `k` (possibly from a cache).
     #[allow(clippy::too_many_arguments)]
-    fn assemble<const N: usize>(
+    fn assemble<const N: usize, St: SetupStage<N>>(
         &self,
         cv: [&ClipVertex<N>; 3],
         codes: [u16; 3],
         mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
         vp: &Viewport,
         clip: &PixelRect,
-        extent: SampleExtent,
+        stage: St,
         stats: &mut DrawStats,
-        emit: &mut impl FnMut(&TriangleSetup<N>),
+        emit: &mut impl FnMut(&St::Output),
     ) where
         FS: FragmentShader<N>,
     {
@@ -536,7 +537,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             // varyings through unchanged, so they are `prepare` of its
             // clip varyings, already computed.
             let flat = wv[provoking].varyings;
-            self.setup(wv, flat, clip, extent, stats, emit);
+            self.setup(wv, flat, clip, stage, stats, emit);
             return;
         }
         let flat = self.fragment.prepare(cv[provoking].varyings);
@@ -551,7 +552,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut prev = self.window_vertex(vp, &pv[1]);
         for v in &pv[2..] {
             let next = self.window_vertex(vp, v);
-            self.setup([first, prev, next], flat, clip, extent, stats, emit);
+            self.setup([first, prev, next], flat, clip, stage, stats, emit);
             prev = next;
         }
     }
@@ -566,19 +567,19 @@ impl<VS, FS> Pipeline<VS, FS> {
         raster::prepared(&self.fragment, vp.project(v))
     }
 
-    fn setup<const N: usize>(
+    fn setup<const N: usize, St: SetupStage<N>>(
         &self,
         mut wv: [WindowVertex<N>; 3],
         flat: [Fx; N],
         clip: &PixelRect,
-        extent: SampleExtent,
+        stage: St,
         stats: &mut DrawStats,
-        emit: &mut impl FnMut(&TriangleSetup<N>),
+        emit: &mut impl FnMut(&St::Output),
     ) {
         stats.triangles_set_up += 1;
         self.state.polygon_offset.offset_triangle(&mut wv);
         // By reference: moving the setup out of the option copied it.
-        if let Some(t) = &TriangleSetup::with_extent(wv, flat, self.state.cull, self.state.front_face, clip, extent) {
+        if let Some(t) = &stage.run(wv, flat, self.state.cull, self.state.front_face, clip) {
             stats.triangles_rasterized += 1;
             emit(t);
         }

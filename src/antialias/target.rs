@@ -7,6 +7,7 @@ use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::{Index, Topology};
 use crate::raster::{self, msaa, RasterState};
+use crate::setup::triangle::FullSetup;
 use crate::setup::TriangleSetup;
 use crate::target::{ColorBuffer, DepthFormat, PixelRect, SampleBuffers, MAX_SAMPLES};
 use crate::vertex::VertexShader;
@@ -212,9 +213,10 @@ where
     {
         let (clip, frame, extent) = (self.clip(pipeline)?, self.frame, self.mode.extent());
         let mut written = 0;
-        let mut stats = setup_indexed(pipeline, frame, &clip, extent, vertices, indices, topology, cache, |t| {
-            written += self.draw_setup(t, &pipeline.fragment, &pipeline.state);
-        })?;
+        let mut stats =
+            setup_indexed(pipeline, frame, &clip, FullSetup(extent), vertices, indices, topology, cache, |t| {
+                written += self.draw_setup(t, &pipeline.fragment, &pipeline.state);
+            })?;
         stats.fragments = written;
         Ok(stats)
     }
@@ -230,7 +232,7 @@ where
     {
         let (clip, frame, extent) = (self.clip(pipeline)?, self.frame, self.mode.extent());
         let mut written = 0;
-        let mut stats = setup_stream(pipeline, frame, &clip, extent, vertices, topology, |t| {
+        let mut stats = setup_stream(pipeline, frame, &clip, FullSetup(extent), vertices, topology, |t| {
             written += self.draw_setup(t, &pipeline.fragment, &pipeline.state);
         })?;
         stats.fragments = written;

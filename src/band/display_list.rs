@@ -9,6 +9,7 @@ use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::{Index, Topology};
 use crate::raster::{self, Interpolation, RasterState};
+use crate::setup::triangle::{OrientOnly, OrientedTriangle};
 use crate::setup::{SampleExtent, TriangleSetup};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::VertexShader;
@@ -213,7 +214,7 @@ impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
     fn record<VS>(
         &mut self,
         pipeline: &Pipeline<VS, FS>,
-        geometry: impl FnOnce(&PixelRect, &mut dyn FnMut(&TriangleSetup<N>)) -> Result<DrawStats, Error>,
+        geometry: impl FnOnce(&PixelRect, &mut dyn FnMut(&OrientedTriangle<N>)) -> Result<DrawStats, Error>,
     ) -> Result<DrawStats, Error>
     where
         FS: Clone + PartialEq,
@@ -223,7 +224,7 @@ impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
         let flat = pipeline.state.interpolation == Interpolation::Flat;
         let clip = raster::scissored(self.frame, &pipeline.state);
         let (triangles, len, needed) = (&mut *self.triangles, &mut self.len, &mut self.needed);
-        let stats = geometry(&clip, &mut |t: &TriangleSetup<N>| {
+        let stats = geometry(&clip, &mut |t: &OrientedTriangle<N>| {
             *needed += 1;
             if let Some(slot) = triangles.get_mut(*len) {
                 *slot = ListedTriangle::new(t, draw, flat);
@@ -254,7 +255,7 @@ where
     {
         let (frame, extent) = (self.frame, self.extent);
         self.record(pipeline, |clip, emit| {
-            setup_indexed(pipeline, frame, clip, extent, vertices, indices, topology, cache, emit)
+            setup_indexed(pipeline, frame, clip, OrientOnly(extent), vertices, indices, topology, cache, emit)
         })
     }
 
@@ -270,6 +271,8 @@ where
     {
         let frame = self.frame;
         let extent = self.extent;
-        self.record(pipeline, |clip, emit| setup_stream(pipeline, frame, clip, extent, vertices, topology, emit))
+        self.record(pipeline, |clip, emit| {
+            setup_stream(pipeline, frame, clip, OrientOnly(extent), vertices, topology, emit)
+        })
     }
 }

@@ -2,6 +2,7 @@
 
 use crate::math::fixed_point::SubPixel;
 use crate::math::{Fx, Reciprocal};
+use crate::setup::triangle::OrientedTriangle;
 use crate::setup::{CullMode, FrontFace, SampleExtent, TriangleSetup, WindowVertex};
 use crate::target::{Depth, PixelRect};
 
@@ -57,12 +58,12 @@ impl<const N: usize> ListedTriangle<N> {
 
     /// Stores `t`, drawn by draw number `draw`; `flat` says whether that
     /// draw interpolates flat (see the type docs).
-    pub(crate) fn new(t: &TriangleSetup<N>, draw: u16, flat: bool) -> Self {
-        let v = t.vertices();
-        let b = t.bbox();
+    pub(crate) fn new(t: &OrientedTriangle<N>, draw: u16, flat: bool) -> Self {
+        let v = &t.vertices;
+        let b = t.bbox;
         let mut varyings = v.map(|p| p.varyings);
         if flat {
-            varyings[0] = *t.flat_varyings();
+            varyings[0] = t.flat;
         }
         // Mantissas lie in [2^31, 2^32] and shifts in [32, 95] (Reciprocal's
         // guarantees); bounding boxes within +-MAX_WINDOW_COORD = 2^14.
@@ -73,8 +74,8 @@ impl<const N: usize> ListedTriangle<N> {
             inv_w_mantissa: v.map(|p| (p.inv_w.mantissa() - 1) as u32),
             varyings,
             inv_w_shift: v.map(|p| p.inv_w.shift() as u8),
-            front_facing: t.front_facing(),
-            extent: t.extent(),
+            front_facing: t.front_facing,
+            extent: t.extent,
             draw,
             rows: [b.y0() as i16, b.y1() as i16],
         }
@@ -130,22 +131,25 @@ mod tests {
                 v.swap(1, 2);
             }
             let t = TriangleSetup::new(v, [Fx::ONE], CullMode::None, front, &clip).unwrap();
-            let back = ListedTriangle::new(&t, 7, false).setup(&clip).unwrap();
+            let o = TriangleSetup::oriented(v, [Fx::ONE], CullMode::None, front, &clip, SampleExtent::Centre).unwrap();
+            let back = ListedTriangle::new(&o, 7, false).setup(&clip).unwrap();
             assert_eq!(back.vertices(), t.vertices());
             assert_eq!(back.edges(), t.edges());
             assert_eq!(back.barycentrics(), t.barycentrics());
             assert_eq!(back.front_facing(), t.front_facing());
             assert_eq!(back.bbox(), t.bbox());
-            let flat = ListedTriangle::new(&t, 7, true).setup(&clip).unwrap();
+            let flat = ListedTriangle::new(&o, 7, true).setup(&clip).unwrap();
             assert_eq!(flat.flat_varyings(), t.flat_varyings());
             let band = PixelRect::new(0, 20, 64, 21).unwrap();
-            assert_eq!(ListedTriangle::new(&t, 7, false).setup(&band).unwrap().bbox().height(), 1);
+            assert_eq!(ListedTriangle::new(&o, 7, false).setup(&band).unwrap().bbox().height(), 1);
         }
         // A triangle between pixel centres, kept for multisampling, stays so.
         let v = [wv(140, 1300, 1), wv(370, 1310, 2), wv(200, 1400, 3)];
         let t = TriangleSetup::with_extent(v, [Fx::ONE], CullMode::None, FrontFace::Ccw, &clip, SampleExtent::Pixel)
             .unwrap();
-        let back = ListedTriangle::new(&t, 0, false).setup(&clip).unwrap();
+        let o =
+            TriangleSetup::oriented(v, [Fx::ONE], CullMode::None, FrontFace::Ccw, &clip, SampleExtent::Pixel).unwrap();
+        let back = ListedTriangle::new(&o, 0, false).setup(&clip).unwrap();
         assert_eq!((back.extent(), back.bbox()), (SampleExtent::Pixel, t.bbox()));
     }
 }

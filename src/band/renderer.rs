@@ -8,6 +8,7 @@ use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::{Index, Topology};
 use crate::raster;
+use crate::setup::triangle::FullSetup;
 use crate::setup::SampleExtent;
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::VertexShader;
@@ -216,7 +217,17 @@ where
             Target::Band { fb, frame, fragments } => {
                 let frame = *frame;
                 draw_into_band(fb, frame, fragments, &pipeline.state, &pipeline.fragment, |clip, emit| {
-                    setup_indexed(pipeline, frame, clip, SampleExtent::Centre, vertices, indices, topology, cache, emit)
+                    setup_indexed(
+                        pipeline,
+                        frame,
+                        clip,
+                        FullSetup(SampleExtent::Centre),
+                        vertices,
+                        indices,
+                        topology,
+                        cache,
+                        emit,
+                    )
                 })
             }
         }
@@ -236,7 +247,7 @@ where
             Target::Band { fb, frame, fragments } => {
                 let frame = *frame;
                 draw_into_band(fb, frame, fragments, &pipeline.state, &pipeline.fragment, |clip, emit| {
-                    setup_stream(pipeline, frame, clip, SampleExtent::Centre, vertices, topology, emit)
+                    setup_stream(pipeline, frame, clip, FullSetup(SampleExtent::Centre), vertices, topology, emit)
                 })
             }
         }

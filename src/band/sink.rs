@@ -5,7 +5,7 @@ use crate::color::Merge;
 use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
 use crate::primitive::{Index, Topology};
-use crate::setup::{SampleExtent, TriangleSetup};
+use crate::setup::triangle::SetupStage;
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::VertexShader;
 use crate::Error;
@@ -80,20 +80,19 @@ where
 
 /// The geometry half of an indexed draw for a frame covering `frame`, with
 /// triangles set up against `clip` (the frame or one band of it, already
-/// narrowed by the scissor) for samples within `extent` of each pixel, and
-/// handed to `emit`. The vertex cache size of the non-indexed path matches
+/// narrowed by the scissor) as far as `stage` says, and handed to `emit`. The vertex cache size of the non-indexed path matches
 /// [`Pipeline::draw`].
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn setup_indexed<VS, FS, I, const N: usize, const S: usize>(
+pub(crate) fn setup_indexed<VS, FS, I, St: SetupStage<N>, const N: usize, const S: usize>(
     pipeline: &Pipeline<VS, FS>,
     frame: PixelRect,
     clip: &PixelRect,
-    extent: SampleExtent,
+    stage: St,
     vertices: &[VS::Input],
     indices: &[I],
     topology: Topology,
     cache: &mut VertexCache<N, S>,
-    emit: impl FnMut(&TriangleSetup<N>),
+    emit: impl FnMut(&St::Output),
 ) -> Result<DrawStats, Error>
 where
     VS: VertexShader<N>,
@@ -105,18 +104,18 @@ where
     }
     let vp = pipeline.viewport_in(frame)?;
     let index_of = |k: usize| indices[k].to_usize();
-    pipeline.for_each_setup(vertices, indices.len(), index_of, topology, cache, &vp, clip, extent, emit)
+    pipeline.for_each_setup(vertices, indices.len(), index_of, topology, cache, &vp, clip, stage, emit)
 }
 
 /// [`setup_indexed`] for a non-indexed stream.
-pub(crate) fn setup_stream<VS, FS, const N: usize>(
+pub(crate) fn setup_stream<VS, FS, St: SetupStage<N>, const N: usize>(
     pipeline: &Pipeline<VS, FS>,
     frame: PixelRect,
     clip: &PixelRect,
-    extent: SampleExtent,
+    stage: St,
     vertices: &[VS::Input],
     topology: Topology,
-    emit: impl FnMut(&TriangleSetup<N>),
+    emit: impl FnMut(&St::Output),
 ) -> Result<DrawStats, Error>
 where
     VS: VertexShader<N>,
@@ -124,5 +123,5 @@ where
 {
     let vp = pipeline.viewport_in(frame)?;
     let mut cache = VertexCache::<N, 4>::new();
-    pipeline.for_each_setup(vertices, vertices.len(), |k| k, topology, &mut cache, &vp, clip, extent, emit)
+    pipeline.for_each_setup(vertices, vertices.len(), |k| k, topology, &mut cache, &vp, clip, stage, emit)
 }

@@ -181,6 +181,92 @@ pub enum SampleExtent {
     Pixel,
 }
 
+/// A triangle that passed [`TriangleSetup`]'s rejections (range, zero area,
+/// culling, no pixel of the clip), oriented to a positive area with depths
+/// clamped and its pixel box found, without edge functions and
+/// barycentrics: what a display list keeps of a triangle, to set it up
+/// again band by band.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct OrientedTriangle<const N: usize> {
+    /// The vertices in the setup's order.
+    pub vertices: [WindowVertex<N>; 3],
+    /// The provoking vertex's varyings.
+    pub flat: [Fx; N],
+    /// The original facing.
+    pub front_facing: bool,
+    /// The coverage extent it was accepted for.
+    pub extent: SampleExtent,
+    /// The pixel box inside the clip it was accepted for.
+    pub bbox: PixelRect,
+}
+
+/// What setup knows of a triangle after orienting it: its vertices in
+/// order, positive area, pixel box in the clip and unclipped first pixel.
+struct OrientedParts<const N: usize> {
+    vertices: [WindowVertex<N>; 3],
+    area2: i64,
+    bbox: PixelRect,
+    origin: (i32, i32),
+}
+
+/// How far the geometry half sets a triangle up before handing it on: the
+/// full [`TriangleSetup`] for drawing, or the [`OrientedTriangle`] a display
+/// list stores.
+pub(crate) trait SetupStage<const N: usize>: Copy {
+    /// What a surviving triangle becomes.
+    type Output;
+    /// The triangle `v` (provoking varyings `flat`) for the pixels of
+    /// `clip`, or `None` when it is skipped.
+    fn run(
+        self,
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        cull: CullMode,
+        front_face: FrontFace,
+        clip: &PixelRect,
+    ) -> Option<Self::Output>;
+}
+
+/// [`SetupStage`] to the full [`TriangleSetup`], for samples within the
+/// extent.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FullSetup(pub SampleExtent);
+
+impl<const N: usize> SetupStage<N> for FullSetup {
+    type Output = TriangleSetup<N>;
+    #[inline(always)]
+    fn run(
+        self,
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        cull: CullMode,
+        front_face: FrontFace,
+        clip: &PixelRect,
+    ) -> Option<TriangleSetup<N>> {
+        TriangleSetup::with_extent(v, flat, cull, front_face, clip, self.0)
+    }
+}
+
+/// [`SetupStage`] to the [`OrientedTriangle`] only, for samples within the
+/// extent.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct OrientOnly(pub SampleExtent);
+
+impl<const N: usize> SetupStage<N> for OrientOnly {
+    type Output = OrientedTriangle<N>;
+    #[inline(always)]
+    fn run(
+        self,
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        cull: CullMode,
+        front_face: FrontFace,
+        clip: &PixelRect,
+    ) -> Option<OrientedTriangle<N>> {
+        TriangleSetup::oriented(v, flat, cull, front_face, clip, self.0)
+    }
+}
+
 /// A triangle ready for rasterization: oriented, culled, with exact edge
 /// functions and clipped to a pixel rectangle.
 ///
@@ -235,6 +321,31 @@ impl<const N: usize> TriangleSetup<N> {
     ) -> Option<Self> {
         // The rejections first, inline in the caller: a culled triangle
         // (half of a closed mesh) costs no call and no copy of its vertices.
+        let (area2, front_facing) = Self::rejections(&v, cull, front_face)?;
+        Self::accepted(v, flat, area2, front_facing, clip, extent)
+    }
+
+    /// The triangle [`with_extent`](Self::with_extent) would set up, up to
+    /// its pixel box only (no edge functions or barycentrics): what a
+    /// display list stores. `None` exactly when `with_extent` is `None`.
+    #[inline]
+    pub(crate) fn oriented(
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        cull: CullMode,
+        front_face: FrontFace,
+        clip: &PixelRect,
+        extent: SampleExtent,
+    ) -> Option<OrientedTriangle<N>> {
+        let (area2, front_facing) = Self::rejections(&v, cull, front_face)?;
+        let OrientedParts { vertices, bbox, .. } = Self::oriented_parts(v, area2, clip, extent)?;
+        Some(OrientedTriangle { vertices, flat, front_facing, extent, bbox })
+    }
+
+    /// The signed area and facing of `v`, or `None` when a coordinate is out
+    /// of range, the area is zero or `cull` removes it.
+    #[inline(always)]
+    fn rejections(v: &[WindowVertex<N>; 3], cull: CullMode, front_face: FrontFace) -> Option<(i64, bool)> {
         let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
         if v.iter().any(|p| p.x <= -limit || p.x >= limit || p.y <= -limit || p.y >= limit) {
             return None;
@@ -248,7 +359,7 @@ impl<const N: usize> TriangleSetup<N> {
         if cull.culls(front_facing) {
             return None;
         }
-        Self::accepted(v, flat, area2, front_facing, clip, extent)
+        Some((area2, front_facing))
     }
 
     /// [`with_extent`](Self::with_extent) after the rejections: `area2` is
@@ -262,6 +373,38 @@ impl<const N: usize> TriangleSetup<N> {
         clip: &PixelRect,
         extent: SampleExtent,
     ) -> Option<Self> {
+        let OrientedParts { vertices, area2, bbox, origin: (i0, j0) } = Self::oriented_parts(v, area2, clip, extent)?;
+        let pos = |k: usize| (vertices[k].x, vertices[k].y);
+        let edges =
+            [EdgeFunction::new(pos(1), pos(2)), EdgeFunction::new(pos(2), pos(0)), EdgeFunction::new(pos(0), pos(1))];
+        let recip_area = Reciprocal::of(area2 as u64)?;
+        // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
+        // neighbouring centres can both be inside, so saturation is harmless.
+        let step = |c: i64| recip_area.mul_floor(c << SUBPIXEL_BITS, BARY_BITS);
+        // The origin: the unclipped box's top-left pixel centre.
+        let (ox, oy) = ((i0 << SUBPIXEL_BITS) + SUBPIXEL_HALF, (j0 << SUBPIXEL_BITS) + SUBPIXEL_HALF);
+        let exact = |e: &EdgeFunction| recip_area.mul_floor(e.eval(ox as i64, oy as i64), BARY_BITS);
+        let bary = Barycentrics {
+            origin: (i0, j0),
+            at_origin: (exact(&edges[1]), exact(&edges[2])),
+            dx1: step(edges[1].a),
+            dx2: step(edges[2].a),
+            dy1: step(edges[1].b),
+            dy2: step(edges[2].b),
+        };
+        Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, flat })
+    }
+
+    /// `v` ordered to a positive area with depths kept inside the
+    /// interpolation's margin, that area, the pixel box inside `clip` and
+    /// the unclipped box's first pixel; `None` when the box is empty.
+    #[inline(always)]
+    fn oriented_parts(
+        v: [WindowVertex<N>; 3],
+        area2: i64,
+        clip: &PixelRect,
+        extent: SampleExtent,
+    ) -> Option<OrientedParts<N>> {
         let (mut vertices, area2) = if area2 > 0 { (v, area2) } else { ([v[0], v[2], v[1]], -area2) };
         // Keep interpolated depth inside [0, 2^32) without per-pixel clamps
         // (see raster::interpolate).
@@ -294,26 +437,7 @@ impl<const N: usize> TriangleSetup<N> {
         }
         // Inside `clip`, so the rectangle's guarantees hold.
         let bbox = PixelRect::new(bx0, by0, bx1, by1).ok()?;
-
-        let pos = |k: usize| (vertices[k].x, vertices[k].y);
-        let edges =
-            [EdgeFunction::new(pos(1), pos(2)), EdgeFunction::new(pos(2), pos(0)), EdgeFunction::new(pos(0), pos(1))];
-        let recip_area = Reciprocal::of(area2 as u64)?;
-        // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
-        // neighbouring centres can both be inside, so saturation is harmless.
-        let step = |c: i64| recip_area.mul_floor(c << SUBPIXEL_BITS, BARY_BITS);
-        // The origin: the unclipped box's top-left pixel centre.
-        let (ox, oy) = ((i0 << SUBPIXEL_BITS) + SUBPIXEL_HALF, (j0 << SUBPIXEL_BITS) + SUBPIXEL_HALF);
-        let exact = |e: &EdgeFunction| recip_area.mul_floor(e.eval(ox as i64, oy as i64), BARY_BITS);
-        let bary = Barycentrics {
-            origin: (i0, j0),
-            at_origin: (exact(&edges[1]), exact(&edges[2])),
-            dx1: step(edges[1].a),
-            dx2: step(edges[2].a),
-            dy1: step(edges[1].b),
-            dy2: step(edges[2].b),
-        };
-        Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, flat })
+        Some(OrientedParts { vertices, area2, bbox, origin: (i0, j0) })
     }
 
     /// The barycentrics at arbitrary sub-pixel positions (one reciprocal
@@ -452,6 +576,49 @@ mod tests {
         assert!(TriangleSetup::new(huge, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
         let outside = [wv(-5000, 0), wv(-3000, 0), wv(-4000, 2000)];
         assert!(TriangleSetup::new(outside, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
+    }
+
+    /// The display list's oriented triangle is kept exactly when the full
+    /// setup is, with the same vertices, box, facing and flat varyings.
+    #[test]
+    fn oriented_triangles_are_the_setups_without_edges() {
+        let mut s = 0x1357_9bdfu32;
+        let mut rnd = |m: i32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            (s % (2 * m as u32 + 1)) as i32 - m
+        };
+        let (mut kept, mut skipped) = (0, 0);
+        for n in 0..6000 {
+            let scale = [300, 5000, 40000, i32::MAX / 2][n % 4];
+            let v = [0; 3].map(|_| {
+                WindowVertex::new(
+                    rnd(scale) + 8192,
+                    rnd(scale) + 8192,
+                    Depth((rnd(1 << 30) as u32) << 2),
+                    [Fx::from_bits(rnd(1 << 20))],
+                )
+            });
+            let flat = [Fx::from_bits(rnd(1000))];
+            let cull = [CullMode::None, CullMode::Back, CullMode::Front][n % 3];
+            let front = [FrontFace::Ccw, FrontFace::Cw][(n / 3) % 2];
+            let extent = [SampleExtent::Centre, SampleExtent::Pixel][(n / 6) % 2];
+            let full = TriangleSetup::with_extent(v, flat, cull, front, &clip(), extent);
+            let oriented = TriangleSetup::oriented(v, flat, cull, front, &clip(), extent);
+            match (full, oriented) {
+                (Some(t), Some(o)) => {
+                    kept += 1;
+                    assert_eq!(
+                        (&o.vertices, o.bbox, o.front_facing, o.extent, &o.flat),
+                        (t.vertices(), t.bbox(), t.front_facing(), t.extent(), t.flat_varyings())
+                    );
+                }
+                (None, None) => skipped += 1,
+                (t, o) => panic!("{v:?}: setup {:?}, oriented {:?}", t.is_some(), o.is_some()),
+            }
+        }
+        assert!(kept > 500 && skipped > 500, "{kept} {skipped}");
     }
 
     #[test]
