@@ -359,9 +359,10 @@ impl<VS, FS> Pipeline<VS, FS> {
     /// assembly, trivial rejection, clipping, divide and viewport, and
     /// triangle setup (culling, edges) against `clip` as far as `stage`
     /// says (the full setup, or the oriented triangle a display list
-    /// stores); every triangle that survives is handed to `emit`. The fragment half is [`raster::draw_setup`] (or the
-    /// multisample rasterizer); splitting them lets a frame be set up once
-    /// and rasterized band by band.
+    /// stores); every triangle that survives is handed to `emit`. The
+    /// fragment half is [`raster::draw_setup`] (or the multisample
+    /// rasterizer); splitting them lets a frame be set up once and
+    /// rasterized band by band.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn for_each_setup<const N: usize, const S: usize, St: SetupStage<N>>(
         &self,
