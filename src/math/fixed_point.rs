@@ -98,12 +98,16 @@ pub fn try_fx(v: f32) -> Result<Fx, Error> {
 #[inline]
 #[must_use]
 pub const fn saturate_i32(v: i64) -> i32 {
-    if v > i32::MAX as i64 {
-        i32::MAX
-    } else if v < i32::MIN as i64 {
+    // In range exactly when the low word, sign-extended, is `v`: on a 32-bit
+    // core one comparison of the high word with the low word's sign, where
+    // two 64-bit comparisons take twice the instructions.
+    let low = v as i32;
+    if low as i64 == v {
+        low
+    } else if v < 0 {
         i32::MIN
     } else {
-        v as i32
+        i32::MAX
     }
 }
 
@@ -237,6 +241,28 @@ pub fn sqrt(v: Fx) -> Fx {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn saturate_i32_clamps_exactly_at_the_bounds() {
+        let m = i32::MAX as i64;
+        for (v, want) in [
+            (0, 0),
+            (-1, -1),
+            (m, i32::MAX),
+            (m + 1, i32::MAX),
+            (-m - 1, i32::MIN),
+            (-m - 2, i32::MIN),
+            (1 << 32, i32::MAX),
+            ((1 << 32) - 1, i32::MAX),
+            (-(1 << 32), i32::MIN),
+            (-(1 << 32) + 5, i32::MIN),
+            (i64::MAX, i32::MAX),
+            (i64::MIN, i32::MIN),
+        ] {
+            assert_eq!(saturate_i32(v), want, "{v}");
+            assert_eq!(saturate_i32(v), v.clamp(i32::MIN as i64, m) as i32, "{v}");
+        }
+    }
 
     #[test]
     fn rounding_shifts() {

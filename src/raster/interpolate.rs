@@ -322,7 +322,7 @@ impl<const N: usize> LinearVaryings<N> {
         let out = 30 - down;
         let mut dx = [0; N];
         for (d, p) in dx.iter_mut().zip(planes.iter()) {
-            *d = shift_round(p.dx, down).clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+            *d = crate::math::fixed_point::saturate_i32(shift_round(p.dx, down));
         }
         let half = if out > 0 { 1i64 << (out - 1) } else { 0 };
         let bias = (1i64 << (down - 1)) + (half << down);
@@ -341,7 +341,7 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
             let v = l.eval(p).wrapping_add(self.bias) >> self.down;
-            *a = if self.saturate { v.clamp(i32::MIN as i64, i32::MAX as i64) as i32 } else { v as i32 };
+            *a = if self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
         }
         acc
     }
@@ -425,7 +425,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
         for (i, o) in out.iter_mut().enumerate() {
             let off = l1.wrapping_mul(self.d1[i]).wrapping_add(l2.wrapping_mul(self.d2[i]));
             let v = self.a0[i] + ((off + HALF) >> BARY_BITS);
-            *o = Fx::from_bits(v.clamp(i32::MIN as i64, i32::MAX as i64) as i32);
+            *o = Fx::from_bits(crate::math::fixed_point::saturate_i32(v));
         }
         out
     }

@@ -507,6 +507,7 @@ impl<const N: usize> TriangleSetup<N> {
     }
 
     /// The plane through per-vertex values `a` (raw integers, |a| < 2^32).
+    #[inline]
     pub(crate) fn plane(&self, a: [i64; 3]) -> LinearPlane {
         let (d1, d2) = (a[1].wrapping_sub(a[0]), a[2].wrapping_sub(a[0]));
         let (s1, s2) = self.bary.step_x();
