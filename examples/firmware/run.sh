@@ -9,8 +9,8 @@
 # e3d-firmware is the peer embedded-3dgfx 0.7 drawing the scenes it can, its
 # frames checked for size only and its counts listed beside fixel's).
 # Reports .text/.rodata/.data/.bss, RAM used and instructions per frame per
-# scene, and ends with "N passed, N failed" (", N skipped" when tools are
-# missing).
+# scene (and, as many-small-gen, many-small's triangle generator alone), and
+# ends with "N passed, N failed" (", N skipped" when tools are missing).
 #
 #   bash examples/firmware/run.sh                          # both machines
 #   MACHINES=m4 bash examples/firmware/run.sh              # one
@@ -128,6 +128,15 @@ for m in $MACHINES; do
         summary+=("$m $scene $renderer $insns $per_px $per_frag $frags $bands $how")
       fi
     done < <(grep '^scene=' <<<"$log")
+    # The many-small scene's generator alone (run once per band inside
+    # both renderers' measured regions): its share of that scene's count.
+    while read -r line; do
+      [ -n "$line" ] || continue
+      ticks=$(sed -n 's/.*systick_ticks=\([0-9]*\).*/\1/p' <<<"$line")
+      bands=$(sed -n 's/.*bands=\([0-9]*\).*/\1/p' <<<"$line")
+      insns=$(awk -v t="$ticks" -v f="$factor" 'BEGIN{printf "%.0f", t*f}')
+      summary+=("$m many-small-gen $renderer $insns - - - $bands generator-only")
+    done < <(grep '^generator=' <<<"$log")
     rm -rf "$run"
     ram=$(awk -v d="$data" -v b="$bss" -v s="${stack:-0}" 'BEGIN{if(d=="?") print "?"; else print d+b+s}')
     sizes+=("$m $image $text $rodata $data $bss ${stack:-?} $ram")

@@ -127,6 +127,34 @@ where
     stats
 }
 
+/// Measures the many-small scene's triangle generator alone (20,000
+/// triangles, once per band as the redrawn scene runs it, each one
+/// materialised as `bench::draw_many_small` takes it) and prints a
+/// `generator=` line, so that the renderer's share of that scene's count
+/// can be told from the generator's (which both renderers run inside
+/// their measured region).
+pub fn report_generator(band_rows: u32) {
+    let bands = H.div_ceil(band_rows);
+    let mut meter = Meter::default();
+    let mut triangles = 0u32;
+    for _ in 0..bands {
+        // One region per band: each must stay shorter than a SysTick wrap.
+        meter.begin();
+        for tri in fixel::scenes::many_small::Triangles::new(W, H) {
+            core::hint::black_box(&tri);
+            triangles += 1;
+        }
+        meter.end();
+    }
+    hprintln!(
+        "generator=many-small machine={} triangles={} bands={} systick_ticks={}",
+        MACHINE,
+        triangles,
+        bands,
+        meter.ticks
+    );
+}
+
 /// Prints a scene's result line; `false` if it failed.
 pub fn report(name: &str, result: Result<BandStats, Failure>, meter: &Meter) -> bool {
     let ok = result.is_ok();

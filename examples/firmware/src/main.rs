@@ -50,5 +50,6 @@ fn main() -> ! {
         };
         failed |= !report(scene.name(), result, &meter);
     }
+    harness::report_generator(BAND_ROWS);
     harness::finish(BAND_ROWS, failed)
 }
