@@ -34,6 +34,19 @@ const fn mul_q30(a: i64, b: i64) -> i64 {
     (a * b + (1 << (Q - 1))) >> Q
 }
 
+/// `n / d` truncated, as `i64` division does, for `d > 0`: in 32 bits when
+/// `n` is in [0, 2^32) (every Taylor term of an angle in [0, pi/2]), where a
+/// division by a constant is a multiplication; a 64-bit division is a
+/// library call of some hundred instructions on a 32-bit core.
+#[inline]
+const fn div_term(n: i64, d: i64) -> i64 {
+    if n >= 0 && n < 1 << 32 && d > 0 && d < 1 << 32 {
+        (n as u32 / d as u32) as i64
+    } else {
+        n / d
+    }
+}
+
 /// `(sin r, cos r)` in 2.30 for `r` in [0, pi/2] given in 2.30.
 const fn sin_cos_q30(r: i64) -> (i64, i64) {
     let one = 1i64 << Q;
@@ -42,7 +55,7 @@ const fn sin_cos_q30(r: i64) -> (i64, i64) {
     let mut s = one;
     let mut k = 12i64;
     while k >= 2 {
-        s = one - mul_q30(r2, s) / (k * (k + 1));
+        s = one - div_term(mul_q30(r2, s), k * (k + 1));
         k -= 2;
     }
     let sin = mul_q30(r, s);
@@ -50,7 +63,7 @@ const fn sin_cos_q30(r: i64) -> (i64, i64) {
     let mut c = one;
     let mut k = 13i64;
     while k >= 1 {
-        c = one - mul_q30(r2, c) / (k * (k + 1));
+        c = one - div_term(mul_q30(r2, c), k * (k + 1));
         k -= 2;
     }
     (sin, c)
@@ -215,6 +228,38 @@ pub const fn atan2(y: Fx, x: Fx) -> Fx {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The series with plain `i64` divisions (what `div_term` replaces).
+    fn sin_cos_q30_by_i64_division(r: i64) -> (i64, i64) {
+        let one = 1i64 << Q;
+        let r2 = mul_q30(r, r);
+        let mut s = one;
+        for k in [12i64, 10, 8, 6, 4, 2] {
+            s = one - mul_q30(r2, s) / (k * (k + 1));
+        }
+        let mut c = one;
+        for k in [13i64, 11, 9, 7, 5, 3, 1] {
+            c = one - mul_q30(r2, c) / (k * (k + 1));
+        }
+        (mul_q30(r, s), c)
+    }
+
+    #[test]
+    fn taylor_terms_divide_as_i64_does() {
+        for n in [0i64, 1, 181, 182, 183, (1 << 32) - 1, 1 << 32, -1, -182, -(1 << 40), i64::MAX, i64::MIN + 1] {
+            for d in [1i64, 2, 6, 182, 1 << 31, (1 << 32) - 1, 1 << 32, 1 << 40] {
+                assert_eq!(div_term(n, d), n / d, "{n} / {d}");
+            }
+        }
+        // Every angle a quarter turn reduces to, sampled densely, and the ends.
+        let top = (HALF_PI_Q30 * ((1 << Q) - 1)) >> Q;
+        let mut r = 0;
+        while r <= top {
+            assert_eq!(sin_cos_q30(r), sin_cos_q30_by_i64_division(r), "r = {r}");
+            r += 4093;
+        }
+        assert_eq!(sin_cos_q30(top), sin_cos_q30_by_i64_division(top));
+    }
 
     #[test]
     fn atan2_within_one_step_of_f64() {

@@ -89,12 +89,31 @@ impl Triangles {
     fn clip(&self, px: i64, py: i64, z: i64) -> ClipVertex<0> {
         // Exact quotients rounded to nearest; |2 px| < 2^45 for frames up
         // to 4096 pixels, so nothing overflows.
-        let div = |n: i64, d: i64| (2 * n + d).div_euclid(2 * d);
+        let div = |n: i64, d: i64| floor_div_small(2 * n + d, 2 * d);
         let x = div(2 * px, self.width as i64) - (1 << 32);
         let y = (1 << 32) - div(2 * py, self.height as i64);
         let b = Fx64::from_bits;
         ClipVertex::new(DVec4::new(b(x), b(y), b(z), Fx64::ONE), [])
     }
+}
+
+/// `floor(n / d)` for `d > 0`, in 16-bit digits when `n` is in [0, 2^48)
+/// and `d < 2^16` (three 32-bit divisions: one instruction each on a
+/// Cortex-M3 and up, where a 64-bit division is a library call of some
+/// hundred instructions); otherwise by `i64` division.
+fn floor_div_small(n: i64, d: i64) -> i64 {
+    if !(0..1 << 48).contains(&n) || !(1..1 << 16).contains(&d) {
+        return n.div_euclid(d.max(1));
+    }
+    let (n, d) = (n as u64, d as u32);
+    let (mut q, mut r) = (0u64, 0u32);
+    for shift in [32, 16, 0] {
+        // r < d < 2^16, so the partial dividend fits 32 bits.
+        let partial = (r << 16) | ((n >> shift) & 0xFFFF) as u32;
+        q = (q << 16) | (partial / d) as u64;
+        r = partial % d;
+    }
+    q as i64
 }
 
 impl Iterator for Triangles {
@@ -129,6 +148,27 @@ impl Iterator for Triangles {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn small_divisions_equal_i64_floor_division() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        for k in 0..20_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let n = match k % 4 {
+                0 => (x >> 16) as i64,
+                1 => (x >> (k % 60)) as i64,
+                2 => -((x >> 20) as i64),
+                _ => x as i64,
+            };
+            let d = [1, 2, 241, 321, 8192, 65535, 65536, 1 << 40][k % 8];
+            assert_eq!(floor_div_small(n, d), n.div_euclid(d), "{n} / {d}");
+        }
+        for n in [0, 1, (1 << 48) - 1, 1 << 48, -1] {
+            assert_eq!(floor_div_small(n, 640), n.div_euclid(640), "{n}");
+        }
+    }
 
     #[test]
     fn generator_follows_the_notes() {
