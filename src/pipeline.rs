@@ -56,6 +56,42 @@ impl DrawStats {
     }
 }
 
+/// Whether the triangle `cv` lies wholly above or wholly below the rows of
+/// `clip` when `clip` is a band narrower than the viewport, judged in clip
+/// space before any projection (a band drawn by redrawing the scene would
+/// otherwise project and set up every triangle of the frame). Conservative:
+/// a triangle it rejects has no pixel or sample in `clip`, so the result
+/// equals what setup would find.
+///
+/// The window row of a vertex is `top + (1 - y/w) h / 2` (`h` the
+/// viewport's height): it is below row `Y` exactly when
+/// `y h < (h - 2 (Y - top)) w`, for `w > 0`. The test keeps two rows of
+/// margin on either side of the band (projection rounds and snaps by far
+/// less), and declines (`false`) for `w <= 0` and for coordinates beyond
+/// `2^49` (32.32), whose products would leave `i64`.
+#[inline]
+fn outside_band<const N: usize>(cv: [&ClipVertex<N>; 3], vp: &Viewport, clip: &PixelRect) -> bool {
+    let (top, bottom) = (vp.rect.y0(), vp.rect.y1());
+    if clip.y0() <= top && clip.y1() >= bottom {
+        return false;
+    }
+    const LIMIT: i64 = 1 << 49;
+    // |limits| <= h + 4 < 2^13: every product below stays inside i64.
+    let h = (bottom - top) as i64;
+    let below = h - 2 * (clip.y1() as i64 + 2 - top as i64);
+    let above = h - 2 * (clip.y0() as i64 - 2 - top as i64);
+    let (mut all_below, mut all_above) = (true, true);
+    for v in cv {
+        let (y, w) = (v.position.y.to_bits(), v.position.w.to_bits());
+        if w <= 0 || w >= LIMIT || y <= -LIMIT || y >= LIMIT {
+            return false;
+        }
+        all_below &= y * h < below * w;
+        all_above &= y * h > above * w;
+    }
+    all_below || all_above
+}
+
 /// [`Error::IndexOutOfBounds`] for the first index not below `len`: checked
 /// before a draw starts, so a bad index list draws nothing.
 fn check_indices<I: Index>(indices: &[I], len: usize) -> Result<(), Error> {
@@ -523,7 +559,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     ) where
         FS: FragmentShader<N>,
     {
-        if codes[0] & codes[1] & codes[2] != 0 {
+        if codes[0] & codes[1] & codes[2] != 0 || outside_band(cv, vp, clip) {
             stats.rejected += 1;
             return;
         }
@@ -756,5 +792,60 @@ impl<VS, FS> Pipeline<VS, FS> {
             stats.fragments += emit(&wa, &wb, include_last);
         }
         Ok(stats)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{DVec4, Fx64};
+    use crate::setup::{CullMode, FrontFace, TriangleSetup};
+
+    /// A triangle the band test rejects has nothing in the band, whatever
+    /// its position, size, depth or sample extent.
+    #[test]
+    fn band_rejection_never_removes_covered_pixels() {
+        let vp = Viewport::new(PixelRect::new(0, 0, 96, 80).unwrap());
+        let mut s = 0x5eed_1234u32;
+        let mut rnd = |m: u32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s % m
+        };
+        let (mut rejected, mut kept) = (0, 0);
+        for n in 0..20_000 {
+            let band = {
+                let y0 = rnd(78) as i32;
+                PixelRect::new(0, y0, 96, y0 + 1 + rnd(12) as i32).unwrap()
+            };
+            let w = ((rnd(3 << 16) as i64) + (1 << 14)) << 16;
+            // Rows (in 1/256 pixel) around the band, small and large triangles.
+            let spread = [1 << 8, 1 << 12, 1 << 16][n % 3];
+            let centre = (band.y0() as i64 - 12 + rnd(band.height() + 24) as i64) << 8;
+            let clip = |ndc: i64| Fx64::from_bits(((ndc as i128 * w as i128) >> 32) as i64);
+            let v: [ClipVertex<0>; 3] = core::array::from_fn(|_| {
+                let row = centre + rnd(spread) as i64 - spread as i64 / 2;
+                let x = (rnd(3 << 16) as i64 - (3 << 15)) << 16;
+                let y = ((80 * 256 - 2 * row) << 32) / (80 * 256);
+                ClipVertex::new(DVec4::new(clip(x), clip(y), Fx64::ZERO, Fx64::from_bits(w)), [])
+            });
+            let cv = [&v[0], &v[1], &v[2]];
+            let out = outside_band(cv, &vp, &band);
+            let wv = v.map(|c| vp.project(&c));
+            for extent in [SampleExtent::Centre, SampleExtent::Pixel] {
+                let t = TriangleSetup::with_extent(wv, [], CullMode::None, FrontFace::Ccw, &band, extent);
+                assert!(!(out && t.is_some()), "{v:?} {band:?}");
+            }
+            if out {
+                rejected += 1;
+            } else {
+                kept += 1;
+            }
+        }
+        assert!(rejected > 2000 && kept > 2000, "{rejected} {kept}");
+        // Not a band: never rejects.
+        let v = [ClipVertex::new(DVec4::new(Fx64::ZERO, Fx64::ONE * 3, Fx64::ZERO, Fx64::ONE), []); 3];
+        assert!(!outside_band([&v[0], &v[1], &v[2]], &vp, &vp.rect));
     }
 }
