@@ -29,6 +29,20 @@ const fn rescale(v: u8, from: u32, to: u32) -> u8 {
     ((2 * v as u32 * to + from) / (2 * from)) as u8
 }
 
+/// `rescale(v, 255, 31)` by one multiply-add and shift, without the
+/// division (equal for every `v`: tested exhaustively).
+#[inline(always)]
+const fn rescale_8_to_5(v: u8) -> u8 {
+    ((v as u32 * 249 + 1014) >> 11) as u8
+}
+
+/// `rescale(v, 255, 63)` by one multiply-add and shift (tested
+/// exhaustively).
+#[inline(always)]
+const fn rescale_8_to_6(v: u8) -> u8 {
+    ((v as u32 * 253 + 505) >> 10) as u8
+}
+
 /// A unit interval value (0.0..=1.0 in [`Fx`], clamped) as an integer
 /// channel of maximum `max`, `round(v * max)` (ties upwards), for any
 /// `max < 2^16` (31 and 63 for [`Rgb565`], 255 for 8 bits).
@@ -218,7 +232,7 @@ impl FromRgb8 for Rgb888 {
 impl FromRgb8 for Rgb565 {
     #[inline]
     fn from_rgb8(r: u8, g: u8, b: u8, _: u8) -> Self {
-        Rgb565::new(rescale(r, 255, 31), rescale(g, 255, 63), rescale(b, 255, 31))
+        Rgb565::new(rescale_8_to_5(r), rescale_8_to_6(g), rescale_8_to_5(b))
     }
 }
 impl FromRgb8 for Rgba8888 {
@@ -283,6 +297,14 @@ to_rgb_fx!(Rgb888, Rgb565, Rgba8888, Gray8);
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn multiply_shift_rescales_equal_the_division() {
+        for v in 0..=255u8 {
+            assert_eq!(rescale_8_to_5(v), rescale(v, 255, 31), "{v}");
+            assert_eq!(rescale_8_to_6(v), rescale(v, 255, 63), "{v}");
+        }
+    }
 
     #[test]
     fn channels_round_to_nearest() {
