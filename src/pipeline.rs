@@ -80,16 +80,29 @@ fn outside_band<const N: usize>(cv: [&ClipVertex<N>; 3], vp: &Viewport, clip: &P
     let h = (bottom - top) as i64;
     let below = h - 2 * (clip.y1() as i64 + 2 - top as i64);
     let above = h - 2 * (clip.y0() as i64 - 2 - top as i64);
-    let (mut all_below, mut all_above) = (true, true);
-    for v in cv {
+    // A vertex is below, above or neither (`below < above` and `w > 0`):
+    // the first decides which side the others are tested against.
+    let mut all_below = true;
+    for (k, v) in cv.iter().enumerate() {
         let (y, w) = (v.position.y.to_bits(), v.position.w.to_bits());
         if w <= 0 || w >= LIMIT || y <= -LIMIT || y >= LIMIT {
             return false;
         }
-        all_below &= y * h < below * w;
-        all_above &= y * h > above * w;
+        let yh = y * h;
+        if all_below {
+            if yh < below * w {
+                continue;
+            }
+            if k > 0 {
+                return false;
+            }
+            all_below = false;
+        }
+        if yh <= above * w {
+            return false;
+        }
     }
-    all_below || all_above
+    true
 }
 
 /// [`Error::IndexOutOfBounds`] for the first index not below `len`: checked
@@ -538,9 +551,22 @@ impl<VS, FS> Pipeline<VS, FS> {
     {
         let cv = input.map(|v| self.vertex.shade(v));
         stats.vertices_shaded += 3;
-        let codes = cv.map(|v| self.volume.outcode(v.position).0);
+        // The band test before the outcodes: in a band drawn by redrawing
+        // the scene most triangles lie outside it, and the decision is the
+        // same in either order.
+        let cvr = [&cv[0], &cv[1], &cv[2]];
+        if outside_band(cvr, vp, clip) {
+            stats.rejected += 1;
+            return;
+        }
+        // Through the references: `cv.map` would copy the vertices.
+        let codes = cvr.map(|v| self.volume.outcode(v.position).0);
+        if codes[0] & codes[1] & codes[2] != 0 {
+            stats.rejected += 1;
+            return;
+        }
         let window = |k: usize, _: &mut DrawStats| self.window_vertex(vp, &cv[k % 3]);
-        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, stage, stats, emit);
+        self.assemble_accepted(cvr, codes, window, vp, clip, stage, stats, emit);
     }
 
     /// Trivial rejection, clipping when needed, projection and setup of one
@@ -550,7 +576,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         &self,
         cv: [&ClipVertex<N>; 3],
         codes: [u16; 3],
-        mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
+        window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
         vp: &Viewport,
         clip: &PixelRect,
         stage: St,
@@ -563,6 +589,26 @@ impl<VS, FS> Pipeline<VS, FS> {
             stats.rejected += 1;
             return;
         }
+        self.assemble_accepted(cv, codes, window, vp, clip, stage, stats, emit);
+    }
+
+    /// [`assemble`](Self::assemble) for a triangle past the trivial and
+    /// band rejections.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn assemble_accepted<const N: usize, St: SetupStage<N>>(
+        &self,
+        cv: [&ClipVertex<N>; 3],
+        codes: [u16; 3],
+        mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
+        vp: &Viewport,
+        clip: &PixelRect,
+        stage: St,
+        stats: &mut DrawStats,
+        emit: &mut impl FnMut(&St::Output),
+    ) where
+        FS: FragmentShader<N>,
+    {
         let provoking = match self.state.provoking {
             ProvokingVertex::First => 0,
             ProvokingVertex::Last => 2,
@@ -801,8 +847,30 @@ mod tests {
     use crate::math::{DVec4, Fx64};
     use crate::setup::{CullMode, FrontFace, TriangleSetup};
 
+    /// `outside_band` as first written: both sides tested at every vertex.
+    fn outside_band_reference(cv: [&ClipVertex<0>; 3], vp: &Viewport, clip: &PixelRect) -> bool {
+        let (top, bottom) = (vp.rect.y0(), vp.rect.y1());
+        if clip.y0() <= top && clip.y1() >= bottom {
+            return false;
+        }
+        let h = (bottom - top) as i64;
+        let below = h - 2 * (clip.y1() as i64 + 2 - top as i64);
+        let above = h - 2 * (clip.y0() as i64 - 2 - top as i64);
+        let (mut all_below, mut all_above) = (true, true);
+        for v in cv {
+            let (y, w) = (v.position.y.to_bits(), v.position.w.to_bits());
+            if w <= 0 || w >= 1 << 49 || y <= -(1 << 49) || y >= 1 << 49 {
+                return false;
+            }
+            all_below &= y * h < below * w;
+            all_above &= y * h > above * w;
+        }
+        all_below || all_above
+    }
+
     /// A triangle the band test rejects has nothing in the band, whatever
-    /// its position, size, depth or sample extent.
+    /// its position, size, depth or sample extent; the test with its early
+    /// exits decides as the reference does.
     #[test]
     fn band_rejection_never_removes_covered_pixels() {
         let vp = Viewport::new(PixelRect::new(0, 0, 96, 80).unwrap());
@@ -832,6 +900,7 @@ mod tests {
             });
             let cv = [&v[0], &v[1], &v[2]];
             let out = outside_band(cv, &vp, &band);
+            assert_eq!(out, outside_band_reference(cv, &vp, &band), "{v:?} {band:?}");
             let wv = v.map(|c| vp.project(&c));
             for extent in [SampleExtent::Centre, SampleExtent::Pixel] {
                 let t = TriangleSetup::with_extent(wv, [], CullMode::None, FrontFace::Ccw, &band, extent);

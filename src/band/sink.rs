@@ -122,6 +122,11 @@ where
     FS: crate::fragment::FragmentShader<N>,
 {
     let vp = pipeline.viewport_in(frame)?;
+    if topology == Topology::TriangleList {
+        // No vertex is shared: shaded per triangle, without a cache (as
+        // `Pipeline::draw`).
+        return Ok(pipeline.for_each_setup_list(vertices, &vp, clip, stage, emit));
+    }
     let mut cache = VertexCache::<N, 4>::new();
     pipeline.for_each_setup(vertices, vertices.len(), |k| k, topology, &mut cache, &vp, clip, stage, emit)
 }
