@@ -291,7 +291,7 @@ impl<T: WalkInt> EdgeSpans<T> {
             core::mem::swap(&mut top, &mut mid);
         }
         // The edge joining vertices a and c is the one opposite the third.
-        let edges = *t.edges();
+        let edges = t.edges();
         let (long, upper, lower) = (edges[3 - top - bot], edges[3 - top - mid], edges[3 - mid - bot]);
         // First row whose centre is at or below sub-pixel y.
         let row_at = |y: i32| (y + SUBPIXEL_HALF - 1) >> SUBPIXEL_BITS;

@@ -238,8 +238,28 @@ where
         (true, DepthFunc::LessEqual, true, true) => {
             fill_spans::<N, V, C, D, FS, LessEqualWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
         }
-        _ => fill_spans::<N, V, C, D, FS, AnyTest, StateBlend, Z>(varyings, t, fb, shader, state),
+        _ => fill_spans_any::<N, V, C, D, FS, Z>(varyings, t, fb, shader, state),
     }
+}
+
+/// [`fill_spans`] for any depth test and blend state, out of line: its
+/// loop stays out of the registers of the two fast paths beside it.
+#[inline(never)]
+fn fill_spans_any<const N: usize, V, C, D, FS, Z>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    Z: DepthAcc,
+{
+    fill_spans::<N, V, C, D, FS, AnyTest, StateBlend, Z>(varyings, t, fb, shader, state)
 }
 
 /// The span loop for one depth-test type: each span's start values from the
