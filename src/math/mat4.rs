@@ -158,7 +158,6 @@ impl Mat4 {
     #[must_use]
     pub fn transform_vector(&self, v: Vec3) -> Vec3 {
         // The rows of mul_vec4 without the unused w row.
-        // The rows of mul_vec4 without the unused w row.
         let b = v.to_direction().to_array().map(Fx::to_bits);
         let [x, y, z] = super::wide_mul::mat_vec_shr16(self, b).map(|c| narrow(Fx64::from_bits(c)));
         Vec3::new(x, y, z)
