@@ -43,8 +43,6 @@ pub struct Barycentrics {
     dx2: i64,
     dy1: i64,
     dy2: i64,
-    /// The largest bit length of the four steps' magnitudes.
-    step_bits: u32,
 }
 
 impl Barycentrics {
@@ -69,19 +67,11 @@ impl Barycentrics {
         (self.dx1, self.dx2)
     }
 
-    /// The barycentrics with steps `(dx1, dx2)` in x and `(dy1, dy2)` in y,
-    /// `at_origin` at the centre of pixel `origin`.
-    fn new(origin: (i32, i32), at_origin: (i64, i64), dx: (i64, i64), dy: (i64, i64)) -> Self {
-        let m = dx.0.unsigned_abs() | dx.1.unsigned_abs() | dy.0.unsigned_abs() | dy.1.unsigned_abs();
-        let step_bits = 64 - m.leading_zeros();
-        Self { origin, at_origin, dx1: dx.0, dx2: dx.1, dy1: dy.0, dy2: dy.1, step_bits }
-    }
-
-    /// The largest bit length of the four per-pixel steps' magnitudes
-    /// (computed once per triangle).
+    /// The largest bit length of the four per-pixel steps' magnitudes.
     #[inline]
     fn step_bits(&self) -> u32 {
-        self.step_bits
+        let m = self.dx1.unsigned_abs() | self.dx2.unsigned_abs() | self.dy1.unsigned_abs() | self.dy2.unsigned_abs();
+        64 - m.leading_zeros()
     }
 
     /// Pixel `(i, j)` relative to the origin pixel, where every
@@ -293,6 +283,8 @@ pub struct TriangleSetup<const N: usize> {
     bbox: PixelRect,
     front_facing: bool,
     extent: SampleExtent,
+    /// [`Barycentrics::step_bits`], computed once for every plane.
+    step_bits: u8,
     flat: [Fx; N],
 }
 
@@ -394,13 +386,17 @@ impl<const N: usize> TriangleSetup<N> {
         // The origin: the unclipped box's top-left pixel centre.
         let (ox, oy) = ((i0 << SUBPIXEL_BITS) + SUBPIXEL_HALF, (j0 << SUBPIXEL_BITS) + SUBPIXEL_HALF);
         let exact = |e: &EdgeFunction| recip_area.mul_floor(e.eval(ox as i64, oy as i64), BARY_BITS);
-        let bary = Barycentrics::new(
-            (i0, j0),
-            (exact(&edges[1]), exact(&edges[2])),
-            (step(edges[1].a), step(edges[2].a)),
-            (step(edges[1].b), step(edges[2].b)),
-        );
-        Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, flat })
+        let bary = Barycentrics {
+            origin: (i0, j0),
+            at_origin: (exact(&edges[1]), exact(&edges[2])),
+            dx1: step(edges[1].a),
+            dx2: step(edges[2].a),
+            dy1: step(edges[1].b),
+            dy2: step(edges[2].b),
+        };
+        // At most 64: a byte, in the padding beside the flags.
+        let step_bits = bary.step_bits() as u8;
+        Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, step_bits, flat })
     }
 
     /// `v` ordered to a positive area with depths kept inside the
@@ -530,7 +526,7 @@ impl<const N: usize> TriangleSetup<N> {
         // few instructions; the saturating products are long on 32-bit cores.
         let bits = |v: i64| 64 - v.unsigned_abs().leading_zeros();
         let d_bits = bits(d1).max(bits(d2));
-        let (dx, dy) = if self.bary.step_bits() + d_bits <= 62 {
+        let (dx, dy) = if self.step_bits as u32 + d_bits <= 62 {
             wrapping_step
         } else {
             (
