@@ -62,6 +62,54 @@ pub(crate) fn mat_vec_shr16_smlal<const R: usize>(m: &Mat4, b: [i32; 4]) -> [i64
     rows
 }
 
+/// Whether every entry of `m` has its integer part in [-2^30, 2^30): the
+/// matrix half of [`dot4_shr16_smlal`]'s range, checked once for a
+/// [`PreparedMat4`](super::PreparedMat4).
+#[must_use]
+pub(crate) fn entries_narrow(m: &Mat4) -> bool {
+    let mut out_of_range = 0u32;
+    for i in 0..4 {
+        for a in row_bits(m, i) {
+            out_of_range |= ((a >> 32) as i32).wrapping_add(1 << 30) as u32;
+        }
+    }
+    out_of_range >> 31 == 0
+}
+
+/// [`mat_vec_shr16`] for a matrix whose entries are known to be narrow
+/// ([`entries_narrow`]): on 32-bit targets only `b` is checked per call.
+#[inline(always)]
+#[must_use]
+pub(crate) fn mat_vec_shr16_narrow<const R: usize>(m: &Mat4, narrow: bool, b: [i32; 4]) -> [i64; R] {
+    #[cfg(target_pointer_width = "64")]
+    {
+        let _ = narrow;
+        mat_vec_shr16_i128(m, b)
+    }
+    #[cfg(not(target_pointer_width = "64"))]
+    {
+        mat_vec_shr16_narrow_smlal(m, narrow, b)
+    }
+}
+
+/// [`mat_vec_shr16_narrow`] on 32-bit targets: the rows of
+/// [`dot4_shr16_smlal`] without their matrix checks when `narrow`, else
+/// [`mat_vec_shr16_smlal`]. Without the checks in the rows the M4 spends
+/// about 170 instructions fewer per vertex of the lit sphere (two
+/// transforms).
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+pub(crate) fn mat_vec_shr16_narrow_smlal<const R: usize>(m: &Mat4, narrow: bool, b: [i32; 4]) -> [i64; R] {
+    let mut out_of_range = 0u32;
+    for bk in b {
+        out_of_range |= bk.wrapping_add((1 << 30) - 1) as u32;
+    }
+    if !narrow || out_of_range >> 31 != 0 {
+        return mat_vec_shr16_smlal(m, b);
+    }
+    core::array::from_fn(|i| dot4_shr16_smlal(row_bits(m, i), b).0)
+}
+
 /// [`mat_vec_shr16`] by [`dot4_shr16_halves`], for inputs outside the range
 /// of [`dot4_shr16_smlal`] (kept out of line: it is never needed by
 /// ordinary matrices and coordinates).
@@ -437,6 +485,25 @@ mod tests {
         ) {
             let m = matrix(a);
             proptest::prop_assert_eq!(mat_vec_shr16_smlal::<4>(&m, b), mat_vec_shr16_i128::<4>(&m, b));
+        }
+
+        #[test]
+        fn narrow_rows_equal_i128_prop(
+            a in proptest::array::uniform4(proptest::array::uniform4(proptest::prop_oneof![
+                proptest::num::i64::ANY,
+                -(1i64 << 62)..(1i64 << 62),
+                -(1i64 << 36)..(1i64 << 36),
+            ])),
+            b in proptest::array::uniform4(proptest::prop_oneof![
+                proptest::num::i32::ANY,
+                -(1i32 << 30)..=(1i32 << 30),
+                -(1i32 << 24)..(1i32 << 24),
+            ]),
+        ) {
+            let m = matrix(a);
+            let narrow = entries_narrow(&m);
+            proptest::prop_assert_eq!(mat_vec_shr16_narrow_smlal::<4>(&m, narrow, b), mat_vec_shr16_i128::<4>(&m, b));
+            proptest::prop_assert_eq!(mat_vec_shr16_narrow::<3>(&m, narrow, b), mat_vec_shr16_i128::<3>(&m, b));
         }
 
         #[test]

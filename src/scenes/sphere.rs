@@ -9,7 +9,7 @@
 
 use crate::geometry::MeshVertex;
 use crate::math::trig::sin_cos_of_wide;
-use crate::math::{fx, Angle, Fx, Fx64, Mat4, Vec2, Vec3, Vec4};
+use crate::math::{fx, Angle, Fx, Fx64, Mat4, PreparedMat4, Vec2, Vec3, Vec4};
 use crate::vertex::{ClipVertex, VertexShader};
 
 /// Stacks (rings of quads from pole to pole).
@@ -143,10 +143,10 @@ pub fn model_view_projection(width: u32, height: u32) -> Mat4 {
 /// varyings 0..3, `uv` in varyings 3..5, intensity `I` in varying 5.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LitSphere {
-    /// Clip transform.
-    pub mvp: Mat4,
+    /// Clip transform, prepared once for every vertex.
+    pub mvp: PreparedMat4,
     /// Model transform (rotation only, so it also transforms normals).
-    pub model: Mat4,
+    pub model: PreparedMat4,
     /// Unit light direction (towards the light) in world space.
     pub light: Vec3,
 }
@@ -156,7 +156,7 @@ impl LitSphere {
     #[must_use]
     pub fn new(width: u32, height: u32) -> Self {
         let light = Vec3::from_f32(-1.0, 1.0, 1.0).normalize_or_zero();
-        Self { mvp: model_view_projection(width, height), model: model(), light }
+        Self { mvp: PreparedMat4::new(model_view_projection(width, height)), model: PreparedMat4::new(model()), light }
     }
 
     /// The Lambert intensity `0.15 + 0.85 max(0, (M n) . L)`.
