@@ -35,7 +35,7 @@ use super::Matrices;
 use crate::color::{unorm8, Merge, RgbFx, Rgba8888};
 use crate::fragment::{Fragment, FragmentShader};
 use crate::lighting::{Lights, Material, NormalMatrix};
-use crate::math::{fx, Fx, Mat4, Vec2, Vec3, Vec4};
+use crate::math::{fx, Fx, PreparedMat4, Vec2, Vec3, Vec4};
 use crate::pipeline::{DrawStats, Pipeline};
 use crate::primitive::{LineTopology, Topology};
 use crate::raster::{ProvokingVertex, RasterState};
@@ -117,10 +117,10 @@ impl ImmediateLighting {
 /// The vertex shader of immediate mode.
 #[derive(Clone, Copy, Debug)]
 struct ImmediateShader<'a> {
-    mvp: Mat4,
-    model_view: Mat4,
+    mvp: PreparedMat4,
+    model_view: PreparedMat4,
     normals: NormalMatrix,
-    texture: Mat4,
+    texture: PreparedMat4,
     lighting: Option<&'a ImmediateLighting>,
 }
 
@@ -350,10 +350,10 @@ impl<const CAP: usize> Immediate<CAP> {
     {
         let model_view = self.matrices.model_view.top();
         let vs = ImmediateShader {
-            mvp: self.matrices.model_view_projection(),
-            model_view,
+            mvp: PreparedMat4::new(self.matrices.model_view_projection()),
+            model_view: PreparedMat4::new(model_view),
             normals: NormalMatrix::from_model(&model_view).unwrap_or(NormalMatrix::IDENTITY),
-            texture: self.matrices.texture.top(),
+            texture: PreparedMat4::new(self.matrices.texture.top()),
             lighting: self.lighting.as_ref(),
         };
         let mut pipeline = Pipeline::new(vs, shader).with_state(self.state);
