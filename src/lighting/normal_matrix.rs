@@ -9,19 +9,19 @@
 
 use crate::math::inv_sqrt::normalize_or_zero;
 use crate::math::wide::FX64_FRAC_BITS;
-use crate::math::{DVec4, Fx64, Mat4, Vec3};
+use crate::math::{DVec4, Fx64, Mat4, PreparedMat4, Vec3};
 
 /// The inverse transpose of a model matrix's upper 3x3, scaled by a power of
 /// two so its largest entry lies in `[0.5, 1)`: normals are renormalised
 /// after transforming, so the scale changes nothing but keeps 16.16
 /// precision when the model matrix scales by a large or small factor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct NormalMatrix(Mat4);
+pub struct NormalMatrix(PreparedMat4);
 
 impl NormalMatrix {
     /// The identity (for models that only rotate and translate, the normal
     /// matrix equals the rotation: use [`from_model`](Self::from_model)).
-    pub const IDENTITY: Self = Self(Mat4::IDENTITY);
+    pub const IDENTITY: Self = Self(PreparedMat4::IDENTITY);
 
     /// The normal matrix of `model`, or `None` when its upper 3x3 is
     /// singular (a scale of zero flattens the object: it has no normals).
@@ -49,12 +49,12 @@ impl NormalMatrix {
             Fx64::from_bits(if shift >= 0 { b << shift } else { b >> (-shift) })
         };
         let row = |i: usize| DVec4::new(scale(n[i][0]), scale(n[i][1]), scale(n[i][2]), o);
-        Some(Self(Mat4::from_rows_wide([
+        Some(Self(PreparedMat4::new(Mat4::from_rows_wide([
             row(0).to_array(),
             row(1).to_array(),
             row(2).to_array(),
             [o, o, o, Fx64::ONE],
-        ])))
+        ]))))
     }
 
     /// `N n`, not normalised.

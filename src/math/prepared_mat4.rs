@@ -36,6 +36,9 @@ pub struct PreparedMat4 {
 }
 
 impl PreparedMat4 {
+    /// The identity, prepared.
+    pub const IDENTITY: Self = Self { m: Mat4::IDENTITY, narrow: true };
+
     /// Prepares `m`.
     #[must_use]
     pub fn new(m: Mat4) -> Self {
@@ -103,6 +106,7 @@ mod tests {
             assert_eq!(p.transform_vector(d), m.transform_vector(d), "{m:?} {d:?}");
             assert_eq!(p.matrix(), &m);
         }
+        assert_eq!(PreparedMat4::IDENTITY, PreparedMat4::new(Mat4::IDENTITY));
         let r = Mat4::from_rotation_y(crate::math::Angle::from_degrees(fx(30.0)));
         let v = Vec4::new(fx(1.0), fx(0.0), fx(0.0), fx(1.0));
         assert_eq!(PreparedMat4::from(r).mul_vec4(v), r.mul_vec4(v));
