@@ -60,6 +60,22 @@ impl PreparedMat4 {
         DVec4::new(x, y, z, w)
     }
 
+    /// The point `(x, y, z, 1)` transformed, equal to
+    /// [`Mat4::transform_point`].
+    #[inline]
+    #[must_use]
+    pub fn transform_point(&self, p: Vec3) -> DVec4 {
+        self.mul_vec4(p.to_point())
+    }
+
+    /// The point transformed with `x, y, z` narrowed to a [`Vec3`] (for
+    /// affine matrices), equal to [`Mat4::transform_point3`].
+    #[inline]
+    #[must_use]
+    pub fn transform_point3(&self, p: Vec3) -> Vec3 {
+        self.transform_point(p).truncate()
+    }
+
     /// The direction `(x, y, z, 0)` transformed and narrowed, equal to
     /// [`Mat4::transform_vector`].
     #[inline]
@@ -104,6 +120,8 @@ mod tests {
             assert_eq!(p.mul_vec4(v), m.mul_vec4(v), "{m:?} {v:?}");
             let d = Vec3::new(c(0), c(1), c(2));
             assert_eq!(p.transform_vector(d), m.transform_vector(d), "{m:?} {d:?}");
+            assert_eq!(p.transform_point(d), m.transform_point(d), "{m:?} {d:?}");
+            assert_eq!(p.transform_point3(d), m.transform_point3(d), "{m:?} {d:?}");
             assert_eq!(p.matrix(), &m);
         }
         assert_eq!(PreparedMat4::IDENTITY, PreparedMat4::new(Mat4::IDENTITY));

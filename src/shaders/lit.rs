@@ -6,7 +6,7 @@ use crate::color::{unorm8, Merge, RgbFx, Rgba8888};
 use crate::fog::Fog;
 use crate::geometry::MeshVertex;
 use crate::lighting::{Lights, Material, NormalMatrix};
-use crate::math::{Fx, Mat4, Vec3};
+use crate::math::{Fx, Mat4, PreparedMat4, Vec3};
 use crate::pipeline::DrawStats;
 use crate::primitive::{Index, Topology};
 use crate::raster::RasterState;
@@ -36,10 +36,10 @@ pub enum Shading {
 /// averaged vertex normals of a mesh, see [`geometry`](crate::geometry)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LitObject<'a, const L: usize> {
-    /// `projection * view * model`.
-    pub mvp: Mat4,
-    /// Model to world.
-    pub model: Mat4,
+    /// `projection * view * model`, prepared for every vertex.
+    pub mvp: PreparedMat4,
+    /// Model to world, prepared for every vertex.
+    pub model: PreparedMat4,
     /// The model matrix's normal matrix.
     pub normals: NormalMatrix,
     /// The camera position in world space.
@@ -65,7 +65,15 @@ impl<'a, const L: usize> LitObject<'a, L> {
     ) -> Result<Self, Error> {
         let normals = NormalMatrix::from_model(&model).ok_or(Error::SingularMatrix)?;
         let eye = view.try_inverse().ok_or(Error::SingularMatrix)?.transform_point3(Vec3::ZERO);
-        Ok(Self { mvp: projection * view * model, model, normals, eye, lights, material, fog: None })
+        Ok(Self {
+            mvp: PreparedMat4::new(projection * view * model),
+            model: PreparedMat4::new(model),
+            normals,
+            eye,
+            lights,
+            material,
+            fog: None,
+        })
     }
 
     /// With distance fog.
