@@ -136,7 +136,7 @@ fn floor_draw<'t>(
     )
     .unwrap();
     let view = Mat4::try_look_at_rh(Vec3::from_f32(0.0, 1.0, 2.0), Vec3::from_f32(0.0, 0.8, -10.0), Vec3::Y).unwrap();
-    let p = Pipeline::new(TexturedMesh { mvp: projection * view }, TextureShader::new(chain, sampler).with_lod(lod))
+    let p = Pipeline::new(TexturedMesh::new(projection * view), TextureShader::new(chain, sampler).with_lod(lod))
         .with_state(RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE));
     move || {
         let mut fb = t.framebuffer();

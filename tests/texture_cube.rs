@@ -24,7 +24,7 @@ fn render(mode: Interpolation) -> Frame {
     let mvp = perspective(75.0, W, H, 0.1, 20.0) * look_at([0.0, 0.6, 2.6], [0.0, 0.0, 0.0]) * model;
     let mut frame = Frame::new(W, H, Rgba8888::opaque(24, 24, 28));
     let state = RasterState::new().with_cull(CullMode::Back).with_interpolation(mode);
-    let p = Pipeline::new(TexturedMesh { mvp }, TextureShader::new(chain, Sampler::NEAREST)).with_state(state);
+    let p = Pipeline::new(TexturedMesh::new(mvp), TextureShader::new(chain, Sampler::NEAREST)).with_state(state);
     let stats = p.draw_indexed(&mut frame.fb(), &vertices, &indices, Topology::TriangleList).unwrap();
     assert_eq!(stats.primitives, 12);
     frame

@@ -25,7 +25,7 @@ fn render(sampler: Sampler, lod: LodMode) -> (Frame, DrawStats) {
     let (vertices, indices) = floor(16, 60.0, 2.0, -200.0, 0.25);
     let mvp = perspective(60.0, W, H, 0.1, 400.0) * look_at([0.0, 1.0, 2.0], [0.0, 0.8, -10.0]);
     let mut frame = Frame::new(W, H, Rgba8888::opaque(110, 160, 220));
-    let p = Pipeline::new(TexturedMesh { mvp }, TextureShader::new(chain, sampler).with_lod(lod))
+    let p = Pipeline::new(TexturedMesh::new(mvp), TextureShader::new(chain, sampler).with_lod(lod))
         .with_state(RasterState::new().with_cull(CullMode::Back));
     let mut cache = VertexCache::<2, 32>::new();
     let stats =

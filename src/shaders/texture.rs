@@ -5,7 +5,7 @@
 use crate::color::{unorm8, Rgba8888};
 use crate::fragment::{Fragment, FragmentShader};
 use crate::geometry::MeshVertex;
-use crate::math::{Fx, Mat4, Vec4};
+use crate::math::{Fx, Mat4, PreparedMat4, Vec4};
 use crate::texture::lod::{fragment_lod, LodMode};
 use crate::texture::{Combine, MipChain, Sampler, TexelFormat};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -130,8 +130,16 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
 /// `u, v` as varyings 0 and 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TexturedMesh {
-    /// Model-view-projection transform.
-    pub mvp: Mat4,
+    /// Model-view-projection transform, prepared for every vertex.
+    pub mvp: PreparedMat4,
+}
+
+impl TexturedMesh {
+    /// The shader for the model-view-projection transform `mvp`.
+    #[must_use]
+    pub fn new(mvp: Mat4) -> Self {
+        Self { mvp: PreparedMat4::new(mvp) }
+    }
 }
 
 impl VertexShader<2> for TexturedMesh {
