@@ -96,7 +96,7 @@ fn main() {
         let mut fb = Framebuffer::new(vb, DepthBuffer::new(&mut frame.depth, W, H).unwrap()).unwrap();
         let rect = fb.color.rect();
         Pipeline::new(
-            VelocityVertex { mvp: proj * view * model(0.5), previous_mvp: proj * view * model(-0.5) },
+            VelocityVertex::new(proj * view * model(0.5), proj * view * model(-0.5)),
             VelocityFragment { viewport: rect },
         )
         .with_state(

@@ -64,7 +64,7 @@ fn velocity_is_the_screen_motion_since_the_previous_frame() {
     let mvp = proj * view;
     let prev = proj * view * Mat4::from_translation(Vec3::from_f32(-1.0, 0.0, 0.0));
     let v = fixel::geometry::MeshVertex::new(Vec3::ZERO, Vec3::Z, fixel::math::Vec2::ZERO);
-    let cv = VelocityVertex { mvp, previous_mvp: prev }.shade(&v);
+    let cv = VelocityVertex::new(mvp, prev).shade(&v);
     let f = Fragment::new(80, 60, fixel::target::Depth(0), true, cv.varyings);
     let rect = fixel::target::PixelRect::new(0, 0, W as i32, H as i32).unwrap();
     let vel = VelocityFragment { viewport: rect }.shade(&f).unwrap();
@@ -100,7 +100,7 @@ fn motion_blur_goldens() {
         let mut fb = Framebuffer::new(vb, DepthBuffer::new(&mut frame.depth, W, H).unwrap()).unwrap();
         let rect = fb.color.rect();
         let pipeline = Pipeline::new(
-            VelocityVertex { mvp: proj * view * model(0.5), previous_mvp: proj * view * model(-0.5) },
+            VelocityVertex::new(proj * view * model(0.5), proj * view * model(-0.5)),
             VelocityFragment { viewport: rect },
         )
         .with_state(

@@ -18,7 +18,7 @@ fn draw<T: Procedural>(frame: &mut Frame, k: u32, texture: T) -> u32 {
     let model =
         Mat4::from_rotation_x(Angle::from_degrees(fx(25.0))) * Mat4::from_rotation_y(Angle::from_degrees(fx(30.0)));
     let mvp = perspective(40.0, P, P, 0.1, 20.0) * Mat4::from_translation(Vec3::from_f32(0.0, 0.0, -3.2)) * model;
-    let mesh = SolidMesh { mvp, normal: model, light: Vec3::from_f32(-0.5, 0.7, 0.6).normalize_or_zero() };
+    let mesh = SolidMesh::new(mvp, model, Vec3::from_f32(-0.5, 0.7, 0.6).normalize_or_zero());
     let p = Pipeline::new(mesh, ProceduralShader::new(texture))
         .with_state(RasterState::new().with_cull(CullMode::Back))
         .with_viewport(panel(k, 0, P, P));

@@ -3,7 +3,7 @@
 //! term, `I = k_a + k_d max(0, n . l)`), interpolated (Gouraud).
 
 use crate::math::fixed_point::mul;
-use crate::math::{fx, Fx, Mat4, Vec3};
+use crate::math::{fx, Fx, Mat4, PreparedMat4, Vec3};
 use crate::vertex::{ClipVertex, VertexShader};
 
 /// A vertex with a position, a normal and an RGB colour in [0, 1].
@@ -22,9 +22,9 @@ pub struct ColoredVertex {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LambertShader {
     /// Clip transform `P V M`.
-    pub mvp: Mat4,
+    pub mvp: PreparedMat4,
     /// Model transform (rotation and uniform scale; applied to normals).
-    pub model: Mat4,
+    pub model: PreparedMat4,
     /// Unit direction towards the light, world space.
     pub light: Vec3,
     /// Ambient fraction in [0, 1].
@@ -35,7 +35,12 @@ impl LambertShader {
     /// A shader with the light from the upper left front and 20% ambient.
     #[must_use]
     pub fn new(mvp: Mat4, model: Mat4) -> Self {
-        Self { mvp, model, light: Vec3::from_f32(-0.4, 0.7, 0.6).normalize_or_zero(), ambient: fx(0.2) }
+        Self {
+            mvp: PreparedMat4::new(mvp),
+            model: PreparedMat4::new(model),
+            light: Vec3::from_f32(-0.4, 0.7, 0.6).normalize_or_zero(),
+            ambient: fx(0.2),
+        }
     }
 }
 

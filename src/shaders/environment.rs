@@ -5,7 +5,7 @@
 use crate::color::Rgba8888;
 use crate::fragment::{Fragment, FragmentShader};
 use crate::geometry::MeshVertex;
-use crate::math::{Fx, Mat4, Vec3};
+use crate::math::{Fx, Mat4, PreparedMat4, Vec3};
 use crate::texture::combine::Combine;
 use crate::texture::environment::{reflect, EnvironmentMap};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -15,20 +15,24 @@ use crate::vertex::{ClipVertex, VertexShader};
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct EyeSpaceMesh {
     /// Model-view-projection transform (positions to clip space).
-    pub mvp: Mat4,
+    pub mvp: PreparedMat4,
     /// Model-view transform (positions to eye space).
-    pub model_view: Mat4,
+    pub model_view: PreparedMat4,
     /// Normals to eye space: the inverse transpose of the model-view's
     /// linear part (its rotation when it is rigid). Normals need not stay
     /// unit length; the fragment shaders normalise.
-    pub normal: Mat4,
+    pub normal: PreparedMat4,
 }
 
 impl EyeSpaceMesh {
     /// For `projection * model_view`, with normals transformed by `normal`.
     #[must_use]
     pub fn new(projection: &Mat4, model_view: Mat4, normal: Mat4) -> Self {
-        Self { mvp: *projection * model_view, model_view, normal }
+        Self {
+            mvp: PreparedMat4::new(*projection * model_view),
+            model_view: PreparedMat4::new(model_view),
+            normal: PreparedMat4::new(normal),
+        }
     }
 
     /// Eye-space normal and position of a vertex.

@@ -7,7 +7,7 @@ use crate::color::Rgba8888;
 use crate::fragment::{Fragment, FragmentShader};
 use crate::geometry::MeshVertex;
 use crate::math::fixed_point::mul;
-use crate::math::{fx, Fx, Mat4, Vec3};
+use crate::math::{fx, Fx, Mat4, PreparedMat4, Vec3};
 use crate::texture::procedural::Procedural;
 use crate::texture::Combine;
 use crate::vertex::{ClipVertex, VertexShader};
@@ -17,12 +17,21 @@ use crate::vertex::{ClipVertex, VertexShader};
 /// in varying 3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SolidMesh {
-    /// Model-view-projection transform.
-    pub mvp: Mat4,
-    /// Normals to the light's space (a rotation).
-    pub normal: Mat4,
+    /// Model-view-projection transform, prepared for every vertex.
+    pub mvp: PreparedMat4,
+    /// Normals to the light's space (a rotation), prepared.
+    pub normal: PreparedMat4,
     /// Unit direction towards the light, in the light's space.
     pub light: Vec3,
+}
+
+impl SolidMesh {
+    /// The shader for clip transform `mvp`, normal transform `normal` and
+    /// unit light direction `light`.
+    #[must_use]
+    pub fn new(mvp: Mat4, normal: Mat4, light: Vec3) -> Self {
+        Self { mvp: PreparedMat4::new(mvp), normal: PreparedMat4::new(normal), light }
+    }
 }
 
 impl VertexShader<4> for SolidMesh {

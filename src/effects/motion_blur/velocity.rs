@@ -17,7 +17,7 @@ use crate::fragment::{Fragment, FragmentShader};
 use crate::geometry::MeshVertex;
 use crate::math::fixed_point::saturate_i32;
 use crate::math::wide::narrow;
-use crate::math::{Fx, Mat4};
+use crate::math::{Fx, Mat4, PreparedMat4};
 use crate::target::PixelRect;
 use crate::vertex::{ClipVertex, VertexShader};
 
@@ -58,10 +58,18 @@ impl Merge<Velocity> for Velocity {
 /// `x, y, w`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VelocityVertex {
-    /// This frame's `P V M`.
-    pub mvp: Mat4,
-    /// The previous frame's `P V M`.
-    pub previous_mvp: Mat4,
+    /// This frame's `P V M`, prepared for every vertex.
+    pub mvp: PreparedMat4,
+    /// The previous frame's `P V M`, prepared.
+    pub previous_mvp: PreparedMat4,
+}
+
+impl VelocityVertex {
+    /// The shader for this frame's `mvp` and the previous frame's.
+    #[must_use]
+    pub fn new(mvp: Mat4, previous_mvp: Mat4) -> Self {
+        Self { mvp: PreparedMat4::new(mvp), previous_mvp: PreparedMat4::new(previous_mvp) }
+    }
 }
 
 impl VertexShader<3> for VelocityVertex {
