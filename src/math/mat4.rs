@@ -14,6 +14,10 @@ use super::wide::{div_shift_round, narrow, saturate_i64, widen, DVec4, Fx64, FX6
 use core::ops::Mul;
 
 /// A 4x4 matrix of [`Fx64`], column-major, for column vectors (`M * v`).
+///
+/// A vertex shader applying the same matrix to every vertex should hold a
+/// [`PreparedMat4`](super::PreparedMat4): the same products, with the
+/// entries' ranges checked once instead of per vector on 32-bit cores.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Mat4 {
     /// The four columns: the images of the x, y, z axes and of the origin
