@@ -497,7 +497,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let codes = s.map(|s| s.outcode.0);
         let window =
             |k: usize, _: &mut DrawStats| VertexCache::window_of(slots, windows, ks[k], |c| self.window_vertex(vp, c));
-        self.assemble(s.map(|s| &s.clip), codes, window, vp, clip, stage, stats, emit);
+        self.assemble(s.map(|s| &s.clip), || codes, window, vp, clip, stage, stats, emit);
     }
 
     /// [`triangle`](Self::triangle) when two of its vertices map to the same
@@ -531,7 +531,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
             VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c| self.window_vertex(vp, c))
         };
-        self.assemble([&cv[0], &cv[1], &cv[2]], codes, window, vp, clip, stage, stats, emit);
+        self.assemble([&cv[0], &cv[1], &cv[2]], || codes, window, vp, clip, stage, stats, emit);
     }
 
     /// A triangle whose vertices are used once (a non-indexed list): no
@@ -551,55 +551,24 @@ impl<VS, FS> Pipeline<VS, FS> {
     {
         let cv = input.map(|v| self.vertex.shade(v));
         stats.vertices_shaded += 3;
-        // The band test before the outcodes: in a band drawn by redrawing
-        // the scene most triangles lie outside it, and the decision is the
-        // same in either order.
         let cvr = [&cv[0], &cv[1], &cv[2]];
-        if outside_band(cvr, vp, clip) {
-            stats.rejected += 1;
-            return;
-        }
         // Through the references: `cv.map` would copy the vertices.
-        let codes = cvr.map(|v| self.volume.outcode(v.position).0);
-        if codes[0] & codes[1] & codes[2] != 0 {
-            stats.rejected += 1;
-            return;
-        }
+        let codes = || cvr.map(|v| self.volume.outcode(v.position).0);
         let window = |k: usize, _: &mut DrawStats| self.window_vertex(vp, &cv[k % 3]);
-        self.assemble_accepted(cvr, codes, window, vp, clip, stage, stats, emit);
+        self.assemble(cvr, codes, window, vp, clip, stage, stats, emit);
     }
 
-    /// Trivial rejection, clipping when needed, projection and setup of one
-    /// triangle; `window(k)` projects vertex `k` (possibly from a cache).
+    /// Band and trivial rejection, clipping when needed, projection and
+    /// setup of one triangle; `codes()` gives the vertices' outcodes (from a
+    /// cache, or computed only for a triangle the band test keeps: in a band
+    /// drawn by redrawing the scene most triangles lie outside it, and the
+    /// decision is the same in either order), `window(k)` projects vertex
+    /// `k` (possibly from a cache).
     #[allow(clippy::too_many_arguments)]
     fn assemble<const N: usize, St: SetupStage<N>>(
         &self,
         cv: [&ClipVertex<N>; 3],
-        codes: [u16; 3],
-        window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
-        vp: &Viewport,
-        clip: &PixelRect,
-        stage: St,
-        stats: &mut DrawStats,
-        emit: &mut impl FnMut(&St::Output),
-    ) where
-        FS: FragmentShader<N>,
-    {
-        if codes[0] & codes[1] & codes[2] != 0 || outside_band(cv, vp, clip) {
-            stats.rejected += 1;
-            return;
-        }
-        self.assemble_accepted(cv, codes, window, vp, clip, stage, stats, emit);
-    }
-
-    /// [`assemble`](Self::assemble) for a triangle past the trivial and
-    /// band rejections.
-    #[allow(clippy::too_many_arguments)]
-    #[inline(always)]
-    fn assemble_accepted<const N: usize, St: SetupStage<N>>(
-        &self,
-        cv: [&ClipVertex<N>; 3],
-        codes: [u16; 3],
+        codes: impl FnOnce() -> [u16; 3],
         mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
         vp: &Viewport,
         clip: &PixelRect,
@@ -609,6 +578,15 @@ impl<VS, FS> Pipeline<VS, FS> {
     ) where
         FS: FragmentShader<N>,
     {
+        if outside_band(cv, vp, clip) {
+            stats.rejected += 1;
+            return;
+        }
+        let codes = codes();
+        if codes[0] & codes[1] & codes[2] != 0 {
+            stats.rejected += 1;
+            return;
+        }
         let provoking = match self.state.provoking {
             ProvokingVertex::First => 0,
             ProvokingVertex::Last => 2,

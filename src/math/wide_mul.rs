@@ -485,22 +485,7 @@ mod tests {
         ) {
             let m = matrix(a);
             proptest::prop_assert_eq!(mat_vec_shr16_smlal::<4>(&m, b), mat_vec_shr16_i128::<4>(&m, b));
-        }
-
-        #[test]
-        fn narrow_rows_equal_i128_prop(
-            a in proptest::array::uniform4(proptest::array::uniform4(proptest::prop_oneof![
-                proptest::num::i64::ANY,
-                -(1i64 << 62)..(1i64 << 62),
-                -(1i64 << 36)..(1i64 << 36),
-            ])),
-            b in proptest::array::uniform4(proptest::prop_oneof![
-                proptest::num::i32::ANY,
-                -(1i32 << 30)..=(1i32 << 30),
-                -(1i32 << 24)..(1i32 << 24),
-            ]),
-        ) {
-            let m = matrix(a);
+            // The prepared form, its entries checked once.
             let narrow = entries_narrow(&m);
             proptest::prop_assert_eq!(mat_vec_shr16_narrow_smlal::<4>(&m, narrow, b), mat_vec_shr16_i128::<4>(&m, b));
             proptest::prop_assert_eq!(mat_vec_shr16_narrow::<3>(&m, narrow, b), mat_vec_shr16_i128::<3>(&m, b));
