@@ -122,7 +122,53 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
     #[inline(always)]
     fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
         let t = self.texel(f)?;
+        // The usual lit texture, `texel * I`, with both choices made here
+        // rather than through the two matches per pixel (the same colour:
+        // tested against the general combination below).
+        if let (Combine::Modulate, LitColor::Intensity(i)) = (self.combine, self.lit) {
+            let g = f.varyings.get(i).map_or(0, |v| unorm8(*v));
+            return Some(Combine::Modulate.apply(t, Rgba8888::opaque(g, g, g)));
+        }
         Some(self.combine.apply(t, self.lit.at(f)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::target::Depth;
+    use crate::texture::{AddressMode, Texture};
+
+    /// `shade` equals the general `combine.apply(texel, lit.at(f))` for
+    /// every combination, including the modulated-intensity path.
+    #[test]
+    fn shade_equals_the_general_combination() {
+        let texels: std::vec::Vec<Rgba8888> =
+            (0..32 * 16u32).map(|i| Rgba8888::new(i as u8, (i >> 2) as u8, (i * 5) as u8, (i * 3) as u8)).collect();
+        let texture = MipChain::single(Texture::from_colors(&texels, 32, 16).unwrap());
+        let mut s = 0x9E37_79B9u32;
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        let lits =
+            [LitColor::White, LitColor::Intensity(2), LitColor::Rgb(1), LitColor::Rgba(0), LitColor::Intensity(7)];
+        for combine in [Combine::Replace, Combine::Modulate, Combine::Decal] {
+            for lit in lits {
+                for sampler in [Sampler::NEAREST, Sampler::BILINEAR] {
+                    let sampler = sampler.with_address(AddressMode::Repeat, AddressMode::MirroredRepeat);
+                    let shader = TextureShader::new(texture.clone(), sampler).with_combine(combine).with_lit(lit);
+                    for _ in 0..500 {
+                        let v = [0; 4].map(|_| Fx::from_bits((rnd() as i32) >> (rnd() % 20)));
+                        let f = Fragment::new(0, 0, Depth::NEAR, true, v);
+                        let general = shader.texel(&f).map(|t| combine.apply(t, lit.at(&f)));
+                        assert_eq!(shader.shade(&f), general, "{combine:?} {lit:?} {v:?}");
+                    }
+                }
+            }
+        }
     }
 }
 

@@ -137,9 +137,23 @@ impl Sampler {
     #[inline(always)]
     #[must_use]
     pub fn sample_level<F: TexelFormat>(&self, t: &Texture<'_, F>, filter: Filter, u: Fx, v: Fx) -> Rgba8888 {
+        if let Some(masks) = self.repeat_masks(t) {
+            return sample_masked(t, filter, u, v, masks);
+        }
         match filter {
             Filter::Nearest => self.nearest(t, u, v),
             Filter::Linear => self.bilinear(t, u, v),
+        }
+    }
+
+    /// `(2^a - 1, 2^b - 1)` for a `2^a x 2^b` texture addressed with
+    /// [`AddressMode::Repeat`] on both axes, where `i mod 2^a = i & (2^a - 1)`
+    /// in two's complement: the case [`sample_masked`] serves.
+    #[inline(always)]
+    fn repeat_masks<F: TexelFormat>(&self, t: &Texture<'_, F>) -> Option<(u32, u32)> {
+        match (self.address_u, self.address_v, t.axis_u().log2(), t.axis_v().log2()) {
+            (AddressMode::Repeat, AddressMode::Repeat, Some(a), Some(b)) => Some(((1 << a) - 1, (1 << b) - 1)),
+            _ => None,
         }
     }
 
@@ -208,6 +222,24 @@ impl Sampler {
     }
 }
 
+/// [`Sampler::sample_level`] with both axes repeating over powers of two
+/// (`masks` from [`Sampler::repeat_masks`]): the same texels, addressed by
+/// masks, so the pixel loop holds no addressing-mode or border choice.
+#[inline(always)]
+fn sample_masked<F: TexelFormat>(t: &Texture<'_, F>, filter: Filter, u: Fx, v: Fx, (mu, mv): (u32, u32)) -> Rgba8888 {
+    let (w, h) = (t.axis_u().size(), t.axis_v().size());
+    match filter {
+        Filter::Nearest => t.fetch(nearest_texel(u, w) as u32 & mu, nearest_texel(v, h) as u32 & mv),
+        Filter::Linear => {
+            let (i0, a) = linear_texels(u, w);
+            let (j0, b) = linear_texels(v, h);
+            let (x0, x1) = (i0 as u32 & mu, (i0 as u32).wrapping_add(1) & mu);
+            let (y0, y1) = (j0 as u32 & mv, (j0 as u32).wrapping_add(1) & mv);
+            bilinear([t.fetch(x0, y0), t.fetch(x1, y0), t.fetch(x0, y1), t.fetch(x1, y1)], a, b)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -237,8 +269,9 @@ mod tests {
                 for sampler in [Sampler::NEAREST, Sampler::BILINEAR, Sampler::NEAREST_MIP, Sampler::TRILINEAR] {
                     let sampler = sampler.with_address(mu, mv).with_border(Rgba8888::new(9, 8, 7, 6));
                     for _ in 0..300 {
-                        let u = Fx::from_bits((rnd() as i32) >> 12); // |u| < 2^3
-                        let v = Fx::from_bits((rnd() as i32) >> 12);
+                        // Mostly |u| < 2^3, sometimes up to the whole range.
+                        let u = Fx::from_bits((rnd() as i32) >> (12 - rnd() % 13));
+                        let v = Fx::from_bits((rnd() as i32) >> (12 - rnd() % 13));
                         let lod = Fx::from_bits((rnd() as i32) >> 12);
                         assert_eq!(sampler.sample(&fast, u, v, lod), sampler.sample(&slow, u, v, lod));
                     }
