@@ -292,13 +292,15 @@ impl<const N: usize> LinearVaryings<N> {
         let v = t.vertices();
         let zero = t.plane([0; 3]);
         let mut planes = [zero; N];
-        let mut max = 0u64;
+        // The largest |raw| in 32 bits (raw values are i32): a few
+        // instructions per value on a 32-bit core, not a 64-bit abs and max.
+        let mut max = 0u32;
         for (i, p) in planes.iter_mut().enumerate() {
-            let a = [0, 1, 2].map(|k| v[k].varyings[i].to_bits() as i64);
-            max = a.iter().fold(max, |m, x| m.max(x.unsigned_abs()));
-            *p = t.plane(a);
+            let raw = [0, 1, 2].map(|k| v[k].varyings[i].to_bits());
+            max = raw.iter().fold(max, |m, x| m.max(x.unsigned_abs()));
+            *p = t.plane(raw.map(i64::from));
         }
-        Self::with_planes(planes, max)
+        Self::with_planes(planes, max as u64)
     }
 
     /// Flat shading: constant planes of the provoking vertex's varyings.
