@@ -549,7 +549,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
     {
-        let cv = input.map(|v| self.vertex.shade(v));
+        let cv = [self.vertex.shade(input[0]), self.vertex.shade(input[1]), self.vertex.shade(input[2])];
         stats.vertices_shaded += 3;
         let cvr = [&cv[0], &cv[1], &cv[2]];
         // Through the references: `cv.map` would copy the vertices.
