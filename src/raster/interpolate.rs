@@ -399,7 +399,12 @@ impl<const N: usize> PerspectiveVaryings<N> {
     #[inline(always)]
     fn reciprocal(acc: &[i64; 3]) -> Reciprocal {
         let q = (acc[2] >> BARY_BITS).max(1) as u64;
-        Reciprocal::of(q).unwrap_or(Reciprocal::ONE)
+        // Inside the triangle q < 2^31 (see `inv_w_normalised`).
+        let r = match u32::try_from(q) {
+            Ok(q) => Reciprocal::of_u32(q),
+            Err(_) => Reciprocal::of(q),
+        };
+        r.unwrap_or(Reciprocal::ONE)
     }
 
     /// `(lambda'_1, lambda'_2)` in 0.30 from the accumulators.
