@@ -129,7 +129,16 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
             let g = f.varyings.get(i).map_or(0, |v| unorm8(*v));
             return Some(Combine::Modulate.apply(t, Rgba8888::opaque(g, g, g)));
         }
-        Some(self.combine.apply(t, self.lit.at(f)))
+        Some(self.combined(t, f))
+    }
+}
+
+impl<F: TexelFormat> TextureShader<'_, F> {
+    /// `combine(texel, lit colour)` for any combination, out of line: one
+    /// copy per shader type rather than one in every span loop.
+    #[inline(never)]
+    fn combined<const N: usize>(&self, t: Rgba8888, f: &Fragment<'_, N>) -> Rgba8888 {
+        self.combine.apply(t, self.lit.at(f))
     }
 }
 

@@ -140,6 +140,14 @@ impl Sampler {
         if let Some(masks) = self.repeat_masks(t) {
             return sample_masked(t, filter, u, v, masks);
         }
+        self.sample_addressed(t, filter, u, v)
+    }
+
+    /// [`sample_level`](Self::sample_level) through the addressing modes,
+    /// out of line: one copy per texel format rather than one in every
+    /// span loop beside the masked path (12 KB of the M4's textured image).
+    #[inline(never)]
+    fn sample_addressed<F: TexelFormat>(&self, t: &Texture<'_, F>, filter: Filter, u: Fx, v: Fx) -> Rgba8888 {
         match filter {
             Filter::Nearest => self.nearest(t, u, v),
             Filter::Linear => self.bilinear(t, u, v),
