@@ -122,12 +122,10 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
     #[inline(always)]
     fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
         let t = self.texel(f)?;
-        // The usual lit texture, `texel * I`, with both choices made here
-        // rather than through the two matches per pixel (the same colour:
-        // tested against the general combination below).
+        // The usual lit texture, `texel * I`: the same combination with both
+        // variants known here, so neither match is left in the pixel loop.
         if let (Combine::Modulate, LitColor::Intensity(i)) = (self.combine, self.lit) {
-            let g = f.varyings.get(i).map_or(0, |v| unorm8(*v));
-            return Some(Combine::Modulate.apply(t, Rgba8888::opaque(g, g, g)));
+            return Some(Combine::Modulate.apply(t, LitColor::Intensity(i).at(f)));
         }
         Some(self.combined(t, f))
     }
