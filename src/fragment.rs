@@ -127,6 +127,26 @@ pub trait FragmentShader<const N: usize> {
     fn prepare(&self, varyings: [Fx; N]) -> [Fx; N] {
         varyings
     }
+
+    /// Inclusive bounds `(lo, hi)` on each varying's raw 16.16 value (`None`:
+    /// any value) inside which [`shade_in_bounds`](Self::shade_in_bounds)
+    /// gives exactly [`shade`](Self::shade)'s result: for a shader that
+    /// clamps what it reads, the range where the clamps cannot act. The
+    /// rasterizer checks them per span of screen-linear varyings, whose
+    /// values change monotonically along the span, so the span's two ends
+    /// bound every pixel of it. `None` (the default): no such form.
+    #[inline(always)]
+    fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; N]> {
+        None
+    }
+
+    /// [`shade`](Self::shade) for a fragment whose varyings all lie within
+    /// [`clamp_free_bounds`](Self::clamp_free_bounds); it must return what
+    /// `shade` returns there. The default is `shade`.
+    #[inline(always)]
+    fn shade_in_bounds(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color> {
+        self.shade(fragment)
+    }
 }
 
 /// A borrowed shader shades (and prepares) as the shader itself, so a
@@ -142,5 +162,15 @@ impl<FS: FragmentShader<N> + ?Sized, const N: usize> FragmentShader<N> for &FS {
     #[inline(always)]
     fn prepare(&self, varyings: [Fx; N]) -> [Fx; N] {
         (**self).prepare(varyings)
+    }
+
+    #[inline(always)]
+    fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; N]> {
+        (**self).clamp_free_bounds()
+    }
+
+    #[inline(always)]
+    fn shade_in_bounds(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color> {
+        (**self).shade_in_bounds(fragment)
     }
 }

@@ -209,3 +209,85 @@ fn derivatives_match_finite_differences() {
         assert!(checked > 1000);
     }
 }
+
+/// Varying 0's integer part clamped to 10..=20, mixed with varying 1: with
+/// `fast`, the clamp-free form for spans that stay inside (counted).
+struct ClampedBand<'a> {
+    fast: bool,
+    in_bounds: &'a std::cell::Cell<u32>,
+}
+
+impl ClampedBand<'_> {
+    fn colour(f: &Fragment<'_, 2>, band: i32) -> u8 {
+        (band as u8) ^ (f.varyings[1].to_bits() >> 12) as u8
+    }
+}
+
+impl FragmentShader<2> for ClampedBand<'_> {
+    type Color = u8;
+    fn shade(&self, f: &Fragment<'_, 2>) -> Option<u8> {
+        Some(Self::colour(f, (f.varyings[0].to_bits() >> 16).clamp(10, 20)))
+    }
+    fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; 2]> {
+        self.fast.then_some([Some((10 << 16, (21 << 16) - 1)), None])
+    }
+    fn shade_in_bounds(&self, f: &Fragment<'_, 2>) -> Option<u8> {
+        self.in_bounds.set(self.in_bounds.get() + 1);
+        Some(Self::colour(f, f.varyings[0].to_bits() >> 16))
+    }
+}
+
+#[test]
+fn clamp_free_spans_equal_the_clamped_shader() {
+    let (w, h) = (96u32, 80u32);
+    let mut s = 0x5eed_1234u32;
+    let mut rnd = |n: u32| {
+        s ^= s << 13;
+        s ^= s >> 17;
+        s ^= s << 5;
+        s % n
+    };
+    // Triangles whose varying 0 runs from well below the band to well
+    // above it, so spans lie inside, outside and across it.
+    let tris: Vec<[WindowVertex<2>; 3]> = (0..400)
+        .map(|_| {
+            let (cx, cy) = (rnd(w * 256) as i32, rnd(h * 256) as i32);
+            let r = [4, 16, 40][rnd(3) as usize] * 256;
+            core::array::from_fn(|_| {
+                let v = [Fx::from_bits(rnd(30 << 16) as i32), Fx::from_bits(rnd(1 << 20) as i32 - (1 << 19))];
+                let (x, y) = (cx + rnd(2 * r) as i32 - r as i32, cy + rnd(2 * r) as i32 - r as i32);
+                WindowVertex::new(x, y, Depth(rnd(u32::MAX)), v)
+            })
+        })
+        .collect();
+    let depths = [
+        DepthState::LESS_EQUAL_WRITE,
+        DepthState::new(DepthFunc::Less, true),
+        DepthState::new(DepthFunc::Greater, false),
+    ];
+    for interpolation in [Interpolation::Linear, Interpolation::Flat, Interpolation::Perspective] {
+        for depth in depths {
+            let state = RasterState::new().with_interpolation(interpolation).with_depth(depth);
+            let render = |fast: bool| {
+                let in_bounds = std::cell::Cell::new(0);
+                let (mut px, mut z) = (vec![0u8; (w * h) as usize], vec![u16::MAX / 2; (w * h) as usize]);
+                let mut fb =
+                    Framebuffer::new(ColorBuffer::new(&mut px, w, h).unwrap(), DepthBuffer::new(&mut z, w, h).unwrap())
+                        .unwrap();
+                let shader = ClampedBand { fast, in_bounds: &in_bounds };
+                let written: u32 = tris.iter().map(|t| raster::draw_triangle(&mut fb, *t, &shader, &state)).sum();
+                (px, z, written, in_bounds.get())
+            };
+            let (clamped, fast) = (render(false), render(true));
+            assert_eq!((&fast.0, &fast.1, fast.2), (&clamped.0, &clamped.1, clamped.2), "{interpolation:?} {depth:?}");
+            assert_eq!(clamped.3, 0);
+            if interpolation == Interpolation::Perspective {
+                // Only screen-linear spans can be bounded by their ends.
+                assert_eq!(fast.3, 0);
+            } else if cfg!(target_pointer_width = "64") {
+                // Both forms ran: some spans inside the band, some not.
+                assert!(fast.3 > 100 && fast.3 < fast.2, "{interpolation:?} {depth:?}: {} of {}", fast.3, fast.2);
+            }
+        }
+    }
+}

@@ -97,6 +97,20 @@ pub trait FromUnitRgb: Copy {
     fn from_prepared_rgb(rgb: [Fx; 3]) -> Self {
         Self::from_unit_rgb(rgb[0], rgb[1], rgb[2])
     }
+
+    /// `Some(max)` when [`from_prepared_rgb`](Self::from_prepared_rgb)
+    /// floors each channel and clamps it to `[0, max_i]` (formats with
+    /// integer channels); `None` (the default) otherwise.
+    const PREPARED_MAX: Option<[u16; 3]> = None;
+
+    /// [`from_prepared_rgb`](Self::from_prepared_rgb) of channels whose
+    /// floors already lie in `[0, max_i]` ([`PREPARED_MAX`](Self::PREPARED_MAX)),
+    /// so the clamp has nothing to do and is left out; the same colour.
+    /// The default is `from_prepared_rgb`.
+    #[inline(always)]
+    fn from_prepared_rgb_in_range(rgb: [Fx; 3]) -> Self {
+        Self::from_prepared_rgb(rgb)
+    }
 }
 
 #[inline(always)]
@@ -116,13 +130,34 @@ pub(crate) fn prepared_channel(v: Fx, max: u16) -> u8 {
     (v.to_bits() >> 16).clamp(0, max as i32) as u8
 }
 
-/// `prepare_rgb` for a format with integer channels of maxima `[r, g, b]`.
-macro_rules! prepared_rgb {
-    ($max:expr) => {
+/// `floor(v)` for `floor(v)` known to lie in `[0, 255]`: the clamp of
+/// [`prepared_channel`] left out.
+#[inline(always)]
+fn in_range_channel(v: Fx) -> u8 {
+    (v.to_bits() >> 16) as u8
+}
+
+/// The prepared-colour items of [`FromUnitRgb`] for a format with integer
+/// channels of maxima `$max`, built from three channel values by `$new`.
+macro_rules! integer_channels {
+    ($max:expr, $new:expr) => {
+        const PREPARED_MAX: Option<[u16; 3]> = Some($max);
+
         #[inline(always)]
         fn prepare_rgb(rgb: [Fx; 3]) -> [Fx; 3] {
             let m: [u16; 3] = $max;
             [prepare_channel(rgb[0], m[0]), prepare_channel(rgb[1], m[1]), prepare_channel(rgb[2], m[2])]
+        }
+
+        #[inline(always)]
+        fn from_prepared_rgb(c: [Fx; 3]) -> Self {
+            let m: [u16; 3] = $max;
+            $new(prepared_channel(c[0], m[0]), prepared_channel(c[1], m[1]), prepared_channel(c[2], m[2]))
+        }
+
+        #[inline(always)]
+        fn from_prepared_rgb_in_range(c: [Fx; 3]) -> Self {
+            $new(in_range_channel(c[0]), in_range_channel(c[1]), in_range_channel(c[2]))
         }
     };
 }
@@ -132,33 +167,21 @@ impl FromUnitRgb for Rgb888 {
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
         Rgb888::new(unit_channel(r, 255), unit_channel(g, 255), unit_channel(b, 255))
     }
-    prepared_rgb!([255; 3]);
-    #[inline(always)]
-    fn from_prepared_rgb(c: [Fx; 3]) -> Self {
-        Rgb888::new(prepared_channel(c[0], 255), prepared_channel(c[1], 255), prepared_channel(c[2], 255))
-    }
+    integer_channels!([255; 3], Rgb888::new);
 }
 impl FromUnitRgb for Rgba8888 {
     #[inline(always)]
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
         Rgba8888::new(unit_channel(r, 255), unit_channel(g, 255), unit_channel(b, 255), 255)
     }
-    prepared_rgb!([255; 3]);
-    #[inline(always)]
-    fn from_prepared_rgb(c: [Fx; 3]) -> Self {
-        Rgba8888::new(prepared_channel(c[0], 255), prepared_channel(c[1], 255), prepared_channel(c[2], 255), 255)
-    }
+    integer_channels!([255; 3], |r, g, b| Rgba8888::new(r, g, b, 255));
 }
 impl FromUnitRgb for Rgb565 {
     #[inline(always)]
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
         Rgb565::new(unit_channel(r, 31), unit_channel(g, 63), unit_channel(b, 31))
     }
-    prepared_rgb!([31, 63, 31]);
-    #[inline(always)]
-    fn from_prepared_rgb(c: [Fx; 3]) -> Self {
-        Rgb565::new(prepared_channel(c[0], 31), prepared_channel(c[1], 63), prepared_channel(c[2], 31))
-    }
+    integer_channels!([31, 63, 31], Rgb565::new);
 }
 impl FromUnitRgb for Gray8 {
     #[inline(always)]
@@ -297,6 +320,29 @@ to_rgb_fx!(Rgb888, Rgb565, Rgba8888, Gray8);
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `from_prepared_rgb_in_range` equals `from_prepared_rgb` on every
+    /// channel value whose floor lies within the format's maxima.
+    fn in_range_equals_clamped<C: FromUnitRgb + PartialEq + core::fmt::Debug>() {
+        let max = C::PREPARED_MAX.expect("integer channels");
+        for ch in 0..3 {
+            for v in 0..=max[ch] as i32 {
+                for frac in [0, 1, 0x7FFF, 0x8000, 0xFFFF] {
+                    let mut c = [Fx::from_bits(0x8000); 3];
+                    c[ch] = Fx::from_bits((v << 16) | frac);
+                    assert_eq!(C::from_prepared_rgb_in_range(c), C::from_prepared_rgb(c), "{c:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn prepared_in_range_equals_the_clamped_form() {
+        in_range_equals_clamped::<Rgb565>();
+        in_range_equals_clamped::<Rgb888>();
+        in_range_equals_clamped::<Rgba8888>();
+        assert_eq!(Gray8::PREPARED_MAX, None);
+    }
 
     #[test]
     fn multiply_shift_rescales_equal_the_division() {

@@ -249,6 +249,21 @@ pub(crate) trait Varyings<const N: usize>: Sized {
     fn step(&self, acc: &mut Self::Acc);
     /// The varyings.
     fn value(&self, acc: &Self::Acc) -> [Fx; N];
+    /// `bounds` on the varyings (raw 16.16, inclusive; `None`: any) as bounds on this
+    /// mode's accumulators, for [`span_within`](Self::span_within) (once
+    /// per triangle).
+    #[inline(always)]
+    fn acc_bounds(&self, bounds: &[Option<(i32, i32)>; N]) -> AccBounds<N> {
+        AccBounds(*bounds)
+    }
+    /// Whether on every pixel of the span of `len` pixels starting at `acc`
+    /// each varying lies within the bounds `b` came from; `false` (the
+    /// default) where the mode cannot tell from the span's ends.
+    #[inline(always)]
+    fn span_within(&self, acc: &Self::Acc, len: u32, b: &AccBounds<N>) -> bool {
+        let _ = (acc, len, b);
+        false
+    }
     /// `(d/dx, d/dy)` of varying `i` at barycentrics `l`, per pixel.
     fn derivatives(&self, l: (i64, i64), i: usize) -> (Fx, Fx);
     /// [`derivatives`](Self::derivatives) of the varyings `idx` into `out`
@@ -265,6 +280,11 @@ pub(crate) trait Varyings<const N: usize>: Sized {
     /// flat one).
     fn affine_derivatives(&self, bary: &Barycentrics, i: usize) -> (Fx, Fx);
 }
+
+/// Bounds on a [`Varyings`] mode's accumulators, from bounds on the
+/// varyings ([`Varyings::acc_bounds`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct AccBounds<const N: usize>([Option<(i32, i32)>; N]);
 
 /// Screen-linear varyings with narrow block-floating accumulators sharing
 /// one exponent per triangle.
@@ -358,6 +378,40 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
     #[inline(always)]
     fn value(&self, acc: &[i32; N]) -> [Fx; N] {
         acc.map(|a| Fx::from_bits(a >> self.out))
+    }
+
+    /// The value `acc >> out` lies in `[lo, hi]` exactly when `acc` lies in
+    /// `[lo 2^out, (hi + 1) 2^out - 1]`; clamped to the `i32` range, which
+    /// the accumulators then provably never leave (below).
+    #[inline(always)]
+    fn acc_bounds(&self, bounds: &[Option<(i32, i32)>; N]) -> AccBounds<N> {
+        let to_i32 = |v: i64| v.clamp(i32::MIN as i64, i32::MAX as i64) as i32;
+        // out <= 29: no shift overflows an i64.
+        AccBounds(
+            bounds.map(|b| {
+                b.map(|(lo, hi)| (to_i32((lo as i64) << self.out), to_i32(((hi as i64 + 1) << self.out) - 1)))
+            }),
+        )
+    }
+
+    /// Pixel `k` of the span holds `acc + k dx` exactly as long as that
+    /// stays in the `i32` range (the steps wrap only outside it), and
+    /// `acc + k dx` is monotone in `k`: both ends within the (`i32`) bounds,
+    /// every pixel is. With `len <= 2^16` and `|dx| <= 2^31` the `i64`
+    /// product is exact.
+    #[inline(always)]
+    fn span_within(&self, acc: &[i32; N], len: u32, b: &AccBounds<N>) -> bool {
+        if len > 1 << 16 {
+            return false;
+        }
+        let steps = len.saturating_sub(1) as i64;
+        acc.iter().zip(&self.dx).zip(&b.0).all(|((&a, &d), b)| match *b {
+            Some((lo, hi)) => {
+                let last = a as i64 + steps * d as i64;
+                (lo..=hi).contains(&a) && (lo as i64..=hi as i64).contains(&last)
+            }
+            None => true,
+        })
     }
 
     fn derivatives(&self, _: (i64, i64), i: usize) -> (Fx, Fx) {
@@ -688,6 +742,50 @@ mod tests {
             });
             TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip).map(|t| (t, ratio))
         })
+    }
+
+    #[test]
+    fn span_within_is_exactly_every_pixel_within() {
+        // Three screen-linear varyings around the bounds (raw 16.16).
+        let bounds = [Some((3 << 16, (12 << 16) - 1)), None, Some((-(1 << 20), 1 << 20))];
+        let clip = PixelRect::new(0, 0, 128, 128).unwrap();
+        let mut rnd = xorshift(0x1357_9bdf);
+        let (mut inside, mut outside) = (0, 0);
+        for _ in 0..3000 {
+            let scale = [1 << 16, 1 << 20, 1 << 28][rnd(3) as usize];
+            let v: [WindowVertex<3>; 3] = core::array::from_fn(|_| {
+                let mut raw = |m: u32, c: i32| Fx::from_bits(rnd(m) as i32 - (m / 2) as i32 + c);
+                let vary = [raw(14 << 16, 7 << 16), raw(scale, 0), raw(3 << 20, 0)];
+                WindowVertex::new(rnd(128 * 256) as i32, rnd(128 * 256) as i32, Depth(0), vary)
+            });
+            let Some(t) = TriangleSetup::new(v, [Fx::ZERO; 3], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let lv = LinearVaryings::new(&t);
+            let b = lv.acc_bounds(&bounds);
+            for span in Spans::new(&t) {
+                let len = (span.x1 - span.x0) as u32;
+                let mut acc = lv.start(t.barycentrics().offset(span.x0, span.y));
+                let claimed = lv.span_within(&acc, len, &b);
+                let mut every = true;
+                for _ in 0..len {
+                    let value = lv.value(&acc);
+                    for (v, b) in value.iter().zip(&bounds) {
+                        if let Some((lo, hi)) = *b {
+                            every &= (lo..=hi).contains(&v.to_bits());
+                        }
+                    }
+                    lv.step(&mut acc);
+                }
+                assert_eq!(claimed, every, "{span:?}");
+                if every {
+                    inside += 1;
+                } else {
+                    outside += 1;
+                }
+            }
+        }
+        assert!(inside > 1000 && outside > 1000, "{inside} {outside}");
     }
 
     /// The quotient rule evaluated exactly (`i128` long division), the

@@ -141,10 +141,45 @@ impl BlendChoice for StateBlend {
     }
 }
 
+/// Whether span loops use the shader's clamp-free form
+/// ([`FragmentShader::shade_in_bounds`]) where they can: on 64-bit targets
+/// and on ARMv6-M, where each clamp is compares and branches (measured:
+/// host fill -34 % instructions, M0 fill -15 %), but not on ARMv7-M and
+/// later, where one `usat` clamps a channel and the second span loop only
+/// costs registers (M4 fill +27 %). ARMv6-M is told apart by its missing
+/// 32-bit compare-and-swap, the stable `cfg` that separates it.
+const CLAMP_FREE_SPANS: bool =
+    cfg!(any(target_pointer_width = "64", not(all(target_arch = "arm", target_has_atomic = "32"))));
+
+/// Which of the shader's two forms a span loop calls.
+trait Shading {
+    fn shade<const N: usize, FS: FragmentShader<N>>(shader: &FS, f: &Fragment<'_, N>) -> Option<FS::Color>;
+}
+
+/// [`FragmentShader::shade`].
+struct Shade;
+/// [`FragmentShader::shade_in_bounds`], for a span whose varyings all lie
+/// within the shader's [`clamp_free_bounds`](FragmentShader::clamp_free_bounds).
+struct ShadeInBounds;
+
+impl Shading for Shade {
+    #[inline(always)]
+    fn shade<const N: usize, FS: FragmentShader<N>>(shader: &FS, f: &Fragment<'_, N>) -> Option<FS::Color> {
+        shader.shade(f)
+    }
+}
+
+impl Shading for ShadeInBounds {
+    #[inline(always)]
+    fn shade<const N: usize, FS: FragmentShader<N>>(shader: &FS, f: &Fragment<'_, N>) -> Option<FS::Color> {
+        shader.shade_in_bounds(f)
+    }
+}
+
 /// One span with a depth buffer: early depth test, shade, merge, write.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn depth_span<const N: usize, V, C, D, FS, T, B, Z>(
+fn depth_span<const N: usize, V, C, D, FS, T, B, Z, S>(
     cx: &SpanCx<'_, N, V, FS>,
     crow: &mut [C],
     drow: &mut [D],
@@ -161,6 +196,7 @@ where
     T: DepthTest,
     B: BlendChoice,
     Z: DepthAcc,
+    S: Shading,
 {
     let mut written = 0;
     for (k, (c, d)) in crow.iter_mut().zip(drow.iter_mut()).enumerate() {
@@ -175,7 +211,7 @@ where
                 cx.varyings.value(&acc),
                 cx.derivatives,
             );
-            if let Some(col) = cx.shader.shade(&frag) {
+            if let Some(col) = S::shade(cx.shader, &frag) {
                 C::merge(c, col, B::mode(cx.blend));
                 if T::write(&state) {
                     *d = zs;
@@ -264,7 +300,8 @@ where
 
 /// The span loop for one depth-test type: each span's start values from the
 /// barycentrics, then [`depth_span`] (or the plain loop without a depth
-/// buffer).
+/// buffer), with the shader's clamp-free form where the span's varyings
+/// stay within its bounds.
 #[inline(always)]
 fn fill_spans<const N: usize, V, C, D, FS, T, B, Z>(
     varyings: &V,
@@ -291,6 +328,9 @@ where
     let front_facing = t.front_facing();
     let (ds, blend) = (state.depth, state.blend);
     let dz = Z::dx(&depth_plane);
+    // `None` for most shaders, known at compile time: their loops hold
+    // only `shade`.
+    let bounds = if CLAMP_FREE_SPANS { shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b)) } else { None };
     let mut written = 0u32;
     Spans::within(t, &clip).for_each_span(|span| {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
@@ -302,7 +342,12 @@ where
         match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
             Some(drow) => {
                 let drow = &mut drow[..crow.len()];
-                written += depth_span::<_, _, _, _, _, T, B, Z>(&cx, crow, drow, z, dz, acc, ds);
+                written += match &bounds {
+                    Some(b) if varyings.span_within(&acc, crow.len() as u32, b) => {
+                        depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)
+                    }
+                    _ => depth_span::<_, _, _, _, _, T, B, Z, Shade>(&cx, crow, drow, z, dz, acc, ds),
+                };
             }
             None => {
                 for (k, c) in crow.iter_mut().enumerate() {

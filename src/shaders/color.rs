@@ -61,6 +61,25 @@ impl<C: FromUnitRgb, const N: usize> FragmentShader<N> for VertexColor<C> {
         }
         v
     }
+
+    /// For formats with integer channels: `floor(v_i)` in `[0, max_i]`,
+    /// i.e. raw values `0..=(max_i + 1) 2^16 - 1`, where the channel clamp
+    /// does nothing (varyings past the third are not read).
+    #[inline(always)]
+    fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; N]> {
+        let max = C::PREPARED_MAX?;
+        let mut bounds = [None; N];
+        for (b, m) in bounds.iter_mut().zip(max) {
+            *b = Some((0, ((m as i32 + 1) << 16) - 1));
+        }
+        Some(bounds)
+    }
+
+    #[inline(always)]
+    fn shade_in_bounds(&self, f: &Fragment<'_, N>) -> Option<C> {
+        let ch = |i: usize| f.varyings.get(i).copied().unwrap_or(Fx::ZERO);
+        Some(C::from_prepared_rgb_in_range([ch(0), ch(1), ch(2)]))
+    }
 }
 
 /// Gouraud colour with alpha: varyings 0..4 are red, green, blue and alpha
