@@ -91,6 +91,7 @@ impl PixelRect {
     }
 
     /// The overlap of two rectangles (possibly empty).
+    #[inline]
     #[must_use]
     pub fn intersect(&self, o: &Self) -> Self {
         let x0 = self.x0.max(o.x0);
