@@ -328,11 +328,29 @@ pub(crate) fn saturating_mul_u32(y: i64, m: u32) -> i64 {
     }
     #[cfg(not(target_pointer_width = "64"))]
     {
-        if m == 0 {
-            0
-        } else {
-            mul_shift_halves(y, m as u64, 0, false)
-        }
+        saturating_mul_u32_halves(y, m)
+    }
+}
+
+/// [`saturating_mul_u32`] from 32-bit halves: `y m = 2^32 A + B` with
+/// `A = (y >> 32) m` (`|A| < 2^63`) and `B = (y mod 2^32) m < 2^64`; the
+/// product fits an `i64` exactly when `c = A + (B >> 32)` is within
+/// `[-2^31, 2^31)`, and is then `2^32 c + (B mod 2^32)`. Two 32x32-bit
+/// products and one range check, inline (the general
+/// [`mul_shift_halves`] is a call with checks on `s` and `m`).
+#[inline]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+pub(crate) fn saturating_mul_u32_halves(y: i64, m: u32) -> i64 {
+    let a = ((y >> 32) as i32 as i64) * m as i64;
+    let b = (y as u32 as u64) * m as u64;
+    // |A| <= 2^31 (2^32 - 1) and B >> 32 < 2^32: no overflow.
+    let c = a + (b >> 32) as i64;
+    if (-(1 << 31)..1 << 31).contains(&c) {
+        (c << 32) | (b as u32 as i64)
+    } else if y < 0 {
+        i64::MIN
+    } else {
+        i64::MAX
     }
 }
 
@@ -464,6 +482,8 @@ mod tests {
                 if m < 1 << 32 {
                     assert_eq!(mul_shift_halves(y, m, 0, false), y.saturating_mul(m as i64), "{y} {m}");
                     assert_eq!(saturating_mul_u32(y, m as u32), y.saturating_mul(m as i64), "{y} {m}");
+                    let halves = saturating_mul_u32_halves(y, m as u32);
+                    assert_eq!(halves, y.saturating_mul(m as i64), "{y} {m}");
                 }
             }
         }
@@ -499,6 +519,19 @@ mod tests {
             round in proptest::bool::ANY,
         ) {
             proptest::prop_assert_eq!(mul_shift_halves(y, m, s, round), mul_shift_i128(y, m, s, round));
+        }
+
+        #[test]
+        fn saturating_mul_u32_halves_equals_saturating_mul(y in proptest::num::i64::ANY, m in proptest::num::u32::ANY) {
+            proptest::prop_assert_eq!(saturating_mul_u32_halves(y, m), y.saturating_mul(m as i64));
+            // Around the products that just fit and just overflow.
+            if m > 0 {
+                for edge in [i64::MAX / m as i64, i64::MIN / m as i64] {
+                    for y in [edge - 1, edge, edge + 1] {
+                        proptest::prop_assert_eq!(saturating_mul_u32_halves(y, m), y.saturating_mul(m as i64));
+                    }
+                }
+            }
         }
     }
 }
