@@ -11,8 +11,19 @@ use crate::vertex::ClipVertex;
 /// Fractional bits of NDC coordinates in the divide.
 const NDC_BITS: u32 = 40;
 
-/// `v / 2^s` rounded to nearest, ties to even.
+/// `v / 2^s` rounded to nearest, ties to even, for `1 <= s <= 62`: with
+/// `q = floor(v / 2^s)` and `r = v mod 2^s`, `q + 1` exactly when
+/// `r + 2^(s-1) - 1 + (q mod 2) >= 2^s` (`r > 2^(s-1)`, or `r = 2^(s-1)`
+/// with `q` odd); that sum is below `2^(s+1)`, so its `>> s` is the carry.
 fn round_half_even(v: i64, s: u32) -> i64 {
+    let q = v >> s;
+    let r = v & ((1i64 << s) - 1);
+    q + ((r + (1i64 << (s - 1)) - 1 + (q & 1)) >> s)
+}
+
+/// The definition [`round_half_even`] computes (test oracle).
+#[cfg(test)]
+fn round_half_even_reference(v: i64, s: u32) -> i64 {
     let q = v >> s;
     let rem = v - (q << s);
     let half = 1i64 << (s - 1);
@@ -112,6 +123,25 @@ mod tests {
         zo.clip_space = ClipSpace::ZeroToOne;
         let v = zo.project(&ClipVertex::<0>::from_vec4(Vec4::from_f32(0.0, 0.0, 0.5, 1.0), []));
         assert_eq!(v.depth, Depth(1 << 31));
+    }
+
+    #[test]
+    fn round_half_even_equals_its_definition() {
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for s in [1, 2, 8, 31, 32, 40, 62] {
+            let edges = [0, 1, -1, i64::MAX, i64::MIN, i64::MAX - 1, i64::MIN + 1];
+            let ties = [-3i64, -2, -1, 0, 1, 2, 3].map(|q| (q << s) + (1 << (s - 1)));
+            for v in edges.into_iter().chain(ties).chain(ties.map(|t| t + 1)).chain(ties.map(|t| t - 1)) {
+                assert_eq!(round_half_even(v, s), round_half_even_reference(v, s), "{v} {s}");
+            }
+            for _ in 0..20_000 {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                let v = x as i64 >> (x % 40);
+                assert_eq!(round_half_even(v, s), round_half_even_reference(v, s), "{v} {s}");
+            }
+        }
     }
 
     #[test]
