@@ -128,6 +128,11 @@ pub trait FragmentShader<const N: usize> {
         varyings
     }
 
+    /// How many leading varyings [`clamp_free_bounds`](Self::clamp_free_bounds)
+    /// may bound (the rasterizer checks only those; entries past them are
+    /// ignored); 0, the default: the shader has no clamp-free form.
+    const CLAMP_FREE_VARYINGS: usize = 0;
+
     /// Inclusive bounds `(lo, hi)` on each varying's raw 16.16 value (`None`:
     /// any value) inside which [`shade_in_bounds`](Self::shade_in_bounds)
     /// gives exactly [`shade`](Self::shade)'s result: for a shader that
@@ -163,6 +168,8 @@ impl<FS: FragmentShader<N> + ?Sized, const N: usize> FragmentShader<N> for &FS {
     fn prepare(&self, varyings: [Fx; N]) -> [Fx; N] {
         (**self).prepare(varyings)
     }
+
+    const CLAMP_FREE_VARYINGS: usize = FS::CLAMP_FREE_VARYINGS;
 
     #[inline(always)]
     fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; N]> {

@@ -228,8 +228,11 @@ impl FragmentShader<2> for ClampedBand<'_> {
     fn shade(&self, f: &Fragment<'_, 2>) -> Option<u8> {
         Some(Self::colour(f, (f.varyings[0].to_bits() >> 16).clamp(10, 20)))
     }
+    // Only varying 0 is read through a clamp; with a count below N the
+    // rasterizer checks that one only.
+    const CLAMP_FREE_VARYINGS: usize = 1;
     fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; 2]> {
-        self.fast.then_some([Some((10 << 16, (21 << 16) - 1)), None])
+        self.fast.then_some([Some((10 << 16, (21 << 16) - 1)), Some((0, 0))])
     }
     fn shade_in_bounds(&self, f: &Fragment<'_, 2>) -> Option<u8> {
         self.in_bounds.set(self.in_bounds.get() + 1);

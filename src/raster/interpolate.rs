@@ -260,8 +260,8 @@ pub(crate) trait Varyings<const N: usize>: Sized {
     /// each varying lies within the bounds `b` came from; `false` (the
     /// default) where the mode cannot tell from the span's ends.
     #[inline(always)]
-    fn span_within(&self, acc: &Self::Acc, len: u32, b: &AccBounds<N>) -> bool {
-        let _ = (acc, len, b);
+    fn span_within(&self, acc: &Self::Acc, len: u32, b: &AccBounds<N>, count: usize) -> bool {
+        let _ = (acc, len, b, count);
         false
     }
     /// `(d/dx, d/dy)` of varying `i` at barycentrics `l`, per pixel.
@@ -400,18 +400,27 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
     /// every pixel is. With `len <= 2^16` and `|dx| <= 2^31` the `i64`
     /// product is exact.
     #[inline(always)]
-    fn span_within(&self, acc: &[i32; N], len: u32, b: &AccBounds<N>) -> bool {
+    fn span_within(&self, acc: &[i32; N], len: u32, b: &AccBounds<N>, count: usize) -> bool {
         if len > 1 << 16 {
             return false;
         }
         let steps = len.saturating_sub(1) as i64;
-        acc.iter().zip(&self.dx).zip(&b.0).all(|((&a, &d), b)| match *b {
+        let within = |((&a, &d), b): ((&i32, &i32), &Option<(i32, i32)>)| match *b {
             Some((lo, hi)) => {
                 let last = a as i64 + steps * d as i64;
                 (lo..=hi).contains(&a) && (lo as i64..=hi as i64).contains(&last)
             }
             None => true,
-        })
+        };
+        // `count` is a constant of the shader. Below N only those varyings
+        // are read (the others' span starts stay dead code); at N the plain
+        // form, which measured 3-10 % faster than `take(N)` on the host.
+        let mut all = acc.iter().zip(&self.dx).zip(&b.0);
+        if count < N {
+            all.take(count).all(within)
+        } else {
+            all.all(within)
+        }
     }
 
     fn derivatives(&self, _: (i64, i64), i: usize) -> (Fx, Fx) {
@@ -747,7 +756,7 @@ mod tests {
     #[test]
     fn span_within_is_exactly_every_pixel_within() {
         // Three screen-linear varyings around the bounds (raw 16.16).
-        let bounds = [Some((3 << 16, (12 << 16) - 1)), None, Some((-(1 << 20), 1 << 20))];
+        let bounds = [Some((3 << 16, (12 << 16) - 1)), None, Some((-(1 << 18), 1 << 18))];
         let clip = PixelRect::new(0, 0, 128, 128).unwrap();
         let mut rnd = xorshift(0x1357_9bdf);
         let (mut inside, mut outside) = (0, 0);
@@ -765,23 +774,27 @@ mod tests {
             let b = lv.acc_bounds(&bounds);
             for span in Spans::new(&t) {
                 let len = (span.x1 - span.x0) as u32;
-                let mut acc = lv.start(t.barycentrics().offset(span.x0, span.y));
-                let claimed = lv.span_within(&acc, len, &b);
-                let mut every = true;
-                for _ in 0..len {
-                    let value = lv.value(&acc);
-                    for (v, b) in value.iter().zip(&bounds) {
-                        if let Some((lo, hi)) = *b {
-                            every &= (lo..=hi).contains(&v.to_bits());
+                let start = lv.start(t.barycentrics().offset(span.x0, span.y));
+                // All three varyings, or only the first two (the third's
+                // bounds, which most spans leave, are then ignored).
+                for count in [3, 2] {
+                    let claimed = lv.span_within(&start, len, &b, count);
+                    let (mut acc, mut every) = (start, true);
+                    for _ in 0..len {
+                        let value = lv.value(&acc);
+                        for (v, b) in value.iter().zip(&bounds).take(count) {
+                            if let Some((lo, hi)) = *b {
+                                every &= (lo..=hi).contains(&v.to_bits());
+                            }
                         }
+                        lv.step(&mut acc);
                     }
-                    lv.step(&mut acc);
-                }
-                assert_eq!(claimed, every, "{span:?}");
-                if every {
-                    inside += 1;
-                } else {
-                    outside += 1;
+                    assert_eq!(claimed, every, "{span:?} {count}");
+                    if every {
+                        inside += 1;
+                    } else {
+                        outside += 1;
+                    }
                 }
             }
         }

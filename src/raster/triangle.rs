@@ -343,7 +343,7 @@ where
             Some(drow) => {
                 let drow = &mut drow[..crow.len()];
                 written += match &bounds {
-                    Some(b) if varyings.span_within(&acc, crow.len() as u32, b) => {
+                    Some(b) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
                         depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)
                     }
                     _ => depth_span::<_, _, _, _, _, T, B, Z, Shade>(&cx, crow, drow, z, dz, acc, ds),

@@ -62,6 +62,15 @@ impl<C: FromUnitRgb, const N: usize> FragmentShader<N> for VertexColor<C> {
         v
     }
 
+    /// Red, green and blue, for formats with integer channels.
+    const CLAMP_FREE_VARYINGS: usize = if C::PREPARED_MAX.is_none() {
+        0
+    } else if N < 3 {
+        N
+    } else {
+        3
+    };
+
     /// For formats with integer channels: `floor(v_i)` in `[0, max_i]`,
     /// i.e. raw values `0..=(max_i + 1) 2^16 - 1`, where the channel clamp
     /// does nothing (varyings past the third are not read).
