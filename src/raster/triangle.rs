@@ -6,8 +6,9 @@ use super::span::Spans;
 use super::RasterState;
 use crate::color::{BlendMode, Merge};
 use crate::fragment::{Fragment, FragmentShader};
+use crate::math::Fx;
 use crate::setup::TriangleSetup;
-use crate::target::{DepthFormat, DepthFunc, DepthState, Framebuffer};
+use crate::target::{Depth, DepthFormat, DepthFunc, DepthState, Framebuffer};
 
 /// Rasterizes `t` into `fb`; returns the number of fragments written.
 ///
@@ -199,18 +200,17 @@ where
     S: Shading,
 {
     let mut written = 0;
+    // The span's fragment, its row, facing and derivative source set once:
+    // a shader that reads varyings by index keeps the fragment in memory,
+    // and the pixel then stores only what changes.
+    let mut frag = Fragment::with_source(cx.x, cx.y, Depth::FAR, cx.front_facing, [Fx::ZERO; N], cx.derivatives);
     for (k, (c, d)) in crow.iter_mut().zip(drow.iter_mut()).enumerate() {
         let zw = z.depth();
         let zs = D::from_depth(zw);
         if T::pass(zs, *d, &state) {
-            let frag = Fragment::with_source(
-                cx.x + k as i32,
-                cx.y,
-                zw,
-                cx.front_facing,
-                cx.varyings.value(&acc),
-                cx.derivatives,
-            );
+            frag.x = cx.x + k as i32;
+            frag.depth = zw;
+            frag.varyings = cx.varyings.value(&acc);
             if let Some(col) = S::shade(cx.shader, &frag) {
                 C::merge(c, col, B::mode(cx.blend));
                 if T::write(&state) {
