@@ -34,6 +34,18 @@ fn round_half_even_reference(v: i64, s: u32) -> i64 {
     }
 }
 
+/// `v 2^k` saturated to `i64`, for `k < 63`.
+fn saturating_shl(v: i64, k: u32) -> i64 {
+    let limit = 1i64 << (63 - k);
+    if v >= limit {
+        i64::MAX
+    } else if v < -limit {
+        i64::MIN
+    } else {
+        v << k
+    }
+}
+
 /// The depth range convention of clip space.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum ClipSpace {
@@ -67,10 +79,26 @@ impl Viewport {
 
     /// Divides by `w` and maps to the window; `w` must be positive (clipping
     /// guarantees `w >= W_MIN`), other values are treated as `W_MIN`.
+    #[inline(never)]
     #[must_use]
     pub fn project<const N: usize>(&self, v: &ClipVertex<N>) -> WindowVertex<N> {
+        let w = v.position.w.to_bits().max(crate::math::wide::widen(crate::clip::W_MIN).to_bits());
+        // w = 1 (every orthographic or 2D draw) takes a copy in which the
+        // products by 1/w are shifts; the general copy is unchanged.
+        if w == 1 << 32 {
+            self.project_as::<true, N>(v, w)
+        } else {
+            self.project_as::<false, N>(v, w)
+        }
+    }
+
+    /// [`project`](Self::project) for a `w` (clamped to `W_MIN`) that is 1
+    /// when `UNIT`. Dividing by 1 is exact, so each `UNIT` form equals the
+    /// reciprocal's product for `w = 1` (tested): `x 2^40` saturated, and
+    /// the depths `round((z + w) / 2)` and `z`.
+    #[inline(always)]
+    fn project_as<const UNIT: bool, const N: usize>(&self, v: &ClipVertex<N>, w: i64) -> WindowVertex<N> {
         let p = v.position;
-        let w = p.w.to_bits().max(crate::math::wide::widen(crate::clip::W_MIN).to_bits());
         let r = Reciprocal::of(w as u64).unwrap_or(Reciprocal::ONE);
         // width/2 and height/2 in sub-pixels: at most 4096 * 128 (a
         // PixelRect is at most MAX_TARGET_SIZE wide), so a u32.
@@ -80,7 +108,7 @@ impl Viewport {
         // then x_ndc * width/2 in sub-pixels (saturating), rounded half to
         // even.
         let snap = |c: i64, half: u32| {
-            let ndc = r.mul_floor(c, NDC_BITS);
+            let ndc = if UNIT { saturating_shl(c, NDC_BITS - 32) } else { r.mul_floor(c, NDC_BITS) };
             round_half_even(saturating_mul_u32(ndc, half), NDC_BITS)
         };
         let dx = snap(p.x.to_bits(), half_w);
@@ -89,9 +117,14 @@ impl Viewport {
         let cy = ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h as i64;
         let clamp = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
         let z = p.z.to_bits();
-        let depth = match self.clip_space {
-            ClipSpace::NegOneToOne => r.mul_round(z.saturating_add(w), 31),
-            ClipSpace::ZeroToOne => r.mul_round(z, 32),
+        let depth = match (self.clip_space, UNIT) {
+            (ClipSpace::NegOneToOne, true) => {
+                let zw = z.saturating_add(w);
+                (zw >> 1) + (zw & 1)
+            }
+            (ClipSpace::NegOneToOne, false) => r.mul_round(z.saturating_add(w), 31),
+            (ClipSpace::ZeroToOne, true) => z,
+            (ClipSpace::ZeroToOne, false) => r.mul_round(z, 32),
         };
         WindowVertex {
             x: clamp(cx + dx),
@@ -123,6 +156,41 @@ mod tests {
         zo.clip_space = ClipSpace::ZeroToOne;
         let v = zo.project(&ClipVertex::<0>::from_vec4(Vec4::from_f32(0.0, 0.0, 0.5, 1.0), []));
         assert_eq!(v.depth, Depth(1 << 31));
+    }
+
+    #[test]
+    fn unit_w_equals_the_reciprocal_products() {
+        // The w = 1 forms against the reciprocal's products they replace,
+        // from small to saturating coordinates.
+        let r = Reciprocal::of(1 << 32).unwrap();
+        let mut x = 0x2545_F491_4F6C_DD1Du64;
+        let edges =
+            [0, 1, -1, 1 << 32, -(1 << 32), (1 << 55) - 1, 1 << 55, -(1 << 55), -(1 << 55) - 1, i64::MAX, i64::MIN];
+        for n in 0..60_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let c = if n < edges.len() { edges[n] } else { x as i64 >> (x % 60) };
+            assert_eq!(saturating_shl(c, NDC_BITS - 32), r.mul_floor(c, NDC_BITS), "{c}");
+            assert_eq!((c >> 1) + (c & 1), r.mul_round(c, 31), "{c}");
+            assert_eq!(c, r.mul_round(c, 32), "{c}");
+        }
+        // And whole projections with and without the shortcut.
+        for space in [ClipSpace::NegOneToOne, ClipSpace::ZeroToOne] {
+            let vp = Viewport { rect: PixelRect::new(-7, 3, 313, 243).unwrap(), clip_space: space };
+            let coords = (0..2000i64).map(|k| (k * 0x9E37_79B9) % (3 << 32)).chain(edges);
+            for c in coords {
+                let p = crate::math::DVec4::new(
+                    crate::math::Fx64::from_bits(c),
+                    crate::math::Fx64::from_bits(-c / 3),
+                    crate::math::Fx64::from_bits(c / 5),
+                    crate::math::Fx64::from_bits(1 << 32),
+                );
+                let cv = ClipVertex::<0>::new(p, []);
+                let (v, general) = (vp.project(&cv), vp.project_as::<false, 0>(&cv, 1 << 32));
+                assert_eq!((v.x, v.y, v.depth, v.inv_w), (general.x, general.y, general.depth, general.inv_w));
+            }
+        }
     }
 
     #[test]
