@@ -182,7 +182,7 @@ mod tests {
             for c in coords {
                 let p = crate::math::DVec4::new(
                     crate::math::Fx64::from_bits(c),
-                    crate::math::Fx64::from_bits(-c / 3),
+                    crate::math::Fx64::from_bits(-(c / 3)),
                     crate::math::Fx64::from_bits(c / 5),
                     crate::math::Fx64::from_bits(1 << 32),
                 );
