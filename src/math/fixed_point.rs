@@ -123,6 +123,20 @@ pub const fn round_shift(v: i64, shift: u32) -> i64 {
     (t >> 1) + (t & 1)
 }
 
+/// `v / 2^s` rounded to nearest, ties to even, for `1 <= s <= 62` (the
+/// `i64` form of [`round_shift_half_even_i128`]). With `q = floor(v / 2^s)`
+/// and `r = v mod 2^s` the result is `q + 1` exactly when the sum
+/// `r + 2^(s-1) - 1 + (q mod 2)` reaches `2^s` (`r > 2^(s-1)`, or
+/// `r = 2^(s-1)` with `q` odd); that sum is below `2^(s+1)`, so its `>> s`
+/// is the carry: straight-line code, no compare chain.
+#[inline]
+#[must_use]
+pub const fn round_shift_half_even(v: i64, s: u32) -> i64 {
+    let q = v >> s;
+    let r = v & ((1i64 << s) - 1);
+    q + ((r + (1i64 << (s - 1)) - 1 + (q & 1)) >> s)
+}
+
 /// `v / 2^shift` rounded to nearest, ties towards +infinity, for `i128`.
 #[inline]
 #[must_use]
@@ -261,6 +275,25 @@ mod tests {
         ] {
             assert_eq!(saturate_i32(v), want, "{v}");
             assert_eq!(saturate_i32(v), v.clamp(i32::MIN as i64, m) as i32, "{v}");
+        }
+    }
+
+    #[test]
+    fn round_shift_half_even_equals_the_i128_form() {
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for s in [1, 2, 8, 31, 32, 40, 62] {
+            let edges = [0, 1, -1, i64::MAX, i64::MIN, i64::MAX - 1, i64::MIN + 1];
+            let ties = [-3i64, -2, -1, 0, 1, 2, 3].map(|q| (q << s) + (1 << (s - 1)));
+            for v in edges.into_iter().chain(ties).chain(ties.map(|t| t + 1)).chain(ties.map(|t| t - 1)) {
+                assert_eq!(round_shift_half_even(v, s) as i128, round_shift_half_even_i128(v as i128, s), "{v} {s}");
+            }
+            for _ in 0..20_000 {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                let v = x as i64 >> (x % 40);
+                assert_eq!(round_shift_half_even(v, s) as i128, round_shift_half_even_i128(v as i128, s), "{v} {s}");
+            }
         }
     }
 

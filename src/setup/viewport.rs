@@ -2,7 +2,7 @@
 //! post-processing"): clip space to snapped window coordinates.
 
 use super::WindowVertex;
-use crate::math::fixed_point::SUBPIXEL_BITS;
+use crate::math::fixed_point::{round_shift, round_shift_half_even, SUBPIXEL_BITS};
 use crate::math::wide_mul::saturating_mul_u32;
 use crate::math::Reciprocal;
 use crate::target::{Depth, PixelRect};
@@ -10,29 +10,6 @@ use crate::vertex::ClipVertex;
 
 /// Fractional bits of NDC coordinates in the divide.
 const NDC_BITS: u32 = 40;
-
-/// `v / 2^s` rounded to nearest, ties to even, for `1 <= s <= 62`: with
-/// `q = floor(v / 2^s)` and `r = v mod 2^s`, `q + 1` exactly when
-/// `r + 2^(s-1) - 1 + (q mod 2) >= 2^s` (`r > 2^(s-1)`, or `r = 2^(s-1)`
-/// with `q` odd); that sum is below `2^(s+1)`, so its `>> s` is the carry.
-fn round_half_even(v: i64, s: u32) -> i64 {
-    let q = v >> s;
-    let r = v & ((1i64 << s) - 1);
-    q + ((r + (1i64 << (s - 1)) - 1 + (q & 1)) >> s)
-}
-
-/// The definition [`round_half_even`] computes (test oracle).
-#[cfg(test)]
-fn round_half_even_reference(v: i64, s: u32) -> i64 {
-    let q = v >> s;
-    let rem = v - (q << s);
-    let half = 1i64 << (s - 1);
-    if rem > half || (rem == half && (q & 1) == 1) {
-        q + 1
-    } else {
-        q
-    }
-}
 
 /// `v 2^k` saturated to `i64`, for `k < 63`.
 fn saturating_shl(v: i64, k: u32) -> i64 {
@@ -109,7 +86,7 @@ impl Viewport {
         // even.
         let snap = |c: i64, half: u32| {
             let ndc = if UNIT { saturating_shl(c, NDC_BITS - 32) } else { r.mul_floor(c, NDC_BITS) };
-            round_half_even(saturating_mul_u32(ndc, half), NDC_BITS)
+            round_shift_half_even(saturating_mul_u32(ndc, half), NDC_BITS)
         };
         let dx = snap(p.x.to_bits(), half_w);
         let dy = snap(p.y.to_bits(), half_h);
@@ -118,10 +95,7 @@ impl Viewport {
         let clamp = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
         let z = p.z.to_bits();
         let depth = match (self.clip_space, UNIT) {
-            (ClipSpace::NegOneToOne, true) => {
-                let zw = z.saturating_add(w);
-                (zw >> 1) + (zw & 1)
-            }
+            (ClipSpace::NegOneToOne, true) => round_shift(z.saturating_add(w), 1),
             (ClipSpace::NegOneToOne, false) => r.mul_round(z.saturating_add(w), 31),
             (ClipSpace::ZeroToOne, true) => z,
             (ClipSpace::ZeroToOne, false) => r.mul_round(z, 32),
@@ -172,7 +146,7 @@ mod tests {
             x ^= x << 17;
             let c = if n < edges.len() { edges[n] } else { x as i64 >> (x % 60) };
             assert_eq!(saturating_shl(c, NDC_BITS - 32), r.mul_floor(c, NDC_BITS), "{c}");
-            assert_eq!((c >> 1) + (c & 1), r.mul_round(c, 31), "{c}");
+            assert_eq!(round_shift(c, 1), r.mul_round(c, 31), "{c}");
             assert_eq!(c, r.mul_round(c, 32), "{c}");
         }
         // And whole projections with and without the shortcut.
@@ -189,25 +163,6 @@ mod tests {
                 let cv = ClipVertex::<0>::new(p, []);
                 let (v, general) = (vp.project(&cv), vp.project_as::<false, 0>(&cv, 1 << 32));
                 assert_eq!((v.x, v.y, v.depth, v.inv_w), (general.x, general.y, general.depth, general.inv_w));
-            }
-        }
-    }
-
-    #[test]
-    fn round_half_even_equals_its_definition() {
-        let mut x = 0x9E37_79B9_7F4A_7C15u64;
-        for s in [1, 2, 8, 31, 32, 40, 62] {
-            let edges = [0, 1, -1, i64::MAX, i64::MIN, i64::MAX - 1, i64::MIN + 1];
-            let ties = [-3i64, -2, -1, 0, 1, 2, 3].map(|q| (q << s) + (1 << (s - 1)));
-            for v in edges.into_iter().chain(ties).chain(ties.map(|t| t + 1)).chain(ties.map(|t| t - 1)) {
-                assert_eq!(round_half_even(v, s), round_half_even_reference(v, s), "{v} {s}");
-            }
-            for _ in 0..20_000 {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                let v = x as i64 >> (x % 40);
-                assert_eq!(round_half_even(v, s), round_half_even_reference(v, s), "{v} {s}");
             }
         }
     }
