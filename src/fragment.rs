@@ -152,11 +152,40 @@ pub trait FragmentShader<const N: usize> {
     fn shade_in_bounds(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color> {
         self.shade(fragment)
     }
+
+    /// Runs `run` with this shader, or with one that returns the same colour
+    /// for every fragment but has this shader's current configuration (its
+    /// run-time choices: which varyings it reads, which mode it is in) fixed
+    /// in its type, so that the span loop `run` compiles for it holds no
+    /// per-pixel choices. An override must keep that promise for all that
+    /// the loop calls on the shader it passes: [`shade`](Self::shade), and
+    /// its clamp-free form if it declares one. The
+    /// rasterizer calls it once per triangle, for the span loops of the
+    /// usual opaque states (`LESS` or `LEQUAL` with depth writes, no
+    /// blending). The default runs `self`.
+    #[inline(always)]
+    fn specialized<R: ShaderRun<N, Self::Color>>(&self, run: R) -> R::Output
+    where
+        Self: Sized,
+    {
+        run.run(self)
+    }
+}
+
+/// A computation over a fragment shader whose colour is `C`, generic in the
+/// shader's type: what [`FragmentShader::specialized`] runs (for the
+/// rasterizer, one triangle's span loop).
+pub trait ShaderRun<const N: usize, C> {
+    /// What the computation returns.
+    type Output;
+
+    /// Runs the computation with `shader`.
+    fn run<S: FragmentShader<N, Color = C>>(self, shader: &S) -> Self::Output;
 }
 
 /// A borrowed shader shades (and prepares) as the shader itself, so a
 /// pipeline can use a shader it does not own.
-impl<FS: FragmentShader<N> + ?Sized, const N: usize> FragmentShader<N> for &FS {
+impl<FS: FragmentShader<N>, const N: usize> FragmentShader<N> for &FS {
     type Color = FS::Color;
 
     #[inline(always)]
@@ -179,5 +208,10 @@ impl<FS: FragmentShader<N> + ?Sized, const N: usize> FragmentShader<N> for &FS {
     #[inline(always)]
     fn shade_in_bounds(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color> {
         (**self).shade_in_bounds(fragment)
+    }
+
+    #[inline(always)]
+    fn specialized<R: ShaderRun<N, Self::Color>>(&self, run: R) -> R::Output {
+        (**self).specialized(run)
     }
 }

@@ -1,11 +1,13 @@
 //! Filling a set-up triangle: spans, early depth test, fragment shader,
 //! colour and depth writes.
 
+use core::marker::PhantomData;
+
 use super::interpolate::{DepthAcc, DepthPlane, Derivatives, Varyings, WithBarycentrics, WithVaryings};
 use super::span::Spans;
 use super::RasterState;
 use crate::color::{BlendMode, Merge};
-use crate::fragment::{Fragment, FragmentShader};
+use crate::fragment::{Fragment, FragmentShader, ShaderRun};
 use crate::math::Fx;
 use crate::setup::TriangleSetup;
 use crate::target::{Depth, DepthFormat, DepthFunc, DepthState, Framebuffer};
@@ -267,14 +269,55 @@ where
     // Fast paths for the two usual opaque states, one general loop for the
     // rest: every extra specialisation is another copy of the span loop per
     // shader and interpolation mode, which a 256 KiB-flash part pays for.
+    // The fast paths run with the shader specialised to its configuration
+    // (`FragmentShader::specialized`), the general loop as it is.
     match (has_depth, ds.func, ds.write, replace) {
         (true, DepthFunc::Less, true, true) => {
-            fill_spans::<N, V, C, D, FS, LessWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
+            shader.specialized(SpansRun::<N, V, C, D, LessWrite, ReplaceOnly, Z>::new(varyings, t, fb, state))
         }
         (true, DepthFunc::LessEqual, true, true) => {
-            fill_spans::<N, V, C, D, FS, LessEqualWrite, ReplaceOnly, Z>(varyings, t, fb, shader, state)
+            shader.specialized(SpansRun::<N, V, C, D, LessEqualWrite, ReplaceOnly, Z>::new(varyings, t, fb, state))
         }
         _ => fill_spans_any::<N, V, C, D, FS, Z>(varyings, t, fb, shader, state),
+    }
+}
+
+/// [`fill_spans`] for one depth test, blend choice and depth accumulator,
+/// as a computation over the shader ([`FragmentShader::specialized`]).
+struct SpansRun<'a, 'f, 'b, const N: usize, V, C, D, T, B, Z> {
+    varyings: &'a V,
+    t: &'a TriangleSetup<N>,
+    fb: &'f mut Framebuffer<'b, C, D>,
+    state: &'a RasterState,
+    loop_types: PhantomData<(T, B, Z)>,
+}
+
+impl<'a, 'f, 'b, const N: usize, V, C, D, T, B, Z> SpansRun<'a, 'f, 'b, N, V, C, D, T, B, Z> {
+    #[inline(always)]
+    fn new(
+        varyings: &'a V,
+        t: &'a TriangleSetup<N>,
+        fb: &'f mut Framebuffer<'b, C, D>,
+        state: &'a RasterState,
+    ) -> Self {
+        Self { varyings, t, fb, state, loop_types: PhantomData }
+    }
+}
+
+impl<const N: usize, V, C, D, T, B, Z, Col> ShaderRun<N, Col> for SpansRun<'_, '_, '_, N, V, C, D, T, B, Z>
+where
+    V: Varyings<N>,
+    C: Copy + Merge<Col>,
+    D: DepthFormat,
+    T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
+{
+    type Output = u32;
+
+    #[inline(always)]
+    fn run<S: FragmentShader<N, Color = Col>>(self, shader: &S) -> u32 {
+        fill_spans::<N, V, C, D, S, T, B, Z>(self.varyings, self.t, self.fb, shader, self.state)
     }
 }
 

@@ -3,11 +3,12 @@
 //! interpolated `u, v` and combines the texel with the lit colour.
 
 use crate::color::{unorm8, Rgba8888};
-use crate::fragment::{Fragment, FragmentShader};
+use crate::fragment::{Fragment, FragmentShader, ShaderRun};
 use crate::geometry::MeshVertex;
 use crate::math::{Fx, Mat4, PreparedMat4, Vec4};
 use crate::texture::lod::{fragment_lod, LodMode};
-use crate::texture::{Combine, MipChain, Sampler, TexelFormat};
+use crate::texture::sampler::sample_masked;
+use crate::texture::{Combine, Filter, MipChain, Sampler, TexelFormat};
 use crate::vertex::{ClipVertex, VertexShader};
 
 /// Where the lit colour a texel is combined with comes from.
@@ -129,6 +130,30 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
         }
         Some(self.combined(t, f))
     }
+
+    /// On 64-bit targets the usual lit texture, `texel(u, v) I` with
+    /// `u, v, I` in varyings 0, 1, 2 ([`Combine::Modulate`] by
+    /// [`LitColor::Intensity(2)`](LitColor::Intensity), no level of detail,
+    /// a texture repeating over powers of two), runs as a `LitByIntensity`
+    /// shader: varyings read at constant indices, so a span loop keeps them
+    /// in registers, and the filter known. Every other configuration runs
+    /// as it is, and so does every one on 32-bit targets, where the extra
+    /// span loops would cost flash (measured on the M4: 41 KB more for 5 %
+    /// fewer instructions on the textured scenes).
+    #[inline(always)]
+    fn specialized<R: ShaderRun<N, Rgba8888>>(&self, run: R) -> R::Output {
+        let usual = cfg!(target_pointer_width = "64")
+            && N >= 3
+            && (self.uv, self.combine, self.lit) == (0, Combine::Modulate, LitColor::Intensity(2))
+            && !self.sampler.needs_lod();
+        match self.sampler.repeat_masks(self.texture.base()) {
+            Some(masks) if usual => match self.sampler.mag {
+                Filter::Nearest => run.run(&LitByIntensity::<F, false> { shader: self, masks }),
+                Filter::Linear => run.run(&LitByIntensity::<F, true> { shader: self, masks }),
+            },
+            _ => run.run(self),
+        }
+    }
 }
 
 impl<F: TexelFormat> TextureShader<'_, F> {
@@ -137,6 +162,30 @@ impl<F: TexelFormat> TextureShader<'_, F> {
     #[inline(never)]
     fn combined<const N: usize>(&self, t: Rgba8888, f: &Fragment<'_, N>) -> Rgba8888 {
         self.combine.apply(t, self.lit.at(f))
+    }
+}
+
+/// A [`TextureShader`] that [`specialized`](FragmentShader::specialized)
+/// found in its usual lit configuration: the same colour, `texel(u, v) I`
+/// with `u, v, I` read from varyings 0, 1, 2, the texel sampled by
+/// [`sample_masked`] with the filter fixed at compile time (`LINEAR`:
+/// bilinear, else nearest).
+#[derive(Clone, Copy, Debug)]
+struct LitByIntensity<'s, 'a, F: TexelFormat, const LINEAR: bool> {
+    shader: &'s TextureShader<'a, F>,
+    /// The texture's repeat masks ([`Sampler::repeat_masks`]).
+    masks: (u32, u32),
+}
+
+impl<F: TexelFormat, const LINEAR: bool, const N: usize> FragmentShader<N> for LitByIntensity<'_, '_, F, LINEAR> {
+    type Color = Rgba8888;
+
+    #[inline(always)]
+    fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
+        let (&u, &v) = (f.varyings.first()?, f.varyings.get(1)?);
+        let filter = if LINEAR { Filter::Linear } else { Filter::Nearest };
+        let t = sample_masked(self.shader.texture.base(), filter, u, v, self.masks);
+        Some(Combine::Modulate.apply(t, LitColor::Intensity(2).at(f)))
     }
 }
 
@@ -176,6 +225,71 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Shades every fragment with the shader `specialized` runs, and names
+    /// its type.
+    struct ShadeAll<'f>(&'f [Fragment<'static, 3>]);
+
+    impl ShaderRun<3, Rgba8888> for ShadeAll<'_> {
+        type Output = (&'static str, std::vec::Vec<Option<Rgba8888>>);
+        fn run<S: FragmentShader<3, Color = Rgba8888>>(self, shader: &S) -> Self::Output {
+            (core::any::type_name::<S>(), self.0.iter().map(|f| shader.shade(f)).collect())
+        }
+    }
+
+    /// The specialised shader gives `shade`'s colour for every fragment, and
+    /// is chosen exactly for the usual lit configuration on 64-bit targets.
+    #[test]
+    fn specialized_shades_as_the_shader() {
+        let texels: std::vec::Vec<Rgba8888> = (0..64 * 32u32)
+            .map(|i| Rgba8888::new((i * 7) as u8, (i >> 3) as u8, (i * 13) as u8, (i >> 1) as u8))
+            .collect();
+        let pow2 = MipChain::single(Texture::from_colors(&texels, 64, 32).unwrap());
+        let other = MipChain::single(Texture::from_colors(&texels[..48 * 32], 48, 32).unwrap());
+        let mut s = 0x2545_F491u32;
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        let fragments: std::vec::Vec<Fragment<'static, 3>> = (0..3000)
+            .map(|k| {
+                // Mostly in [-2, 2], some anywhere; intensities in and out of [0, 1].
+                let v = [0; 3].map(|_| Fx::from_bits((rnd() as i32) >> if k % 7 == 0 { 0 } else { 14 }));
+                Fragment::new(0, 0, Depth::NEAR, true, v)
+            })
+            .collect();
+        let usual = TextureShader::new(pow2.clone(), Sampler::NEAREST).with_lit(LitColor::Intensity(2));
+        let cases = [
+            (usual.clone(), true),
+            (usual.clone().with_combine(Combine::Modulate).with_uv(0), true),
+            (TextureShader { sampler: Sampler::BILINEAR, ..usual.clone() }, true),
+            (TextureShader { texture: other, ..usual.clone() }, false),
+            (usual.clone().with_lit(LitColor::Intensity(1)), false),
+            (usual.clone().with_uv(1), false),
+            (usual.clone().with_combine(Combine::Decal), false),
+            (TextureShader { sampler: Sampler::TRILINEAR, ..usual.clone() }, false),
+            (
+                TextureShader {
+                    sampler: Sampler::NEAREST.with_address(AddressMode::ClampToEdge, AddressMode::Repeat),
+                    ..usual.clone()
+                },
+                false,
+            ),
+        ];
+        let mut specialised = 0;
+        for (shader, expected) in cases {
+            let (name, colors) = shader.specialized(ShadeAll(&fragments));
+            let is_specialised = name.contains("LitByIntensity");
+            assert_eq!(is_specialised, expected && cfg!(target_pointer_width = "64"), "{name}");
+            specialised += is_specialised as u32;
+            for (f, c) in fragments.iter().zip(colors) {
+                assert_eq!(c, shader.shade(f), "{name} {:?}", f.varyings);
+            }
+        }
+        assert_eq!(specialised, if cfg!(target_pointer_width = "64") { 3 } else { 0 });
     }
 }
 

@@ -158,7 +158,7 @@ impl Sampler {
     /// [`AddressMode::Repeat`] on both axes, where `i mod 2^a = i & (2^a - 1)`
     /// in two's complement: the case [`sample_masked`] serves.
     #[inline(always)]
-    fn repeat_masks<F: TexelFormat>(&self, t: &Texture<'_, F>) -> Option<(u32, u32)> {
+    pub(crate) fn repeat_masks<F: TexelFormat>(&self, t: &Texture<'_, F>) -> Option<(u32, u32)> {
         match (self.address_u, self.address_v, t.axis_u().log2(), t.axis_v().log2()) {
             (AddressMode::Repeat, AddressMode::Repeat, Some(a), Some(b)) => Some(((1 << a) - 1, (1 << b) - 1)),
             _ => None,
@@ -234,7 +234,13 @@ impl Sampler {
 /// (`masks` from [`Sampler::repeat_masks`]): the same texels, addressed by
 /// masks, so the pixel loop holds no addressing-mode or border choice.
 #[inline(always)]
-fn sample_masked<F: TexelFormat>(t: &Texture<'_, F>, filter: Filter, u: Fx, v: Fx, (mu, mv): (u32, u32)) -> Rgba8888 {
+pub(crate) fn sample_masked<F: TexelFormat>(
+    t: &Texture<'_, F>,
+    filter: Filter,
+    u: Fx,
+    v: Fx,
+    (mu, mv): (u32, u32),
+) -> Rgba8888 {
     let (w, h) = (t.axis_u().size(), t.axis_v().size());
     match filter {
         Filter::Nearest => t.fetch(nearest_texel(u, w) as u32 & mu, nearest_texel(v, h) as u32 & mv),
