@@ -6,6 +6,7 @@ use crate::color::{unorm8, Rgba8888};
 use crate::fragment::{Fragment, FragmentShader, ShaderRun};
 use crate::geometry::MeshVertex;
 use crate::math::{Fx, Mat4, PreparedMat4, Vec4};
+use crate::texture::combine::modulate_grey;
 use crate::texture::lod::{fragment_lod, LodMode};
 use crate::texture::sampler::sample_masked;
 use crate::texture::{Combine, Filter, MipChain, Sampler, TexelFormat};
@@ -124,9 +125,10 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
     fn shade(&self, f: &Fragment<'_, N>) -> Option<Rgba8888> {
         let t = self.texel(f)?;
         // The usual lit texture, `texel * I`: the same combination with both
-        // variants known here, so neither match is left in the pixel loop.
+        // variants known here, so neither match is left in the pixel loop
+        // (and the grey product, two channels in one multiply).
         if let (Combine::Modulate, LitColor::Intensity(i)) = (self.combine, self.lit) {
-            return Some(Combine::Modulate.apply(t, LitColor::Intensity(i).at(f)));
+            return Some(modulate_grey(t, f.varyings.get(i).map_or(0, |v| unorm8(*v))));
         }
         Some(self.combined(t, f))
     }
@@ -185,7 +187,7 @@ impl<F: TexelFormat, const LINEAR: bool, const N: usize> FragmentShader<N> for L
         let (&u, &v) = (f.varyings.first()?, f.varyings.get(1)?);
         let filter = if LINEAR { Filter::Linear } else { Filter::Nearest };
         let t = sample_masked(self.shader.texture.base(), filter, u, v, self.masks);
-        Some(Combine::Modulate.apply(t, LitColor::Intensity(2).at(f)))
+        Some(modulate_grey(t, unorm8(f.varyings.get(2).copied().unwrap_or(Fx::ZERO))))
     }
 }
 

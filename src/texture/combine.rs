@@ -39,6 +39,18 @@ pub const fn mul_unorm8(a: u8, b: u8) -> u8 {
     ((y + (y >> 8)) >> 8) as u8
 }
 
+/// `Combine::Modulate.apply(t, Rgba8888::opaque(g, g, g))`: red and blue
+/// multiplied by `g` in two 16-bit lanes of one product (each `c g + 128`,
+/// and that plus its high byte, stays below 2^16, inside its lane), alpha
+/// unchanged (`round(a 255 / 255) = a`).
+#[inline(always)]
+#[must_use]
+pub fn modulate_grey(t: Rgba8888, g: u8) -> Rgba8888 {
+    let y = ((t.r as u32) << 16 | t.b as u32) * g as u32 + 0x0080_0080;
+    let rb = ((y + ((y >> 8) & 0x00FF_00FF)) >> 8) & 0x00FF_00FF;
+    Rgba8888::new((rb >> 16) as u8, mul_unorm8(t.g, g), rb as u8, t.a)
+}
+
 impl Combine {
     /// The fragment colour from texel `t` and lit colour `f`.
     #[inline(always)]
@@ -70,6 +82,21 @@ mod tests {
             for b in 0..=255u8 {
                 let exact = (a as f64 * b as f64 / 255.0).round() as u8;
                 assert_eq!(mul_unorm8(a, b), exact, "{a} * {b}");
+            }
+        }
+    }
+
+    /// Every value of each lane against every grey level (red and blue
+    /// run through 0..=255 in opposite directions), and mixed channels.
+    #[test]
+    fn grey_modulation_equals_modulate() {
+        let check = |t: Rgba8888, g: u8| {
+            assert_eq!(modulate_grey(t, g), Combine::Modulate.apply(t, Rgba8888::opaque(g, g, g)), "{t:?} {g}");
+        };
+        for c in 0..=255u8 {
+            for g in 0..=255u8 {
+                check(Rgba8888::new(c, c, 255 - c, c), g);
+                check(Rgba8888::new(255 - c, c ^ 0x55, c, g), g);
             }
         }
     }
