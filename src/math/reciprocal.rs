@@ -43,9 +43,11 @@ impl Reciprocal {
             return None;
         }
         let s = x.leading_zeros();
-        if x & (x - 1) == 0 {
+        if !DIVIDES && x & (x - 1) == 0 {
             // A power of two: 1/x = 2^32 / 2^(95 - s), exactly what the
-            // general path computes (d = 2^31, floor(2^63 / d) = 2^32).
+            // general path computes (d = 2^31, floor(2^63 / d) = 2^32), taken
+            // past the iteration (every pixel of an orthographic draw has a
+            // power of two here); one division computes it as fast.
             return Some(Self { mantissa: 1 << 32, shift: 95 - s });
         }
         let d = ((x << s) >> 32) as u32;
@@ -65,7 +67,7 @@ impl Reciprocal {
         }
         // As a u64, x has s + 32 leading zeros.
         let s = x.leading_zeros();
-        if x & (x - 1) == 0 {
+        if !DIVIDES && x & (x - 1) == 0 {
             return Some(Self { mantissa: 1 << 32, shift: 63 - s });
         }
         Some(Self { mantissa: recip_normalised(x << s), shift: 63 - s })
@@ -129,6 +131,11 @@ static ESTIMATE: [u16; 256] = {
     t
 };
 
+/// Whether [`recip_normalised`] divides (64-bit targets): then powers of
+/// two take the general path, as fast as their shortcut and the same
+/// value.
+const DIVIDES: bool = cfg!(target_pointer_width = "64");
+
 /// `floor(2^63 / d)` for `2^31 <= d < 2^32`.
 ///
 /// On 64-bit targets the hardware divider is faster than the iteration (a
@@ -139,7 +146,8 @@ static ESTIMATE: [u16; 256] = {
 fn recip_normalised(d: u32) -> u64 {
     #[cfg(target_pointer_width = "64")]
     {
-        (1u64 << 63) / d as u64
+        // `d` has bit 31 set; or-ing it in tells the compiler `d != 0`.
+        (1u64 << 63) / (d | 1 << 31) as u64
     }
     #[cfg(not(target_pointer_width = "64"))]
     {
@@ -244,6 +252,11 @@ mod tests {
 
     #[test]
     fn powers_of_two_are_exact() {
+        // Whether or not the path for them runs (it does not when dividing):
+        // mantissa 2^32, shift 32 + k.
+        for k in 0..64 {
+            assert_eq!(Reciprocal::of(1 << k), Some(Reciprocal { mantissa: 1 << 32, shift: 32 + k }), "2^{k}");
+        }
         for k in 0..63 {
             let r = Reciprocal::of(1 << k).unwrap();
             assert_eq!(r.mul_floor(1 << 62, 0), 1 << (62 - k));
