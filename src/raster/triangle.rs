@@ -269,8 +269,8 @@ where
     // Fast paths for the two usual opaque states, one general loop for the
     // rest: every extra specialisation is another copy of the span loop per
     // shader and interpolation mode, which a 256 KiB-flash part pays for.
-    // The fast paths run with the shader specialised to its configuration
-    // (`FragmentShader::specialized`), the general loop as it is.
+    // The fast paths run the shader specialised to its configuration
+    // (`FragmentShader::specialized`); the general loop runs it as it is.
     match (has_depth, ds.func, ds.write, replace) {
         (true, DepthFunc::Less, true, true) => {
             shader.specialized(SpansRun::<N, V, C, D, LessWrite, ReplaceOnly, Z>::new(varyings, t, fb, state))

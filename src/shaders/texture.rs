@@ -31,7 +31,7 @@ impl LitColor {
     #[inline(always)]
     #[must_use]
     pub fn at<const N: usize>(self, f: &Fragment<'_, N>) -> Rgba8888 {
-        let ch = |i: usize| f.varyings.get(i).map_or(0, |v| unorm8(*v));
+        let ch = |i: usize| channel(f, i);
         let next = |i: usize, k: usize| i.saturating_add(k);
         match self {
             Self::White => Rgba8888::WHITE,
@@ -43,6 +43,13 @@ impl LitColor {
             Self::Rgba(i) => Rgba8888::new(ch(i), ch(next(i, 1)), ch(next(i, 2)), ch(next(i, 3))),
         }
     }
+}
+
+/// Varying `i` of `f` as an 8-bit channel, 0..=1 to 0..=255 (missing
+/// varyings read as zero).
+#[inline(always)]
+fn channel<const N: usize>(f: &Fragment<'_, N>, i: usize) -> u8 {
+    f.varyings.get(i).map_or(0, |v| unorm8(*v))
 }
 
 /// Samples a texture at the `u, v` in varyings `uv, uv + 1` and combines
@@ -128,7 +135,7 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
         // variants known here, so neither match is left in the pixel loop
         // (and the grey product, two channels in one multiply).
         if let (Combine::Modulate, LitColor::Intensity(i)) = (self.combine, self.lit) {
-            return Some(modulate_grey(t, f.varyings.get(i).map_or(0, |v| unorm8(*v))));
+            return Some(modulate_grey(t, channel(f, i)));
         }
         Some(self.combined(t, f))
     }
@@ -187,7 +194,7 @@ impl<F: TexelFormat, const LINEAR: bool, const N: usize> FragmentShader<N> for L
         let (&u, &v) = (f.varyings.first()?, f.varyings.get(1)?);
         let filter = if LINEAR { Filter::Linear } else { Filter::Nearest };
         let t = sample_masked(self.shader.texture.base(), filter, u, v, self.masks);
-        Some(modulate_grey(t, unorm8(f.varyings.get(2).copied().unwrap_or(Fx::ZERO))))
+        Some(modulate_grey(t, channel(f, 2)))
     }
 }
 
