@@ -207,6 +207,9 @@ pub(crate) fn dot4_shr16_halves(a: [i64; 4], b: [i32; 4]) -> i64 {
 #[inline]
 #[must_use]
 pub(crate) fn mul_shift(y: i64, m: u64, s: i32, round: bool) -> i64 {
+    if (0..32).contains(&s) && m < 1 << 32 && y as i32 as i64 == y {
+        return mul_shift_i32(y as i32, m as u32, s as u32, round);
+    }
     #[cfg(target_pointer_width = "64")]
     {
         mul_shift_i128(y, m, s, round)
@@ -214,6 +217,22 @@ pub(crate) fn mul_shift(y: i64, m: u64, s: i32, round: bool) -> i64 {
     #[cfg(not(target_pointer_width = "64"))]
     {
         mul_shift_halves(y, m, s, round)
+    }
+}
+
+/// [`mul_shift`] for an `i32` multiplicand, `m < 2^32` and `s < 32`:
+/// `|y m| < 2^63` and the rounding bias `2^(s-1) <= 2^30` both fit an
+/// `i64`, and the result needs no saturation. The small products of
+/// per-triangle setup (a small triangle's edge coefficients over its area)
+/// take it: one 32 x 32-bit multiply and a shift, without the wide product
+/// and saturation.
+#[inline]
+fn mul_shift_i32(y: i32, m: u32, s: u32, round: bool) -> i64 {
+    let p = y as i64 * m as i64;
+    if round && s > 0 {
+        (p + (1 << (s - 1))) >> s
+    } else {
+        p >> s
     }
 }
 
@@ -466,17 +485,34 @@ mod tests {
 
     #[test]
     fn mul_shift_edges() {
-        let ys = [0, 1, -1, i64::MAX, i64::MIN, 1 << 32, -(1 << 32), (1 << 32) - 1, 1 << 62, -(1 << 62), 12345 << 20];
+        let ys = [
+            0,
+            1,
+            -1,
+            i64::MAX,
+            i64::MIN,
+            1 << 32,
+            -(1 << 32),
+            (1 << 32) - 1,
+            1 << 62,
+            -(1 << 62),
+            12345 << 20,
+            i32::MAX as i64,
+            i32::MIN as i64,
+            i32::MAX as i64 + 1,
+            i32::MIN as i64 - 1,
+        ];
         let ms = [1u64, 2, 3, 1 << 31, (1 << 31) + 1, (1 << 32) - 1, 1 << 32, 0xDEAD_BEEF];
         for y in ys {
             for m in ms {
                 for s in -70..=100 {
                     for round in [false, true] {
-                        assert_eq!(
-                            mul_shift_halves(y, m, s, round),
-                            mul_shift_i128(y, m, s, round),
-                            "{y} {m} {s} {round}"
-                        );
+                        let reference = mul_shift_i128(y, m, s, round);
+                        assert_eq!(mul_shift_halves(y, m, s, round), reference, "{y} {m} {s} {round}");
+                        assert_eq!(mul_shift(y, m, s, round), reference, "{y} {m} {s} {round}");
+                        if let (true, Ok(y), Ok(m)) = ((0..32).contains(&s), i32::try_from(y), u32::try_from(m)) {
+                            assert_eq!(mul_shift_i32(y, m, s as u32, round), reference, "{y} {m} {s} {round}");
+                        }
                     }
                 }
                 if m < 1 << 32 {
@@ -519,6 +555,17 @@ mod tests {
             round in proptest::bool::ANY,
         ) {
             proptest::prop_assert_eq!(mul_shift_halves(y, m, s, round), mul_shift_i128(y, m, s, round));
+            proptest::prop_assert_eq!(mul_shift(y, m, s, round), mul_shift_i128(y, m, s, round));
+        }
+
+        #[test]
+        fn mul_shift_i32_equals_i128_prop(
+            y in proptest::num::i32::ANY,
+            m in 1u32..,
+            s in 0u32..32,
+            round in proptest::bool::ANY,
+        ) {
+            proptest::prop_assert_eq!(mul_shift_i32(y, m, s, round), mul_shift_i128(y as i64, m as u64, s as i32, round));
         }
 
         #[test]
