@@ -137,28 +137,36 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
         if let (Combine::Modulate, LitColor::Intensity(i)) = (self.combine, self.lit) {
             return Some(modulate_grey(t, channel(f, i)));
         }
+        // Unlit: the texel as it is (white modulates exactly to it).
+        if let (Combine::Replace, _) | (Combine::Modulate, LitColor::White) = (self.combine, self.lit) {
+            return Some(t);
+        }
         Some(self.combined(t, f))
     }
 
-    /// On 64-bit targets the usual lit texture, `texel(u, v) I` with
-    /// `u, v, I` in varyings 0, 1, 2 ([`Combine::Modulate`] by
-    /// [`LitColor::Intensity(2)`](LitColor::Intensity), no level of detail,
-    /// a texture repeating over powers of two), runs as a `LitByIntensity`
-    /// shader: varyings read at constant indices, so a span loop keeps them
-    /// in registers, and the filter known. Every other configuration runs
-    /// as it is, and so does every one on 32-bit targets, where the extra
-    /// span loops would cost flash (measured on the M4: 41 KB more for 5 %
-    /// fewer instructions on the textured scenes).
+    /// On 64-bit targets the usual layouts, `u, v` in varyings 0, 1 with no
+    /// level of detail and a texture repeating over powers of two, lit
+    /// (`texel(u, v) I`, [`Combine::Modulate`] by
+    /// [`LitColor::Intensity(2)`](LitColor::Intensity)) or unlit (the texel
+    /// as it is: [`Combine::Replace`], or Modulate by [`LitColor::White`]),
+    /// run as a `UsualLayout` shader: varyings read at constant indices, so
+    /// a span loop keeps them in registers, and the filter known. Every
+    /// other configuration runs as it is, and so does every one on 32-bit
+    /// targets, where the extra span loops would cost flash (measured on
+    /// the M4: 41 KB more for 5 % fewer instructions on the textured
+    /// scenes).
     #[inline(always)]
     fn specialized<R: ShaderRun<N, Rgba8888>>(&self, run: R) -> R::Output {
-        let usual = cfg!(target_pointer_width = "64")
-            && N >= 3
-            && (self.uv, self.combine, self.lit) == (0, Combine::Modulate, LitColor::Intensity(2))
-            && !self.sampler.needs_lod();
+        let lit = N >= 3 && (self.combine, self.lit) == (Combine::Modulate, LitColor::Intensity(2));
+        let unlit =
+            N >= 2 && matches!((self.combine, self.lit), (Combine::Replace, _) | (Combine::Modulate, LitColor::White));
+        let usual = cfg!(target_pointer_width = "64") && self.uv == 0 && (lit || unlit) && !self.sampler.needs_lod();
         match self.sampler.repeat_masks(self.texture.base()) {
-            Some(masks) if usual => match self.sampler.mag {
-                Filter::Nearest => run.run(&LitByIntensity::<F, false> { shader: self, masks }),
-                Filter::Linear => run.run(&LitByIntensity::<F, true> { shader: self, masks }),
+            Some(masks) if usual => match (self.sampler.mag, lit) {
+                (Filter::Nearest, true) => run.run(&UsualLayout::<F, false, true> { shader: self, masks }),
+                (Filter::Linear, true) => run.run(&UsualLayout::<F, true, true> { shader: self, masks }),
+                (Filter::Nearest, false) => run.run(&UsualLayout::<F, false, false> { shader: self, masks }),
+                (Filter::Linear, false) => run.run(&UsualLayout::<F, true, false> { shader: self, masks }),
             },
             _ => run.run(self),
         }
@@ -175,18 +183,20 @@ impl<F: TexelFormat> TextureShader<'_, F> {
 }
 
 /// A [`TextureShader`] that [`specialized`](FragmentShader::specialized)
-/// found in its usual lit configuration: the same colour, `texel(u, v) I`
-/// with `u, v, I` read from varyings 0, 1, 2, the texel sampled by
-/// [`sample_masked`] with the filter fixed at compile time (`LINEAR`:
-/// bilinear, else nearest).
+/// found in one of its usual layouts: the same colour, the texel at `u, v`
+/// from varyings 0, 1, sampled by [`sample_masked`] with the filter fixed
+/// at compile time (`LINEAR`: bilinear, else nearest), times `I` from
+/// varying 2 when `lit`, else as it is.
 #[derive(Clone, Copy, Debug)]
-struct LitByIntensity<'s, 'a, F: TexelFormat, const LINEAR: bool> {
+struct UsualLayout<'s, 'a, F: TexelFormat, const LINEAR: bool, const LIT: bool> {
     shader: &'s TextureShader<'a, F>,
     /// The texture's repeat masks ([`Sampler::repeat_masks`]).
     masks: (u32, u32),
 }
 
-impl<F: TexelFormat, const LINEAR: bool, const N: usize> FragmentShader<N> for LitByIntensity<'_, '_, F, LINEAR> {
+impl<F: TexelFormat, const LINEAR: bool, const LIT: bool, const N: usize> FragmentShader<N>
+    for UsualLayout<'_, '_, F, LINEAR, LIT>
+{
     type Color = Rgba8888;
 
     #[inline(always)]
@@ -194,7 +204,7 @@ impl<F: TexelFormat, const LINEAR: bool, const N: usize> FragmentShader<N> for L
         let (&u, &v) = (f.varyings.first()?, f.varyings.get(1)?);
         let filter = if LINEAR { Filter::Linear } else { Filter::Nearest };
         let t = sample_masked(self.shader.texture.base(), filter, u, v, self.masks);
-        Some(modulate_grey(t, channel(f, 2)))
+        Some(if LIT { modulate_grey(t, channel(f, 2)) } else { t })
     }
 }
 
@@ -238,17 +248,55 @@ mod tests {
 
     /// Shades every fragment with the shader `specialized` runs, and names
     /// its type.
-    struct ShadeAll<'f>(&'f [Fragment<'static, 3>]);
+    struct ShadeAll<'f, const N: usize>(&'f [Fragment<'static, N>]);
 
-    impl ShaderRun<3, Rgba8888> for ShadeAll<'_> {
+    impl<const N: usize> ShaderRun<N, Rgba8888> for ShadeAll<'_, N> {
         type Output = (&'static str, std::vec::Vec<Option<Rgba8888>>);
-        fn run<S: FragmentShader<3, Color = Rgba8888>>(self, shader: &S) -> Self::Output {
+        fn run<S: FragmentShader<N, Color = Rgba8888>>(self, shader: &S) -> Self::Output {
             (core::any::type_name::<S>(), self.0.iter().map(|f| shader.shade(f)).collect())
         }
     }
 
+    /// `count` fragments of `N` varyings, mostly in [-2, 2], some anywhere
+    /// (intensities in and out of [0, 1]).
+    fn fragments<const N: usize>(count: usize, mut s: u32) -> std::vec::Vec<Fragment<'static, N>> {
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        (0..count)
+            .map(|k| {
+                let v = [0; N].map(|_| Fx::from_bits((rnd() as i32) >> if k % 7 == 0 { 0 } else { 14 }));
+                Fragment::new(0, 0, Depth::NEAR, true, v)
+            })
+            .collect()
+    }
+
+    /// Runs each shader through `specialized` on `fragments`: every colour
+    /// must be `shade`'s, and the specialised type must be chosen exactly
+    /// for the cases marked (on 64-bit targets). Returns how many were.
+    fn check_specialized<F: TexelFormat, const N: usize>(
+        fragments: &[Fragment<'static, N>],
+        cases: std::vec::Vec<(TextureShader<'_, F>, bool)>,
+    ) -> u32 {
+        let mut specialised = 0;
+        for (shader, expected) in cases {
+            let (name, colors) = shader.specialized(ShadeAll(fragments));
+            let is_specialised = name.contains("UsualLayout");
+            assert_eq!(is_specialised, expected && cfg!(target_pointer_width = "64"), "{name}");
+            specialised += is_specialised as u32;
+            for (f, c) in fragments.iter().zip(colors) {
+                assert_eq!(c, shader.shade(f), "{name} {:?}", f.varyings);
+            }
+        }
+        specialised
+    }
+
     /// The specialised shader gives `shade`'s colour for every fragment, and
-    /// is chosen exactly for the usual lit configuration on 64-bit targets.
+    /// is chosen exactly for the usual lit and unlit layouts on 64-bit
+    /// targets.
     #[test]
     fn specialized_shades_as_the_shader() {
         let texels: std::vec::Vec<Rgba8888> = (0..64 * 32u32)
@@ -256,30 +304,28 @@ mod tests {
             .collect();
         let pow2 = MipChain::single(Texture::from_colors(&texels, 64, 32).unwrap());
         let other = MipChain::single(Texture::from_colors(&texels[..48 * 32], 48, 32).unwrap());
-        let mut s = 0x2545_F491u32;
-        let mut rnd = move || {
-            s ^= s << 13;
-            s ^= s >> 17;
-            s ^= s << 5;
-            s
-        };
-        let fragments: std::vec::Vec<Fragment<'static, 3>> = (0..3000)
-            .map(|k| {
-                // Mostly in [-2, 2], some anywhere; intensities in and out of [0, 1].
-                let v = [0; 3].map(|_| Fx::from_bits((rnd() as i32) >> if k % 7 == 0 { 0 } else { 14 }));
-                Fragment::new(0, 0, Depth::NEAR, true, v)
-            })
-            .collect();
-        let usual = TextureShader::new(pow2.clone(), Sampler::NEAREST).with_lit(LitColor::Intensity(2));
-        let cases = [
+        let unlit = TextureShader::new(pow2.clone(), Sampler::NEAREST);
+        let usual = unlit.clone().with_lit(LitColor::Intensity(2));
+        let replace = usual.clone().with_combine(Combine::Replace);
+        fn bilinear<'a, F: TexelFormat>(s: &TextureShader<'a, F>) -> TextureShader<'a, F> {
+            TextureShader { sampler: Sampler::BILINEAR, ..s.clone() }
+        }
+        let cases = std::vec![
             (usual.clone(), true),
             (usual.clone().with_combine(Combine::Modulate).with_uv(0), true),
-            (TextureShader { sampler: Sampler::BILINEAR, ..usual.clone() }, true),
+            (bilinear(&usual), true),
+            (unlit.clone(), true),
+            (replace.clone(), true),
+            (bilinear(&replace), true),
             (TextureShader { texture: other, ..usual.clone() }, false),
             (usual.clone().with_lit(LitColor::Intensity(1)), false),
+            (usual.clone().with_lit(LitColor::Rgb(0)), false),
             (usual.clone().with_uv(1), false),
+            (replace.clone().with_uv(1), false),
             (usual.clone().with_combine(Combine::Decal), false),
+            (unlit.clone().with_combine(Combine::Decal), false),
             (TextureShader { sampler: Sampler::TRILINEAR, ..usual.clone() }, false),
+            (TextureShader { sampler: Sampler::TRILINEAR, ..replace.clone() }, false),
             (
                 TextureShader {
                     sampler: Sampler::NEAREST.with_address(AddressMode::ClampToEdge, AddressMode::Repeat),
@@ -288,17 +334,12 @@ mod tests {
                 false,
             ),
         ];
-        let mut specialised = 0;
-        for (shader, expected) in cases {
-            let (name, colors) = shader.specialized(ShadeAll(&fragments));
-            let is_specialised = name.contains("LitByIntensity");
-            assert_eq!(is_specialised, expected && cfg!(target_pointer_width = "64"), "{name}");
-            specialised += is_specialised as u32;
-            for (f, c) in fragments.iter().zip(colors) {
-                assert_eq!(c, shader.shade(f), "{name} {:?}", f.varyings);
-            }
-        }
-        assert_eq!(specialised, if cfg!(target_pointer_width = "64") { 3 } else { 0 });
+        let specialised = check_specialized(&fragments::<3>(3000, 0x2545_F491), cases);
+        assert_eq!(specialised, if cfg!(target_pointer_width = "64") { 6 } else { 0 });
+        // With only `u, v`: unlit layouts only (the lit one has no varying 2).
+        let cases = std::vec![(unlit.clone(), true), (bilinear(&replace), true), (usual.clone(), false)];
+        let specialised = check_specialized(&fragments::<2>(3000, 0x1B87_3593), cases);
+        assert_eq!(specialised, if cfg!(target_pointer_width = "64") { 2 } else { 0 });
     }
 }
 
