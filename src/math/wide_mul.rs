@@ -171,7 +171,8 @@ pub(crate) fn dot4_shr16_i128(a: [i64; 4], b: [i32; 4]) -> i64 {
     for k in 0..4 {
         acc += a[k] as i128 * b[k] as i128;
     }
-    saturate_i64(round_shift_i128(acc, 16))
+    // |acc| < 2^97, so adding the half cannot overflow: round half up.
+    saturate_i64((acc + (1 << 15)) >> 16)
 }
 
 /// The same from 32-bit halves: `a = ah 2^32 + al` gives
