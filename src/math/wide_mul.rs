@@ -171,8 +171,16 @@ pub(crate) fn dot4_shr16_i128(a: [i64; 4], b: [i32; 4]) -> i64 {
     for k in 0..4 {
         acc += a[k] as i128 * b[k] as i128;
     }
-    // |acc| < 2^97, so adding the half cannot overflow: round half up.
-    saturate_i64((acc + (1 << 15)) >> 16)
+    // |acc| < 2^97, so adding the half cannot overflow, and the floor of
+    // (acc + 2^15) / 2^16 rounds half up as round_shift_i128 does, in one
+    // 128-bit shift. That is for 64-bit targets, where this is the product;
+    // 32-bit ones inline it only as a fallback, and their vertex shaders
+    // measured 13 instructions longer with it (Cortex-M4).
+    if cfg!(target_pointer_width = "64") {
+        saturate_i64((acc + (1 << 15)) >> 16)
+    } else {
+        saturate_i64(round_shift_i128(acc, 16))
+    }
 }
 
 /// The same from 32-bit halves: `a = ah 2^32 + al` gives
