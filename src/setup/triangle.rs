@@ -349,11 +349,18 @@ impl<const N: usize> TriangleSetup<N> {
     #[inline(always)]
     fn rejections(v: &[WindowVertex<N>; 3], cull: CullMode, front_face: FrontFace) -> Option<(i64, bool)> {
         let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
-        if v.iter().any(|p| p.x <= -limit || p.x >= limit || p.y <= -limit || p.y >= limit) {
+        // -limit < c < limit exactly when c + limit - 1 lies in
+        // [0, 2 limit - 2]: one unsigned compare per coordinate (a wrapped
+        // sum is far above it), and one branch for all six.
+        let outside = |c: i32| c.wrapping_add(limit - 1) as u32 > (2 * limit - 2) as u32;
+        if v.iter().fold(false, |out, p| out | outside(p.x) | outside(p.y)) {
             return None;
         }
-        let (x0, y0) = (v[0].x as i64, v[0].y as i64);
-        let area2 = (v[1].x as i64 - x0) * (v[2].y as i64 - y0) - (v[2].x as i64 - x0) * (v[1].y as i64 - y0);
+        // Within +-limit (2^22) the differences fit an i32 and the products
+        // are 32 x 32 -> 64-bit.
+        let d = |k: usize| ((v[k].x - v[0].x) as i64, (v[k].y - v[0].y) as i64);
+        let ((x1, y1), (x2, y2)) = (d(1), d(2));
+        let area2 = x1 * y2 - x2 * y1;
         if area2 == 0 {
             return None;
         }
@@ -581,6 +588,34 @@ mod tests {
         assert!(TriangleSetup::new(huge, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
         let outside = [wv(-5000, 0), wv(-3000, 0), wv(-4000, 2000)];
         assert!(TriangleSetup::new(outside, [], CullMode::None, FrontFace::Ccw, &clip()).is_none());
+    }
+
+    /// A vertex coordinate is in range exactly when it lies strictly
+    /// within `+-MAX_WINDOW_COORD` pixels, on either axis and vertex, up to
+    /// the `i32` extremes; in range, the area is the exact cross product.
+    #[test]
+    fn coordinate_range_is_exclusive() {
+        let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
+        for c in [i32::MIN, i32::MIN + 1, -limit - 1, -limit, -limit + 1, -1, 0, limit - 1, limit, limit + 1, i32::MAX]
+        {
+            let inside = -limit < c && c < limit;
+            for k in 0..3 {
+                for axis in 0..2 {
+                    // A right triangle with legs of 2^20 sub-pixels away from
+                    // the coordinate under test, so the area is never zero.
+                    let mut v = [wv(0, 0), wv(1 << 20, 0), wv(0, 1 << 20)];
+                    let (x, y) = if axis == 0 { (c, v[k].y) } else { (v[k].x, c) };
+                    v[k] = wv(x, y);
+                    let area = |v: &[WindowVertex<0>; 3]| {
+                        let d = |k: usize| (v[k].x as i64 - v[0].x as i64, v[k].y as i64 - v[0].y as i64);
+                        d(1).0 * d(2).1 - d(2).0 * d(1).1
+                    };
+                    let r = TriangleSetup::<0>::rejections(&v, CullMode::None, FrontFace::Ccw);
+                    let expected = (inside && area(&v) != 0).then(|| (area(&v), FrontFace::Ccw.is_front(area(&v))));
+                    assert_eq!(r, expected, "vertex {k} axis {axis} at {c}");
+                }
+            }
+        }
     }
 
     /// The display list's oriented triangle is kept exactly when the full
