@@ -310,16 +310,29 @@ impl<const N: usize> LinearVaryings<N> {
     /// The planes of `t`'s varyings and their shared exponent.
     pub fn new(t: &TriangleSetup<N>) -> Self {
         let v = t.vertices();
-        let zero = t.plane([0; 3]);
-        let mut planes = [zero; N];
+        let raw = |i: usize| [0, 1, 2].map(|k| v[k].varyings[i].to_bits());
         // The largest |raw| in 32 bits (raw values are i32): a few
         // instructions per value on a 32-bit core, not a 64-bit abs and max.
         let mut max = 0u32;
-        for (i, p) in planes.iter_mut().enumerate() {
-            let raw = [0, 1, 2].map(|k| v[k].varyings[i].to_bits());
+        let mut plane = |i: usize| {
+            let raw = raw(i);
             max = raw.iter().fold(max, |m, x| m.max(x.unsigned_abs()));
-            *p = t.plane(raw.map(i64::from));
-        }
+            t.plane(raw.map(i64::from))
+        };
+        let planes = if cfg!(target_pointer_width = "64") {
+            // Copies of a zero plane, overwritten: on x86-64 a few stores,
+            // and the loop inlines (built in place, the closure stayed out
+            // of line: +1 % on the host's Gouraud sphere).
+            let mut planes = [t.plane([0; 3]); N];
+            for (i, p) in planes.iter_mut().enumerate() {
+                *p = plane(i);
+            }
+            planes
+        } else {
+            // Built in place: on Cortex-M the zero copies were a memclr
+            // call per triangle (measured: -1.8 % on the M4's sphere).
+            core::array::from_fn(plane)
+        };
         Self::with_planes(planes, max as u64)
     }
 
