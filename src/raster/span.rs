@@ -184,19 +184,6 @@ enum Traversal {
 /// below `2^23` in magnitude.
 pub const WALK32_EXTENT: i32 = 64;
 
-/// The larger of a triangle's vertex extents along x and y, in sub-pixels.
-fn extent<const N: usize>(t: &TriangleSetup<N>) -> i64 {
-    let v = t.vertices();
-    let (mut xmin, mut xmax, mut ymin, mut ymax) = (v[0].x, v[0].x, v[0].y, v[0].y);
-    for p in &v[1..] {
-        xmin = xmin.min(p.x);
-        xmax = xmax.max(p.x);
-        ymin = ymin.min(p.y);
-        ymax = ymax.max(p.y);
-    }
-    (xmax as i64 - xmin as i64).max(ymax as i64 - ymin as i64)
-}
-
 /// The edge walk of a triangle: rows `j..split` are bounded by the upper
 /// short edge and the long edge, rows `split..end` by the lower short edge
 /// and the long edge; the long edge's walk continues across the split.
@@ -228,8 +215,7 @@ impl Spans {
     #[must_use]
     pub fn within<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
         let b = t.bbox().intersect(clip);
-        let e = extent(t);
-        let kind = if e <= (WALK32_EXTENT as i64) << SUBPIXEL_BITS {
+        let kind = if t.vertex_extent() <= (WALK32_EXTENT as u32) << SUBPIXEL_BITS {
             Traversal::Walk32(EdgeSpans::new(t, &b))
         } else {
             Traversal::Walk(EdgeSpans::new(t, &b))
@@ -442,6 +428,9 @@ mod tests {
             let (cx, cy) = (rnd(60 * 256), rnd(60 * 256));
             let p = [0; 3].map(|_| (cx + rnd(r), cy + rnd(r)));
             let Some(t) = setup(p, clip) else { continue };
+            let (xs, ys) = (t.vertices().map(|v| v.x), t.vertices().map(|v| v.y));
+            let span_of = |c: [i32; 3]| c.iter().max().unwrap() - c.iter().min().unwrap();
+            assert_eq!(t.vertex_extent() as i32, span_of(xs).max(span_of(ys)), "{p:?}");
             for band in [clip, PixelRect::new(-80, cy >> 8, 80, (cy >> 8) + 3).unwrap()] {
                 let fast = Spans::within(&t, &band);
                 if is_walk32(&fast) {
@@ -452,7 +441,7 @@ mod tests {
                 let a: std::vec::Vec<Span> = fast.collect();
                 let b: std::vec::Vec<Span> = Spans::walked(&t, &band).collect();
                 assert_eq!(a, b, "{p:?} {band:?}");
-                if extent(&t) <= (WALK32_EXTENT as i64) << SUBPIXEL_BITS {
+                if t.vertex_extent() <= (WALK32_EXTENT as u32) << SUBPIXEL_BITS {
                     let c: std::vec::Vec<Span> = Spans::walked32(&t, &band).collect();
                     assert_eq!(c, b, "{p:?} {band:?}");
                 }
@@ -471,7 +460,7 @@ mod tests {
             [(-40 * 256, 0), (-40 * 256 + m, 3), (-40 * 256 + m / 2, m / 3)],
         ] {
             let t = setup(p, clip).expect("covers pixels");
-            assert!(extent(&t) == m as i64 && is_walk32(&Spans::new(&t)), "{p:?}");
+            assert!(t.vertex_extent() == m as u32 && is_walk32(&Spans::new(&t)), "{p:?}");
             let c: std::vec::Vec<Span> = Spans::walked32(&t, &clip).collect();
             assert_eq!(c, Spans::walked(&t, &clip).collect::<std::vec::Vec<Span>>(), "{p:?}");
             check_against_reference(&t);

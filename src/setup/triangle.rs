@@ -207,6 +207,8 @@ struct OrientedParts<const N: usize> {
     area2: i64,
     bbox: PixelRect,
     origin: (i32, i32),
+    /// The larger of the vertices' x and y extents, in sub-pixels.
+    vertex_extent: u32,
 }
 
 /// How far the geometry half sets a triangle up before handing it on: the
@@ -285,6 +287,8 @@ pub struct TriangleSetup<const N: usize> {
     extent: SampleExtent,
     /// [`Barycentrics::step_bits`], computed once for every plane.
     step_bits: u8,
+    /// [`vertex_extent`](Self::vertex_extent).
+    vertex_extent: u32,
     flat: [Fx; N],
 }
 
@@ -382,7 +386,8 @@ impl<const N: usize> TriangleSetup<N> {
         clip: &PixelRect,
         extent: SampleExtent,
     ) -> Option<Self> {
-        let OrientedParts { vertices, area2, bbox, origin: (i0, j0) } = Self::oriented_parts(v, area2, clip, extent)?;
+        let OrientedParts { vertices, area2, bbox, origin: (i0, j0), vertex_extent } =
+            Self::oriented_parts(v, area2, clip, extent)?;
         let pos = |k: usize| (vertices[k].x, vertices[k].y);
         let edges =
             [EdgeFunction::new(pos(1), pos(2)), EdgeFunction::new(pos(2), pos(0)), EdgeFunction::new(pos(0), pos(1))];
@@ -403,7 +408,7 @@ impl<const N: usize> TriangleSetup<N> {
         };
         // At most 64: a byte, in the padding beside the flags.
         let step_bits = bary.step_bits() as u8;
-        Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, step_bits, flat })
+        Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, step_bits, vertex_extent, flat })
     }
 
     /// `v` ordered to a positive area with depths kept inside the
@@ -448,7 +453,9 @@ impl<const N: usize> TriangleSetup<N> {
         }
         // Inside `clip`, so the rectangle's guarantees hold.
         let bbox = PixelRect::new(bx0, by0, bx1, by1).ok()?;
-        Some(OrientedParts { vertices, area2, bbox, origin: (i0, j0) })
+        // Vertices within +-2^22: the extents fit a u32.
+        let vertex_extent = (xmax - xmin).max(ymax - ymin) as u32;
+        Some(OrientedParts { vertices, area2, bbox, origin: (i0, j0), vertex_extent })
     }
 
     /// The barycentrics at arbitrary sub-pixel positions (one reciprocal
@@ -469,6 +476,13 @@ impl<const N: usize> TriangleSetup<N> {
     #[must_use]
     pub fn edges(&self) -> &[EdgeFunction; 3] {
         &self.edges
+    }
+
+    /// The larger of the vertices' extents along x and y, in sub-pixels
+    /// (below 2^23).
+    #[must_use]
+    pub fn vertex_extent(&self) -> u32 {
+        self.vertex_extent
     }
 
     /// Twice the triangle's area in sub-pixel units squared (positive).
