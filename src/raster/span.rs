@@ -215,7 +215,7 @@ impl Spans {
     #[must_use]
     pub fn within<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
         let b = t.bbox().intersect(clip);
-        let kind = if t.vertex_extent() <= (WALK32_EXTENT as u32) << SUBPIXEL_BITS {
+        let kind = if t.vertex_extent() <= WALK32_EXTENT as u32 {
             Traversal::Walk32(EdgeSpans::new(t, &b))
         } else {
             Traversal::Walk(EdgeSpans::new(t, &b))
@@ -430,7 +430,8 @@ mod tests {
             let Some(t) = setup(p, clip) else { continue };
             let (xs, ys) = (t.vertices().map(|v| v.x), t.vertices().map(|v| v.y));
             let span_of = |c: [i32; 3]| c.iter().max().unwrap() - c.iter().min().unwrap();
-            assert_eq!(t.vertex_extent() as i32, span_of(xs).max(span_of(ys)), "{p:?}");
+            let e = span_of(xs).max(span_of(ys));
+            assert_eq!(t.vertex_extent() as i32, ((e + 255) >> 8).min(255), "{p:?}");
             for band in [clip, PixelRect::new(-80, cy >> 8, 80, (cy >> 8) + 3).unwrap()] {
                 let fast = Spans::within(&t, &band);
                 if is_walk32(&fast) {
@@ -441,7 +442,7 @@ mod tests {
                 let a: std::vec::Vec<Span> = fast.collect();
                 let b: std::vec::Vec<Span> = Spans::walked(&t, &band).collect();
                 assert_eq!(a, b, "{p:?} {band:?}");
-                if t.vertex_extent() <= (WALK32_EXTENT as u32) << SUBPIXEL_BITS {
+                if t.vertex_extent() <= WALK32_EXTENT as u32 {
                     let c: std::vec::Vec<Span> = Spans::walked32(&t, &band).collect();
                     assert_eq!(c, b, "{p:?} {band:?}");
                 }
@@ -460,7 +461,7 @@ mod tests {
             [(-40 * 256, 0), (-40 * 256 + m, 3), (-40 * 256 + m / 2, m / 3)],
         ] {
             let t = setup(p, clip).expect("covers pixels");
-            assert!(t.vertex_extent() == m as u32 && is_walk32(&Spans::new(&t)), "{p:?}");
+            assert!(t.vertex_extent() == WALK32_EXTENT as u32 && is_walk32(&Spans::new(&t)), "{p:?}");
             let c: std::vec::Vec<Span> = Spans::walked32(&t, &clip).collect();
             assert_eq!(c, Spans::walked(&t, &clip).collect::<std::vec::Vec<Span>>(), "{p:?}");
             check_against_reference(&t);

@@ -3,7 +3,7 @@
 //! box and the barycentric gradients that drive attribute interpolation.
 
 use super::{CullMode, EdgeFunction, FrontFace, WindowVertex};
-use crate::math::fixed_point::{MAX_WINDOW_COORD, SUBPIXEL_BITS, SUBPIXEL_HALF};
+use crate::math::fixed_point::{MAX_WINDOW_COORD, SUBPIXEL_BITS, SUBPIXEL_HALF, SUBPIXEL_ONE};
 use crate::math::{Fx, Reciprocal};
 use crate::target::PixelRect;
 
@@ -207,8 +207,8 @@ struct OrientedParts<const N: usize> {
     area2: i64,
     bbox: PixelRect,
     origin: (i32, i32),
-    /// The larger of the vertices' x and y extents, in sub-pixels.
-    vertex_extent: u32,
+    /// [`TriangleSetup::vertex_extent`].
+    vertex_extent: u8,
 }
 
 /// How far the geometry half sets a triangle up before handing it on: the
@@ -287,8 +287,9 @@ pub struct TriangleSetup<const N: usize> {
     extent: SampleExtent,
     /// [`Barycentrics::step_bits`], computed once for every plane.
     step_bits: u8,
-    /// [`vertex_extent`](Self::vertex_extent).
-    vertex_extent: u32,
+    /// [`vertex_extent`](Self::vertex_extent): a byte, in the padding
+    /// beside the flags.
+    vertex_extent: u8,
     flat: [Fx; N],
 }
 
@@ -453,8 +454,9 @@ impl<const N: usize> TriangleSetup<N> {
         }
         // Inside `clip`, so the rectangle's guarantees hold.
         let bbox = PixelRect::new(bx0, by0, bx1, by1).ok()?;
-        // Vertices within +-2^22: the extents fit a u32.
-        let vertex_extent = (xmax - xmin).max(ymax - ymin) as u32;
+        // Vertices within +-2^22: the extent fits an i32.
+        let e = (xmax - xmin).max(ymax - ymin);
+        let vertex_extent = ((e + SUBPIXEL_ONE - 1) >> SUBPIXEL_BITS).min(u8::MAX as i32) as u8;
         Some(OrientedParts { vertices, area2, bbox, origin: (i0, j0), vertex_extent })
     }
 
@@ -478,11 +480,12 @@ impl<const N: usize> TriangleSetup<N> {
         &self.edges
     }
 
-    /// The larger of the vertices' extents along x and y, in sub-pixels
-    /// (below 2^23).
+    /// The larger of the vertices' extents along x and y in whole pixels,
+    /// rounded up, at most 255 (so `vertex_extent() <= n` exactly when
+    /// the extent is at most `n` pixels, for `n < 255`).
     #[must_use]
-    pub fn vertex_extent(&self) -> u32 {
-        self.vertex_extent
+    pub(crate) fn vertex_extent(&self) -> u32 {
+        self.vertex_extent as u32
     }
 
     /// Twice the triangle's area in sub-pixel units squared (positive).
