@@ -48,6 +48,36 @@ impl EdgeFunction {
         Self { a, b, c, bias: if top_left { 0 } else { -1 } }
     }
 
+    /// [`new`](Self::new) for coordinates below 2^29 in magnitude (a
+    /// set-up triangle's are below 2^22). On 32-bit targets the differences
+    /// are taken in `i32`, so each product is 32 x 32 -> 64-bit, one `smull`
+    /// on a Cortex-M where `new`'s are 64 x 64 (measured on the M4: 1.4 % of
+    /// the Gouraud sphere's frame, 2 % of many-small's); on 64-bit targets,
+    /// where both are one multiply, `new` itself (the narrow form measured
+    /// 0.1 % slower there).
+    #[inline]
+    #[must_use]
+    pub(crate) fn new_in_range(from: (SubPixel, SubPixel), to: (SubPixel, SubPixel)) -> Self {
+        if cfg!(target_pointer_width = "64") {
+            Self::new(from, to)
+        } else {
+            Self::narrow(from, to)
+        }
+    }
+
+    /// [`new_in_range`](Self::new_in_range)'s 32-bit form: equal to `new`
+    /// for coordinates below 2^29 in magnitude (tested).
+    #[inline]
+    fn narrow(from: (SubPixel, SubPixel), to: (SubPixel, SubPixel)) -> Self {
+        // Wrapping: outside the documented range the value is wrong but
+        // nothing panics.
+        let a = from.1.wrapping_sub(to.1);
+        let b = to.0.wrapping_sub(from.0);
+        let c = -(a as i64 * from.0 as i64 + b as i64 * from.1 as i64);
+        let top_left = a > 0 || (a == 0 && b > 0);
+        Self { a: a as i64, b: b as i64, c, bias: if top_left { 0 } else { -1 } }
+    }
+
     /// `E(x, y)` at a sub-pixel position, without the bias.
     #[inline]
     #[must_use]
@@ -91,5 +121,22 @@ mod tests {
         assert_eq!(top.eval(0, 10), 100);
         // On the left edge: covered; on the diagonal: not.
         assert!(left.covers(0, 5) && !diagonal.covers(5, 5));
+    }
+
+    proptest::proptest! {
+        /// Within its range the narrow form is the edge function.
+        #[test]
+        fn in_range_equals_new(
+            p in proptest::array::uniform4(proptest::prop_oneof![
+                -(1i32 << 29) + 1..(1i32 << 29),
+                -(1i32 << 12)..(1i32 << 12),
+                proptest::strategy::Just((1i32 << 29) - 1),
+                proptest::strategy::Just(-(1i32 << 29) + 1),
+            ]),
+        ) {
+            let (from, to) = ((p[0], p[1]), (p[2], p[3]));
+            proptest::prop_assert_eq!(EdgeFunction::narrow(from, to), EdgeFunction::new(from, to));
+            proptest::prop_assert_eq!(EdgeFunction::new_in_range(from, to), EdgeFunction::new(from, to));
+        }
     }
 }

@@ -390,8 +390,9 @@ impl<const N: usize> TriangleSetup<N> {
         let OrientedParts { vertices, area2, bbox, origin: (i0, j0), vertex_extent } =
             Self::oriented_parts(v, area2, clip, extent)?;
         let pos = |k: usize| (vertices[k].x, vertices[k].y);
-        let edges =
-            [EdgeFunction::new(pos(1), pos(2)), EdgeFunction::new(pos(2), pos(0)), EdgeFunction::new(pos(0), pos(1))];
+        // Every vertex within +-2^22 (the rejections).
+        let edge = EdgeFunction::new_in_range;
+        let edges = [edge(pos(1), pos(2)), edge(pos(2), pos(0)), edge(pos(0), pos(1))];
         let recip_area = Reciprocal::of(area2 as u64)?;
         // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
         // neighbouring centres can both be inside, so saturation is harmless.
