@@ -18,7 +18,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::triangle::{FullSetup, SetupStage};
+use crate::setup::triangle::{passes_rejections, FullSetup, SetupStage};
 use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -207,6 +207,58 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         project: impl FnOnce(&ClipVertex<N>) -> WindowVertex<N>,
     ) -> WindowVertex<N> {
         *windows[k].get_or_insert_with(|| project(&slots[k].clip))
+    }
+}
+
+/// Where [`Pipeline::assemble`] gets a triangle's vertices after the divide.
+trait WindowVertices<const N: usize> {
+    /// Vertex `k` (0, 1 or 2), projected.
+    fn vertex(&mut self, k: usize, stats: &mut DrawStats) -> WindowVertex<N>;
+
+    /// The three vertices' window positions, when they can be read without
+    /// copying the vertices (from a cache, projecting on first use);
+    /// `None` otherwise.
+    fn positions(&mut self) -> Option<[(i32, i32); 3]> {
+        None
+    }
+}
+
+/// Vertices projected one at a time by a closure.
+struct Projected<F>(F);
+
+impl<const N: usize, F: FnMut(usize, &mut DrawStats) -> WindowVertex<N>> WindowVertices<N> for Projected<F> {
+    #[inline(always)]
+    fn vertex(&mut self, k: usize, stats: &mut DrawStats) -> WindowVertex<N> {
+        (self.0)(k, stats)
+    }
+}
+
+/// A cached triangle's vertices: slots `ks` of a [`VertexCache`], each
+/// projected by `project` on first use.
+struct CachedWindows<'c, const N: usize, const S: usize, P> {
+    slots: &'c [Slot<N>; S],
+    windows: &'c mut [Option<WindowVertex<N>>; S],
+    ks: [usize; 3],
+    project: P,
+}
+
+impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> WindowVertices<N>
+    for CachedWindows<'_, N, S, P>
+{
+    #[inline(always)]
+    fn vertex(&mut self, k: usize, _: &mut DrawStats) -> WindowVertex<N> {
+        VertexCache::window_of(self.slots, self.windows, self.ks[k % 3], |c| (self.project)(c))
+    }
+
+    #[inline(always)]
+    fn positions(&mut self) -> Option<[(i32, i32); 3]> {
+        let Self { slots, windows, ks, project } = self;
+        let mut at = |k: usize| {
+            let w = windows[k].get_or_insert_with(|| project(&slots[k].clip));
+            (w.x, w.y)
+        };
+        // Not `ks.map`: its closure stayed out of line.
+        Some([at(ks[0]), at(ks[1]), at(ks[2])])
     }
 }
 
@@ -495,8 +547,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let VertexCache { slots, windows } = cache;
         let s = ks.map(|k| &slots[k]);
         let codes = s.map(|s| s.outcode.0);
-        let window =
-            |k: usize, _: &mut DrawStats| VertexCache::window_of(slots, windows, ks[k], |c| self.window_vertex(vp, c));
+        let window = CachedWindows { slots, windows, ks, project: |c: &ClipVertex<N>| self.window_vertex(vp, c) };
         self.assemble(s.map(|s| &s.clip), || codes, window, vp, clip, stage, stats, emit);
     }
 
@@ -531,7 +582,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
             VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c| self.window_vertex(vp, c))
         };
-        self.assemble([&cv[0], &cv[1], &cv[2]], || codes, window, vp, clip, stage, stats, emit);
+        self.assemble([&cv[0], &cv[1], &cv[2]], || codes, Projected(window), vp, clip, stage, stats, emit);
     }
 
     /// A triangle whose vertices are used once (a non-indexed list): no
@@ -555,7 +606,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         // Through the references: `cv.map` would copy the vertices.
         let codes = || cvr.map(|v| self.volume.outcode(v.position).0);
         let window = |k: usize, _: &mut DrawStats| self.window_vertex(vp, &cv[k % 3]);
-        self.assemble(cvr, codes, window, vp, clip, stage, stats, emit);
+        self.assemble(cvr, codes, Projected(window), vp, clip, stage, stats, emit);
     }
 
     /// Band and trivial rejection, clipping when needed, projection and
@@ -569,7 +620,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         &self,
         cv: [&ClipVertex<N>; 3],
         codes: impl FnOnce() -> [u16; 3],
-        mut window: impl FnMut(usize, &mut DrawStats) -> WindowVertex<N>,
+        mut window: impl WindowVertices<N>,
         vp: &Viewport,
         clip: &PixelRect,
         stage: St,
@@ -593,7 +644,16 @@ impl<VS, FS> Pipeline<VS, FS> {
         };
         let crossing = codes[0] | codes[1] | codes[2];
         if crossing == 0 {
-            let wv = [window(0, stats), window(1, stats), window(2, stats)];
+            // A triangle the setup would reject at once (most often a culled
+            // one) copies none of its vertices out of a cache: the
+            // rejections read only the positions.
+            if let Some(p) = window.positions() {
+                if !passes_rejections(p, self.state.cull, self.state.front_face) {
+                    stats.triangles_set_up += 1;
+                    return;
+                }
+            }
+            let wv = [window.vertex(0, stats), window.vertex(1, stats), window.vertex(2, stats)];
             // The provoking vertex's prepared varyings: projection passes
             // varyings through unchanged, so they are `prepare` of its
             // clip varyings, already computed.
@@ -894,5 +954,73 @@ mod tests {
         // Not a band: never rejects.
         let v = [ClipVertex::new(DVec4::new(Fx64::ZERO, Fx64::ONE * 3, Fx64::ZERO, Fx64::ONE), []); 3];
         assert!(!outside_band([&v[0], &v[1], &v[2]], &vp, &vp.rect));
+    }
+
+    /// The cached path, which rejects culled and degenerate triangles from
+    /// the cache's positions before copying their vertices, draws the same
+    /// pixels with the same statistics as the uncached list of the same
+    /// triangles, in every cull mode and winding, with clipped, degenerate,
+    /// shared-slot and far-outside triangles among them.
+    #[test]
+    fn cached_draws_equal_uncached_lists() {
+        use crate::color::Rgba8888;
+        use crate::shaders::SolidColor;
+        use crate::target::{ColorBuffer, DepthBuffer, DepthState, Framebuffer};
+        use crate::vertex::PassThrough;
+        let mut s = 0x0dd_ba11u32;
+        let mut rnd = |m: u32| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s % m
+        };
+        // Mostly on screen, some far outside the guard band or behind w = 0.
+        let vertices: std::vec::Vec<ClipVertex<0>> = (0..40)
+            .map(|k| {
+                let mut c = |r: u32| Fx64::from_bits(((rnd(2 * r) as i64) - r as i64) << 20);
+                let w = if k % 13 == 0 { -Fx64::ONE } else { Fx64::ONE };
+                let r = if k % 7 == 0 { 40 << 12 } else { 1 << 12 };
+                ClipVertex::new(DVec4::new(c(r), c(r), c(1 << 11), w), [])
+            })
+            .collect();
+        // Random triangles, some with a repeated vertex (zero area) and some
+        // whose vertices share a cache slot (indices 8 apart).
+        let indices: std::vec::Vec<u16> = (0..300)
+            .map(|k| match k % 9 {
+                4 => (k / 3) as u16 % 40,
+                7 => (rnd(32) as u16 + 8 * (k % 3) as u16) % 40,
+                _ => rnd(40) as u16,
+            })
+            .collect();
+        let list: std::vec::Vec<ClipVertex<0>> = indices.iter().map(|&i| vertices[i as usize]).collect();
+        for cull in [CullMode::None, CullMode::Back, CullMode::Front] {
+            for front in [FrontFace::Ccw, FrontFace::Cw] {
+                let state =
+                    RasterState::new().with_cull(cull).with_front_face(front).with_depth(DepthState::LESS_EQUAL_WRITE);
+                let pipeline = Pipeline::new(PassThrough, SolidColor(Rgba8888::WHITE)).with_state(state);
+                let draw = |cached: bool| {
+                    let (mut c, mut d) = (std::vec![Rgba8888::BLACK; 64 * 48], std::vec![u32::MAX; 64 * 48]);
+                    let mut fb = Framebuffer::new(
+                        ColorBuffer::new(&mut c, 64, 48).unwrap(),
+                        DepthBuffer::new(&mut d, 64, 48).unwrap(),
+                    )
+                    .unwrap();
+                    let stats = if cached {
+                        let mut cache = VertexCache::<0, 8>::new();
+                        pipeline.draw_indexed_cached(&mut fb, &vertices, &indices, Topology::TriangleList, &mut cache)
+                    } else {
+                        pipeline.draw(&mut fb, &list, Topology::TriangleList)
+                    };
+                    (stats.unwrap(), c)
+                };
+                let ((cached, cached_pixels), (listed, listed_pixels)) = (draw(true), draw(false));
+                let counts = |s: &DrawStats| {
+                    (s.primitives, s.rejected, s.clipped, s.triangles_set_up, s.triangles_rasterized, s.fragments)
+                };
+                assert_eq!(counts(&cached), counts(&listed), "{cull:?} {front:?}");
+                assert!(cached_pixels == listed_pixels, "{cull:?} {front:?}");
+                assert!(cached.triangles_rasterized > 10 && cached.triangles_set_up > cached.triangles_rasterized);
+            }
+        }
     }
 }

@@ -353,27 +353,7 @@ impl<const N: usize> TriangleSetup<N> {
     /// of range, the area is zero or `cull` removes it.
     #[inline(always)]
     fn rejections(v: &[WindowVertex<N>; 3], cull: CullMode, front_face: FrontFace) -> Option<(i64, bool)> {
-        let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
-        // -limit < c < limit exactly when c + limit - 1 lies in
-        // [0, 2 limit - 2]: one unsigned compare per coordinate (a wrapped
-        // sum is far above it), and one branch for all six.
-        let outside = |c: i32| c.wrapping_add(limit - 1) as u32 > (2 * limit - 2) as u32;
-        if v.iter().fold(false, |out, p| out | outside(p.x) | outside(p.y)) {
-            return None;
-        }
-        // Within +-limit (2^22) the differences fit an i32 and the products
-        // are 32 x 32 -> 64-bit.
-        let d = |k: usize| ((v[k].x - v[0].x) as i64, (v[k].y - v[0].y) as i64);
-        let ((x1, y1), (x2, y2)) = (d(1), d(2));
-        let area2 = x1 * y2 - x2 * y1;
-        if area2 == 0 {
-            return None;
-        }
-        let front_facing = front_face.is_front(area2);
-        if cull.culls(front_facing) {
-            return None;
-        }
-        Some((area2, front_facing))
+        rejections_at([(v[0].x, v[0].y), (v[1].x, v[1].y), (v[2].x, v[2].y)], cull, front_face)
     }
 
     /// [`with_extent`](Self::with_extent) after the rejections: `area2` is
@@ -576,6 +556,44 @@ impl<const N: usize> TriangleSetup<N> {
         }
         q
     }
+}
+
+/// Whether a triangle with window positions `p` survives the setup's
+/// first tests: `false` exactly when [`TriangleSetup::new`] (or any setup
+/// stage) rejects it before its pixel box (a coordinate out of range, zero
+/// area, culled). The pipeline asks this of a cached triangle before
+/// copying its vertices out of the cache.
+#[inline(always)]
+pub(crate) fn passes_rejections(p: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> bool {
+    rejections_at(p, cull, front_face).is_some()
+}
+
+/// The signed area and facing of a triangle with window positions `v`, or
+/// `None` when a coordinate is out of range, the area is zero or `cull`
+/// removes it.
+#[inline(always)]
+fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<(i64, bool)> {
+    let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
+    // -limit < c < limit exactly when c + limit - 1 lies in
+    // [0, 2 limit - 2]: one unsigned compare per coordinate (a wrapped
+    // sum is far above it), and one branch for all six.
+    let outside = |c: i32| c.wrapping_add(limit - 1) as u32 > (2 * limit - 2) as u32;
+    if v.iter().fold(false, |out, p| out | outside(p.0) | outside(p.1)) {
+        return None;
+    }
+    // Within +-limit (2^22) the differences fit an i32 and the products
+    // are 32 x 32 -> 64-bit.
+    let d = |k: usize| ((v[k].0 - v[0].0) as i64, (v[k].1 - v[0].1) as i64);
+    let ((x1, y1), (x2, y2)) = (d(1), d(2));
+    let area2 = x1 * y2 - x2 * y1;
+    if area2 == 0 {
+        return None;
+    }
+    let front_facing = front_face.is_front(area2);
+    if cull.culls(front_facing) {
+        return None;
+    }
+    Some((area2, front_facing))
 }
 
 #[cfg(test)]
