@@ -137,8 +137,7 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
         if let (Combine::Modulate, LitColor::Intensity(i)) = (self.combine, self.lit) {
             return Some(modulate_grey(t, channel(f, i)));
         }
-        // Unlit: the texel as it is (white modulates exactly to it).
-        if let (Combine::Replace, _) | (Combine::Modulate, LitColor::White) = (self.combine, self.lit) {
+        if self.is_unlit() {
             return Some(t);
         }
         Some(self.combined(t, f))
@@ -158,8 +157,7 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
     #[inline(always)]
     fn specialized<R: ShaderRun<N, Rgba8888>>(&self, run: R) -> R::Output {
         let lit = N >= 3 && (self.combine, self.lit) == (Combine::Modulate, LitColor::Intensity(2));
-        let unlit =
-            N >= 2 && matches!((self.combine, self.lit), (Combine::Replace, _) | (Combine::Modulate, LitColor::White));
+        let unlit = N >= 2 && self.is_unlit();
         let usual = cfg!(target_pointer_width = "64") && self.uv == 0 && (lit || unlit) && !self.sampler.needs_lod();
         match self.sampler.repeat_masks(self.texture.base()) {
             Some(masks) if usual => match (self.sampler.mag, lit) {
@@ -174,6 +172,13 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
 }
 
 impl<F: TexelFormat> TextureShader<'_, F> {
+    /// Whether the colour is the texel as it is: [`Combine::Replace`], or
+    /// Modulate by [`LitColor::White`] (white modulates exactly to it).
+    #[inline(always)]
+    fn is_unlit(&self) -> bool {
+        matches!((self.combine, self.lit), (Combine::Replace, _) | (Combine::Modulate, LitColor::White))
+    }
+
     /// `combine(texel, lit colour)` for any combination, out of line: one
     /// copy per shader type rather than one in every span loop.
     #[inline(never)]
