@@ -365,6 +365,22 @@ impl<const N: usize> LinearVaryings<N> {
     }
 }
 
+impl<const N: usize> LinearVaryings<N> {
+    /// [`Varyings::start`] for varyings beyond the documented range, each
+    /// accumulator clamped to `i32`: out of line on 64-bit targets (see
+    /// `start`).
+    #[cold]
+    #[inline(never)]
+    fn start_saturating(&self, l: impl PlanePoint) -> [i32; N] {
+        let mut acc = [0; N];
+        for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
+            let v = l.eval(p).wrapping_add(self.bias) >> self.down;
+            *a = crate::math::fixed_point::saturate_i32(v);
+        }
+        acc
+    }
+}
+
 impl<const N: usize> Varyings<N> for LinearVaryings<N> {
     type Acc = [i32; N];
 
@@ -373,10 +389,19 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         // Inside the triangle a plane of raw values below 2^b is below
         // 2^(b + 30) (b <= 30 unless saturating), so the sum stays in i64
         // and the shifted value below 2^30 + 2^29: it fits i32.
+        //
+        // On 64-bit targets a branch per span to the out-of-line clamps
+        // (computed and discarded, they were 21 of a Gouraud span's 173
+        // instructions on the host). On Cortex-M the clamps stay inline: the
+        // branch cost the M4's fill loop a register (+4 %).
+        let wide = cfg!(target_pointer_width = "64");
+        if wide && self.saturate {
+            return self.start_saturating(l);
+        }
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
             let v = l.eval(p).wrapping_add(self.bias) >> self.down;
-            *a = if self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
+            *a = if !wide && self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
         }
         acc
     }
@@ -764,6 +789,47 @@ mod tests {
             });
             TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip).map(|t| (t, ratio))
         })
+    }
+
+    #[test]
+    fn linear_start_saturates_beyond_the_documented_range() {
+        // Vertex values up to the i32 extremes (|raw| >= 2^30 sets
+        // `saturate`), evaluated at barycentrics inside and far outside the
+        // triangle: every accumulator is the clamped `(plane + bias) >> down`.
+        let clip = PixelRect::new(0, 0, 64, 64).unwrap();
+        let mut rnd = xorshift(0x2468_ace1);
+        let (mut clamped, mut tested) = (0, 0);
+        for _ in 0..500 {
+            let v: [WindowVertex<2>; 3] = core::array::from_fn(|_| {
+                let big = |r: u32| {
+                    Fx::from_bits([i32::MIN, i32::MAX, r as i32 - (1 << 30), (r as i32) << 1][(r % 4) as usize])
+                };
+                WindowVertex::new(
+                    rnd(64 * 256) as i32,
+                    rnd(64 * 256) as i32,
+                    Depth(0),
+                    [big(rnd(u32::MAX)), big(rnd(u32::MAX))],
+                )
+            });
+            let Some(t) = TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let lv = LinearVaryings::new(&t);
+            assert!(lv.saturate && lv.down == 30);
+            for _ in 0..8 {
+                let l = (rnd(5 << 20) as i64 - (2 << 20), rnd(5 << 20) as i64 - (2 << 20));
+                let l = (l.0 << (BARY_BITS - 20), l.1 << (BARY_BITS - 20));
+                let acc = lv.start(l);
+                for (a, p) in acc.iter().zip(&lv.planes) {
+                    let exact = (l.eval(p).wrapping_add(lv.bias)) >> lv.down;
+                    assert_eq!(*a as i64, exact.clamp(i32::MIN.into(), i32::MAX.into()), "{l:?}");
+                    clamped += usize::from(exact != *a as i64);
+                    tested += 1;
+                }
+            }
+        }
+        // Both sides of the clamp are exercised.
+        assert!(clamped > tested / 10 && clamped < tested * 9 / 10, "{clamped} of {tested}");
     }
 
     #[test]
