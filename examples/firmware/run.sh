@@ -15,6 +15,7 @@
 #   bash examples/firmware/run.sh                          # both machines
 #   MACHINES=m4 bash examples/firmware/run.sh              # one
 #   IMAGES=fixel-textured bash examples/firmware/run.sh    # some images
+#   FEATURES=texture-fast-paths bash examples/firmware/run.sh  # fixel's opt-in loops
 #
 # Instructions come from SysTick under `qemu -icount shift=0`, where one tick
 # is 40 instructions on mps2-an386 (25 MHz) and 62.5 on the micro:bit
@@ -69,7 +70,7 @@ for m in $MACHINES; do
   read -r target factor qemu_args < <(cfg "$m") || { ko "unknown machine $m"; continue; }
   if [ $tools = 0 ]; then sk "$m (no embedded toolchain)"; continue; fi
   echo "=== $m: $target, qemu $qemu_args"
-  if ! cargo build -q --release --manifest-path "$HERE/Cargo.toml" --target "$target"; then
+  if ! cargo build -q --release --manifest-path "$HERE/Cargo.toml" --target "$target" --features "${FEATURES:-}"; then
     ko "$m firmware build"; continue
   fi
   ok "$m firmware build"

@@ -10,6 +10,14 @@ use crate::texture::combine::modulate_grey;
 use crate::texture::lod::{fragment_lod, LodMode};
 use crate::texture::sampler::sample_masked;
 use crate::texture::{Combine, Filter, MipChain, Sampler, TexelFormat};
+
+/// Whether [`TextureShader`] runs its usual layouts through span loops of
+/// their own (`UsualLayout`): always on 64-bit targets; on 32-bit ones only
+/// with the `texture-fast-paths` feature, as the extra loops cost flash
+/// (measured in the Cortex-M4 firmware: 75 KB more for 4-5 % fewer
+/// instructions on the textured scenes; the micro:bit's textured image no
+/// longer fits its 256 KiB).
+const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "texture-fast-paths"));
 use crate::vertex::{ClipVertex, VertexShader};
 
 /// Where the lit colour a texel is combined with comes from.
@@ -151,14 +159,13 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
     /// run as a `UsualLayout` shader: varyings read at constant indices, so
     /// a span loop keeps them in registers, and the filter known. Every
     /// other configuration runs as it is, and so does every one on 32-bit
-    /// targets, where the extra span loops would cost flash (measured on
-    /// the M4: 41 KB more for 5 % fewer instructions on the textured
-    /// scenes).
+    /// targets unless the `texture-fast-paths` feature asks for them (see
+    /// `USUAL_LAYOUTS`).
     #[inline(always)]
     fn specialized<R: ShaderRun<N, Rgba8888>>(&self, run: R) -> R::Output {
         let lit = N >= 3 && (self.combine, self.lit) == (Combine::Modulate, LitColor::Intensity(2));
         let unlit = N >= 2 && self.is_unlit();
-        let usual = cfg!(target_pointer_width = "64") && self.uv == 0 && (lit || unlit) && !self.sampler.needs_lod();
+        let usual = USUAL_LAYOUTS && self.uv == 0 && (lit || unlit) && !self.sampler.needs_lod();
         match self.sampler.repeat_masks(self.texture.base()) {
             Some(masks) if usual => match (self.sampler.mag, lit) {
                 (Filter::Nearest, true) => run.run(&UsualLayout::<F, false, true> { shader: self, masks }),
@@ -290,7 +297,7 @@ mod tests {
         for (shader, expected) in cases {
             let (name, colors) = shader.specialized(ShadeAll(fragments));
             let is_specialised = name.contains("UsualLayout");
-            assert_eq!(is_specialised, expected && cfg!(target_pointer_width = "64"), "{name}");
+            assert_eq!(is_specialised, expected && USUAL_LAYOUTS, "{name}");
             specialised += is_specialised as u32;
             for (f, c) in fragments.iter().zip(colors) {
                 assert_eq!(c, shader.shade(f), "{name} {:?}", f.varyings);
@@ -340,11 +347,11 @@ mod tests {
             ),
         ];
         let specialised = check_specialized(&fragments::<3>(3000, 0x2545_F491), cases);
-        assert_eq!(specialised, if cfg!(target_pointer_width = "64") { 6 } else { 0 });
+        assert_eq!(specialised, if USUAL_LAYOUTS { 6 } else { 0 });
         // With only `u, v`: unlit layouts only (the lit one has no varying 2).
         let cases = std::vec![(unlit.clone(), true), (bilinear(&replace), true), (usual.clone(), false)];
         let specialised = check_specialized(&fragments::<2>(3000, 0x1B87_3593), cases);
-        assert_eq!(specialised, if cfg!(target_pointer_width = "64") { 2 } else { 0 });
+        assert_eq!(specialised, if USUAL_LAYOUTS { 2 } else { 0 });
     }
 }
 

@@ -20,7 +20,7 @@
 
 use core::fmt;
 use fixel::color::Rgba8888;
-use fixel::fragment::{Fragment, FragmentShader};
+use fixel::fragment::{Fragment, FragmentShader, ShaderRun};
 use fixel::math::Fx;
 use fixel::scenes::checker;
 use fixel::shaders::TextureShader;
@@ -165,5 +165,13 @@ impl FragmentShader<3> for SphereShader {
     #[inline(always)]
     fn prepare(&self, varyings: [Fx; 3]) -> [Fx; 3] {
         self.0.prepare(varyings)
+    }
+
+    /// The texture shader's own span-loop choice: its specialised loops
+    /// with fixel's `texture-fast-paths` feature, the shader as it is
+    /// without (on 32-bit targets).
+    #[inline(always)]
+    fn specialized<R: ShaderRun<3, Rgba8888>>(&self, run: R) -> R::Output {
+        self.0.specialized(run)
     }
 }
