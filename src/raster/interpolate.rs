@@ -21,7 +21,9 @@
 //!   (30 - b)`. Unit-range varyings keep 29 fractional bits (stepping error
 //!   over 4096 pixels below 2^-18 of a 16.16 step); a varying 2^k times
 //!   smaller than the largest keeps k bits fewer. Linear varyings must stay
-//!   below 16384 in magnitude (larger values saturate there).
+//!   below 16384 in magnitude (larger values saturate there). 64-bit
+//!   targets step the same accumulators shifted into the high half of an
+//!   `i64` (`LinearAcc`), which reads them with a constant shift.
 //! - Both add half a step to the span's start value, so the per-pixel
 //!   shift rounds to nearest.
 //! - **Perspective-correct varyings** ([`PerspectiveVaryings`], the
@@ -303,8 +305,29 @@ pub(crate) struct LinearVaryings<const N: usize> {
     /// Whether a varying is beyond the documented range (|raw| >= 2^30), so
     /// the accumulators saturate.
     saturate: bool,
+    /// The per-pixel steps of the `i32` accumulators.
     dx: [i32; N],
+    /// The steps as [`LinearAcc`]s (on 32-bit targets `dx` itself).
+    #[cfg(target_pointer_width = "64")]
+    dx_acc: [LinearAcc; N],
 }
+
+/// A linear varying's accumulator as the span loop steps it. On 32-bit
+/// targets the `i32` block-floating accumulator `acc` itself, read as
+/// `acc >> out`. On 64-bit targets `acc 2^(32 - out)` in an `i64`, read as
+/// its high half (`>> 32`): a constant shift, where `>> out` took a register
+/// for the shift count and a move per varying on x86-64.
+///
+/// The two are the same values: with `out = 0` (every varying beyond the
+/// documented range has it) the `i64` is the `i32` in the high half, and
+/// wraps with it; with `out > 0` the `i32` accumulator of a span inside the
+/// triangle stays below 2^31 in magnitude (see [`LinearVaryings::start`]),
+/// so neither wraps, and `floor(acc 2^(32 - out) / 2^32) = acc >> out`.
+#[cfg(target_pointer_width = "64")]
+type LinearAcc = i64;
+/// See the 64-bit definition.
+#[cfg(not(target_pointer_width = "64"))]
+type LinearAcc = i32;
 
 impl<const N: usize> LinearVaryings<N> {
     /// The planes of `t`'s varyings and their shared exponent.
@@ -349,6 +372,7 @@ impl<const N: usize> LinearVaryings<N> {
 
     /// The accumulators' exponent and steps for `planes`, whose raw vertex
     /// values are at most `max` in magnitude.
+    #[inline(always)]
     fn with_planes(planes: [LinearPlane; N], max: u64) -> Self {
         // b = bit length of the largest |raw|, in 1..=30 (larger values
         // saturate: the documented range of linear varyings is |v| < 16384).
@@ -361,7 +385,53 @@ impl<const N: usize> LinearVaryings<N> {
         }
         let half = if out > 0 { 1i64 << (out - 1) } else { 0 };
         let bias = (1i64 << (down - 1)) + (half << down);
-        Self { planes, down, out, bias, saturate: bits > 30, dx }
+        Self {
+            planes,
+            down,
+            out,
+            bias,
+            saturate: bits > 30,
+            dx,
+            #[cfg(target_pointer_width = "64")]
+            dx_acc: dx.map(|d| (d as i64) << (32 - out)),
+        }
+    }
+
+    /// An `i32` accumulator as a [`LinearAcc`].
+    #[inline(always)]
+    fn widen(&self, a: i32) -> LinearAcc {
+        #[cfg(target_pointer_width = "64")]
+        return (a as i64) << (32 - self.out);
+        #[cfg(not(target_pointer_width = "64"))]
+        return a;
+    }
+
+    /// The `i32` accumulator of a [`LinearAcc`] (exact: `widen`'s low bits
+    /// stay zero under the steps).
+    #[inline(always)]
+    fn narrow(&self, a: LinearAcc) -> i32 {
+        #[cfg(target_pointer_width = "64")]
+        return (a >> (32 - self.out)) as i32;
+        #[cfg(not(target_pointer_width = "64"))]
+        return a;
+    }
+
+    /// The per-pixel steps of the [`LinearAcc`]s.
+    #[inline(always)]
+    fn acc_steps(&self) -> &[LinearAcc; N] {
+        #[cfg(target_pointer_width = "64")]
+        return &self.dx_acc;
+        #[cfg(not(target_pointer_width = "64"))]
+        return &self.dx;
+    }
+
+    /// The raw 16.16 value of a [`LinearAcc`]: `acc >> out`.
+    #[inline(always)]
+    fn read(&self, a: LinearAcc) -> i32 {
+        #[cfg(target_pointer_width = "64")]
+        return (a >> 32) as i32;
+        #[cfg(not(target_pointer_width = "64"))]
+        return a >> self.out;
     }
 }
 
@@ -371,21 +441,21 @@ impl<const N: usize> LinearVaryings<N> {
     /// `start`).
     #[cold]
     #[inline(never)]
-    fn start_saturating(&self, l: impl PlanePoint) -> [i32; N] {
+    fn start_saturating(&self, l: impl PlanePoint) -> [LinearAcc; N] {
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
             let v = l.eval(p).wrapping_add(self.bias) >> self.down;
-            *a = crate::math::fixed_point::saturate_i32(v);
+            *a = self.widen(crate::math::fixed_point::saturate_i32(v));
         }
         acc
     }
 }
 
 impl<const N: usize> Varyings<N> for LinearVaryings<N> {
-    type Acc = [i32; N];
+    type Acc = [LinearAcc; N];
 
     #[inline(always)]
-    fn start(&self, l: impl PlanePoint) -> [i32; N] {
+    fn start(&self, l: impl PlanePoint) -> [LinearAcc; N] {
         // Inside the triangle a plane of raw values below 2^b is below
         // 2^(b + 30) (b <= 30 unless saturating), so the sum stays in i64
         // and the shifted value below 2^30 + 2^29: it fits i32.
@@ -395,27 +465,38 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         // instructions on the host). On Cortex-M the clamps stay inline: the
         // branch cost the M4's fill loop a register (+4 %).
         let wide = cfg!(target_pointer_width = "64");
-        if wide && self.saturate {
+        if N > 0 && wide && self.saturate {
             return self.start_saturating(l);
         }
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
-            let v = l.eval(p).wrapping_add(self.bias) >> self.down;
-            *a = if !wide && self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
+            let x = l.eval(p).wrapping_add(self.bias);
+            // 64-bit: `(x >> down) 2^(32 - out)` with `32 - out = down + 2`
+            // is `x` with its low `down` bits cleared, times 4 (the `i32`
+            // accumulator fits, so nothing is truncated).
+            #[cfg(target_pointer_width = "64")]
+            {
+                *a = (x & (-1i64 << self.down)) << 2;
+            }
+            #[cfg(not(target_pointer_width = "64"))]
+            {
+                let v = x >> self.down;
+                *a = if !wide && self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
+            }
         }
         acc
     }
 
     #[inline(always)]
-    fn step(&self, acc: &mut [i32; N]) {
-        for (a, d) in acc.iter_mut().zip(self.dx.iter()) {
+    fn step(&self, acc: &mut [LinearAcc; N]) {
+        for (a, d) in acc.iter_mut().zip(self.acc_steps()) {
             *a = a.wrapping_add(*d);
         }
     }
 
     #[inline(always)]
-    fn value(&self, acc: &[i32; N]) -> [Fx; N] {
-        acc.map(|a| Fx::from_bits(a >> self.out))
+    fn value(&self, acc: &[LinearAcc; N]) -> [Fx; N] {
+        acc.map(|a| Fx::from_bits(self.read(a)))
     }
 
     /// The value `acc >> out` lies in `[lo, hi]` exactly when `acc` lies in
@@ -438,13 +519,14 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
     /// every pixel is. With `len <= 2^16` and `|dx| <= 2^31` the `i64`
     /// product is exact.
     #[inline(always)]
-    fn span_within(&self, acc: &[i32; N], len: u32, b: &AccBounds<N>, count: usize) -> bool {
+    fn span_within(&self, acc: &[LinearAcc; N], len: u32, b: &AccBounds<N>, count: usize) -> bool {
         if len > 1 << 16 {
             return false;
         }
         let steps = len.saturating_sub(1) as i64;
-        let within = |((&a, &d), b): ((&i32, &i32), &Option<(i32, i32)>)| match *b {
+        let within = |((&a, &d), b): ((&LinearAcc, &i32), &Option<(i32, i32)>)| match *b {
             Some((lo, hi)) => {
+                let a = self.narrow(a);
                 let last = a as i64 + steps * d as i64;
                 (lo..=hi).contains(&a) && (lo as i64..=hi as i64).contains(&last)
             }
@@ -792,6 +874,56 @@ mod tests {
     }
 
     #[test]
+    fn linear_accumulators_are_the_i32_block_floating_ones() {
+        // The span loop's accumulators (`LinearAcc`, i64 on 64-bit targets)
+        // against the i32 definition every target shares: start `(plane +
+        // bias) >> down` (clamped beyond the documented range), wrapping
+        // i32 steps, value `acc >> out`. Vertex values from 2^-16 to the i32
+        // extremes, so every exponent `out` from 29 down to 0 is exercised.
+        let clip = PixelRect::new(0, 0, 96, 96).unwrap();
+        let mut rnd = xorshift(0x0bad_cafe);
+        let (mut pixels, mut outs) = (0u64, 0u32);
+        for _ in 0..3000 {
+            let bits = 1 + rnd(32);
+            let v: [WindowVertex<3>; 3] = core::array::from_fn(|_| {
+                let mut raw = || Fx::from_bits((rnd(u32::MAX) >> (32 - bits)) as i32 - (1i64 << (bits - 1)) as i32);
+                let vary = [raw(), raw(), raw()];
+                WindowVertex::new(rnd(96 * 256) as i32, rnd(96 * 256) as i32, Depth(0), vary)
+            });
+            let Some(t) = TriangleSetup::new(v, [Fx::ZERO; 3], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let lv = LinearVaryings::new(&t);
+            outs |= 1 << lv.out;
+            for span in Spans::new(&t) {
+                let l = t.barycentrics().offset(span.x0, span.y);
+                let mut reference: [i32; 3] = core::array::from_fn(|i| {
+                    let v = (l.eval(&lv.planes[i]).wrapping_add(lv.bias)) >> lv.down;
+                    if lv.saturate {
+                        crate::math::fixed_point::saturate_i32(v)
+                    } else {
+                        i32::try_from(v).expect("inside the triangle the accumulator fits i32")
+                    }
+                });
+                let mut acc = lv.start(l);
+                for _ in span.x0..span.x1 {
+                    let expected = reference.map(|a| Fx::from_bits(a >> lv.out));
+                    assert_eq!(lv.value(&acc), expected, "{span:?} out {}", lv.out);
+                    assert_eq!(acc.map(|a| lv.narrow(a)), reference);
+                    lv.step(&mut acc);
+                    for (r, d) in reference.iter_mut().zip(lv.dx) {
+                        *r = r.wrapping_add(d);
+                    }
+                    pixels += 1;
+                }
+            }
+        }
+        assert!(pixels > 100_000, "{pixels}");
+        // Every exponent from 0 (saturating) to 29 occurred.
+        assert_eq!(outs, (1 << 30) - 1, "{outs:#x}");
+    }
+
+    #[test]
     fn linear_start_saturates_beyond_the_documented_range() {
         // Vertex values up to the i32 extremes (|raw| >= 2^30 sets
         // `saturate`), evaluated at barycentrics inside and far outside the
@@ -822,8 +954,9 @@ mod tests {
                 let acc = lv.start(l);
                 for (a, p) in acc.iter().zip(&lv.planes) {
                     let exact = (l.eval(p).wrapping_add(lv.bias)) >> lv.down;
-                    assert_eq!(*a as i64, exact.clamp(i32::MIN.into(), i32::MAX.into()), "{l:?}");
-                    clamped += usize::from(exact != *a as i64);
+                    let a = lv.narrow(*a) as i64;
+                    assert_eq!(a, exact.clamp(i32::MIN.into(), i32::MAX.into()), "{l:?}");
+                    clamped += usize::from(exact != a);
                     tested += 1;
                 }
             }
