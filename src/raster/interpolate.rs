@@ -334,12 +334,13 @@ impl<const N: usize> LinearVaryings<N> {
     pub fn new(t: &TriangleSetup<N>) -> Self {
         let v = t.vertices();
         let raw = |i: usize| [0, 1, 2].map(|k| v[k].varyings[i].to_bits());
-        // The largest |raw| in 32 bits (raw values are i32): a few
-        // instructions per value on a 32-bit core, not a 64-bit abs and max.
+        // The bits of every |raw| or-ed in 32 bits (raw values are i32): its
+        // bit length is that of the largest (all `with_planes` needs), one
+        // instruction per value where a maximum took two.
         let mut max = 0u32;
         let mut plane = |i: usize| {
             let raw = raw(i);
-            max = raw.iter().fold(max, |m, x| m.max(x.unsigned_abs()));
+            max = raw.iter().fold(max, |m, x| m | x.unsigned_abs());
             t.plane(raw.map(i64::from))
         };
         let planes = if cfg!(target_pointer_width = "64") {
@@ -371,7 +372,7 @@ impl<const N: usize> LinearVaryings<N> {
     }
 
     /// The accumulators' exponent and steps for `planes`, whose raw vertex
-    /// values are at most `max` in magnitude.
+    /// values have bit lengths at most that of `max`.
     #[inline(always)]
     fn with_planes(planes: [LinearPlane; N], max: u64) -> Self {
         // b = bit length of the largest |raw|, in 1..=30 (larger values

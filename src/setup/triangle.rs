@@ -529,8 +529,8 @@ impl<const N: usize> TriangleSetup<N> {
         // the sum may leave i64: |s| < 2^a and |d| < 2^b give |s d| < 2^(a+b),
         // and a sum of two below 2^62 stays below 2^63. Bit lengths are a
         // few instructions; the saturating products are long on 32-bit cores.
-        let bits = |v: i64| 64 - v.unsigned_abs().leading_zeros();
-        let d_bits = bits(d1).max(bits(d2));
+        // max(bits(|d1|), bits(|d2|)) = bits(|d1| | |d2|): one count.
+        let d_bits = 64 - (d1.unsigned_abs() | d2.unsigned_abs()).leading_zeros();
         let (dx, dy) = if self.step_bits as u32 + d_bits <= 62 {
             wrapping_step
         } else {
