@@ -529,8 +529,12 @@ impl<const N: usize> TriangleSetup<N> {
         // the sum may leave i64: |s| < 2^a and |d| < 2^b give |s d| < 2^(a+b),
         // and a sum of two below 2^62 stays below 2^63. Bit lengths are a
         // few instructions; the saturating products are long on 32-bit cores.
-        // max(bits(|d1|), bits(|d2|)) = bits(|d1| | |d2|): one count.
-        let d_bits = 64 - (d1.unsigned_abs() | d2.unsigned_abs()).leading_zeros();
+        // max(bits(|d1|), bits(|d2|)), on 64-bit targets as bits(|d1| |
+        // |d2|), one count (on the M4 that form cost the fill loop a register
+        // where `plane` inlines: +6 %).
+        let bits = |v: u64| 64 - v.leading_zeros();
+        let (a1, a2) = (d1.unsigned_abs(), d2.unsigned_abs());
+        let d_bits = if cfg!(target_pointer_width = "64") { bits(a1 | a2) } else { bits(a1).max(bits(a2)) };
         let (dx, dy) = if self.step_bits as u32 + d_bits <= 62 {
             wrapping_step
         } else {
