@@ -20,7 +20,9 @@
 
 use core::fmt;
 use fixel::color::Rgba8888;
-use fixel::fragment::{Fragment, FragmentShader, ShaderRun};
+#[cfg(feature = "texture-fast-paths")]
+use fixel::fragment::ShaderRun;
+use fixel::fragment::{Fragment, FragmentShader};
 use fixel::math::Fx;
 use fixel::scenes::checker;
 use fixel::shaders::TextureShader;
@@ -167,9 +169,11 @@ impl FragmentShader<3> for SphereShader {
         self.0.prepare(varyings)
     }
 
-    /// The texture shader's own span-loop choice: its specialised loops
-    /// with fixel's `texture-fast-paths` feature, the shader as it is
-    /// without (on 32-bit targets).
+    /// With fixel's `texture-fast-paths` feature, the texture shader's own
+    /// specialised span loops. Without it this wrapper runs as it is (its
+    /// `shade` kept out of line on the M0); forwarding then would run the
+    /// inner shader, inlined into every span loop (34 KB more M0 flash).
+    #[cfg(feature = "texture-fast-paths")]
     #[inline(always)]
     fn specialized<R: ShaderRun<3, Rgba8888>>(&self, run: R) -> R::Output {
         self.0.specialized(run)
