@@ -887,7 +887,10 @@ mod tests {
         for _ in 0..3000 {
             let bits = 1 + rnd(32);
             let v: [WindowVertex<3>; 3] = core::array::from_fn(|_| {
-                let mut raw = || Fx::from_bits((rnd(u32::MAX) >> (32 - bits)) as i32 - (1i64 << (bits - 1)) as i32);
+                // Uniform in [-2^(bits - 1), 2^(bits - 1)): the shifted draw
+                // less half its range, modulo 2^32 for 32 bits.
+                let mut raw =
+                    || Fx::from_bits(((rnd(u32::MAX) >> (32 - bits)) as i32).wrapping_sub((1i64 << (bits - 1)) as i32));
                 let vary = [raw(), raw(), raw()];
                 WindowVertex::new(rnd(96 * 256) as i32, rnd(96 * 256) as i32, Depth(0), vary)
             });
@@ -935,7 +938,9 @@ mod tests {
         for _ in 0..500 {
             let v: [WindowVertex<2>; 3] = core::array::from_fn(|_| {
                 let big = |r: u32| {
-                    Fx::from_bits([i32::MIN, i32::MAX, r as i32 - (1 << 30), (r as i32) << 1][(r % 4) as usize])
+                    Fx::from_bits(
+                        [i32::MIN, i32::MAX, (r as i32).wrapping_sub(1 << 30), (r as i32) << 1][(r % 4) as usize],
+                    )
                 };
                 WindowVertex::new(
                     rnd(64 * 256) as i32,
