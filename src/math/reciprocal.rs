@@ -159,16 +159,22 @@ fn recip_normalised(d: u32) -> u64 {
 #[inline]
 #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
 fn recip_newton(d: u32) -> u64 {
-    // D = d / 2^32 in [0.5, 1) held as 1.31: dq = d >> 1. X ~ 1/D in 1.31.
-    let dq = (d >> 1) as u64;
-    let mut x = (ESTIMATE[((d >> 23) & 0xFF) as usize] as u64) << 16;
+    // D = d / 2^32 in [0.5, 1) held as 1.31: dq = d >> 1, so D' = dq / 2^31
+    // is in [0.5, 1) too. X ~ 1/D in 1.31, in 32 bits throughout: the
+    // estimate is below 2, and a step X (2 - D' X) is at most 1/D' <= 2,
+    // equal only for X = 2. So every product is one 32 x 32 -> 64-bit
+    // multiply (`umull` on ARMv7-M, where 64-bit operands took two more
+    // multiplies each).
+    let dq = d >> 1;
+    let mut x = (ESTIMATE[((d >> 23) & 0xFF) as usize] as u32) << 16;
     for _ in 0..2 {
-        let dx = (dq * x) >> 31; // D X in 1.31, near 2^31
-        let e = (2u64 << 31).wrapping_sub(dx); // 2 - D X
-        x = (x * e) >> 31;
+        // D X in 1.31, near 2^31 (and above 2^30: D', X >= 1/2 and 1).
+        let dx = ((dq as u64 * x as u64) >> 31) as u32;
+        let e = 0u32.wrapping_sub(dx); // 2 - D X = 2^32 - dx
+        x = ((x as u64 * e as u64) >> 31) as u32;
     }
     // m = 2^63 / d = 2^31 / D, which is X in 1.31.
-    let mut m = x;
+    let mut m = x as u64;
     // Exact floor: r = 2^63 - m d is small, so its value modulo 2^64 read as
     // i64 is the true remainder. At most a few steps either way.
     let mut r = (1u64 << 63).wrapping_sub(m.wrapping_mul(d as u64)) as i64;
