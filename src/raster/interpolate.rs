@@ -398,13 +398,11 @@ impl<const N: usize> LinearVaryings<N> {
         }
     }
 
-    /// An `i32` accumulator as a [`LinearAcc`].
+    /// An `i32` accumulator as a 64-bit [`LinearAcc`].
+    #[cfg(target_pointer_width = "64")]
     #[inline(always)]
     fn widen(&self, a: i32) -> LinearAcc {
-        #[cfg(target_pointer_width = "64")]
-        return (a as i64) << (32 - self.out);
-        #[cfg(not(target_pointer_width = "64"))]
-        return a;
+        (a as i64) << (32 - self.out)
     }
 
     /// The `i32` accumulator of a [`LinearAcc`] (exact: `widen`'s low bits
@@ -434,12 +432,11 @@ impl<const N: usize> LinearVaryings<N> {
         #[cfg(not(target_pointer_width = "64"))]
         return a >> self.out;
     }
-}
 
-impl<const N: usize> LinearVaryings<N> {
     /// [`Varyings::start`] for varyings beyond the documented range, each
-    /// accumulator clamped to `i32`: out of line on 64-bit targets (see
-    /// `start`).
+    /// accumulator clamped to `i32`: the out-of-line branch of 64-bit
+    /// targets (see `start`).
+    #[cfg(target_pointer_width = "64")]
     #[cold]
     #[inline(never)]
     fn start_saturating(&self, l: impl PlanePoint) -> [LinearAcc; N] {
@@ -465,8 +462,8 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         // (computed and discarded, they were 21 of a Gouraud span's 173
         // instructions on the host). On Cortex-M the clamps stay inline: the
         // branch cost the M4's fill loop a register (+4 %).
-        let wide = cfg!(target_pointer_width = "64");
-        if N > 0 && wide && self.saturate {
+        #[cfg(target_pointer_width = "64")]
+        if N > 0 && self.saturate {
             return self.start_saturating(l);
         }
         let mut acc = [0; N];
@@ -482,7 +479,7 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
             #[cfg(not(target_pointer_width = "64"))]
             {
                 let v = x >> self.down;
-                *a = if !wide && self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
+                *a = if self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
             }
         }
         acc
