@@ -198,15 +198,16 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
 
     /// The window vertex of slot `k < S`, projected by `project` on first
     /// use. Takes the two arrays apart so the caller may keep borrowing
-    /// the clip vertices.
+    /// the clip vertices; a reference, so a caller that needs only the
+    /// position copies nothing else.
     #[inline(always)]
-    fn window_of(
+    fn window_of<'w>(
         slots: &[Slot<N>; S],
-        windows: &mut [Option<WindowVertex<N>>; S],
+        windows: &'w mut [Option<WindowVertex<N>>; S],
         k: usize,
         project: impl FnOnce(&ClipVertex<N>) -> WindowVertex<N>,
-    ) -> WindowVertex<N> {
-        *windows[k].get_or_insert_with(|| project(&slots[k].clip))
+    ) -> &'w WindowVertex<N> {
+        windows[k].get_or_insert_with(|| project(&slots[k].clip))
     }
 }
 
@@ -247,14 +248,14 @@ impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> W
 {
     #[inline(always)]
     fn vertex(&mut self, k: usize, _: &mut DrawStats) -> WindowVertex<N> {
-        VertexCache::window_of(self.slots, self.windows, self.ks[k % 3], |c| (self.project)(c))
+        *VertexCache::window_of(self.slots, self.windows, self.ks[k % 3], |c| (self.project)(c))
     }
 
     #[inline(always)]
     fn positions(&mut self) -> Option<[(i32, i32); 3]> {
         let Self { slots, windows, ks, project } = self;
         let mut at = |k: usize| {
-            let w = windows[k].get_or_insert_with(|| project(&slots[k].clip));
+            let w = VertexCache::window_of(slots, windows, k, |c| project(c));
             (w.x, w.y)
         };
         // Not `ks.map`: its closure stayed out of line.
@@ -580,7 +581,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         }
         let window = |k: usize, stats: &mut DrawStats| {
             let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
-            VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c| self.window_vertex(vp, c))
+            *VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c| self.window_vertex(vp, c))
         };
         self.assemble([&cv[0], &cv[1], &cv[2]], || codes, Projected(window), vp, clip, stage, stats, emit);
     }
