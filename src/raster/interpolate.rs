@@ -116,6 +116,14 @@ fn to_fx(v: i64) -> Fx {
 pub(crate) trait PlanePoint: Copy {
     /// The plane's accumulator here.
     fn eval(self, p: &LinearPlane) -> i64;
+    /// [`eval`](Self::eval), at a pixel by [`LinearPlane::at_offset_signed`]:
+    /// for the span starts of screen-linear varyings on 32-bit targets,
+    /// where the unsigned form cost the Cortex-M4's fill loop a register
+    /// (measured: +7 % instructions).
+    #[inline(always)]
+    fn eval_signed(self, p: &LinearPlane) -> i64 {
+        self.eval(p)
+    }
 }
 
 impl PlanePoint for (i64, i64) {
@@ -129,6 +137,10 @@ impl PlanePoint for PixelOffset {
     #[inline(always)]
     fn eval(self, p: &LinearPlane) -> i64 {
         p.at_offset(self)
+    }
+    #[inline(always)]
+    fn eval_signed(self, p: &LinearPlane) -> i64 {
+        p.at_offset_signed(self)
     }
 }
 
@@ -468,7 +480,7 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         }
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
-            let x = l.eval(p).wrapping_add(self.bias);
+            let x = l.eval_signed(p).wrapping_add(self.bias);
             // 64-bit: `(x >> down) 2^(32 - out)` with `32 - out = down + 2`
             // is `x` with its low `down` bits cleared, times 4 (the `i32`
             // accumulator fits, so nothing is truncated).

@@ -112,7 +112,9 @@ impl SubpixelBarycentrics {
 }
 
 /// A pixel relative to a triangle's origin pixel (see [`Barycentrics`]);
-/// both offsets are below 2^16 in magnitude for any pixel of a frame.
+/// both offsets are below 2^16 in magnitude for any pixel of a frame, and
+/// non-negative for a pixel of the triangle's box (the origin is its
+/// top-left pixel), the only pixels a span visits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct PixelOffset(pub i64, pub i64);
 
@@ -161,9 +163,31 @@ impl LinearPlane {
     /// barycentrics.
     #[inline(always)]
     pub fn at_offset(&self, o: PixelOffset) -> i64 {
+        #[cfg(target_pointer_width = "64")]
+        return self.at_offset_signed(o);
+        // On 32-bit targets the offsets as the `u32`s they are: each
+        // product is one widening multiply and one multiply-add, where the
+        // sign-extended `i64` product took three multiplies.
+        #[cfg(not(target_pointer_width = "64"))]
+        return at_unsigned_offset(self.at_origin, self.wrapping_step, o.0 as u32, o.1 as u32);
+    }
+
+    /// [`at_offset`](Self::at_offset) with the offsets as `i64`s on every
+    /// target.
+    #[inline(always)]
+    pub fn at_offset_signed(&self, o: PixelOffset) -> i64 {
         let (sx, sy) = self.wrapping_step;
         self.at_origin.wrapping_add(o.0.wrapping_mul(sx)).wrapping_add(o.1.wrapping_mul(sy))
     }
+}
+
+/// `a + x sx + y sy` modulo 2^64 with unsigned offsets: for `x, y` the
+/// values of non-negative `i64` offsets, the same as the `i64` sum.
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+fn at_unsigned_offset(a: i64, (sx, sy): (i64, i64), x: u32, y: u32) -> i64 {
+    let at = (a as u64).wrapping_add((x as u64).wrapping_mul(sx as u64));
+    at.wrapping_add((y as u64).wrapping_mul(sy as u64)) as i64
 }
 
 /// Where in a pixel coverage is sampled, which decides the pixels a
@@ -743,6 +767,24 @@ mod tests {
     }
 
     #[test]
+    fn unsigned_offsets_equal_signed_ones() {
+        let mut st = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rnd = move || {
+            st ^= st << 13;
+            st ^= st >> 7;
+            st ^= st << 17;
+            st
+        };
+        for _ in 0..100_000 {
+            let (a, sx, sy) = (rnd() as i64, rnd() as i64, rnd() as i64);
+            // Offsets of every size up to 2^32 - 1.
+            let (x, y) = ((rnd() >> (32 + rnd() % 32)) as u32, (rnd() >> (32 + rnd() % 32)) as u32);
+            let signed = a.wrapping_add((x as i64).wrapping_mul(sx)).wrapping_add((y as i64).wrapping_mul(sy));
+            assert_eq!(at_unsigned_offset(a, (sx, sy), x, y), signed, "{a} {sx} {sy} {x} {y}");
+        }
+    }
+
+    #[test]
     fn planes_at_pixel_offsets_equal_planes_at_barycentrics() {
         let clip = PixelRect::new(-64, -64, 400, 300).unwrap();
         let mut st = 0x2468_ace1u32;
@@ -765,7 +807,13 @@ mod tests {
             for j in t.bbox().y0()..t.bbox().y1() {
                 for i in t.bbox().x0()..t.bbox().x1() {
                     for p in &planes {
-                        assert_eq!(p.at_offset(b.offset(i, j)), p.at(b.at(i, j)));
+                        let o = b.offset(i, j);
+                        assert_eq!(p.at_offset(o), p.at(b.at(i, j)));
+                        // The box's pixels have non-negative offsets, where
+                        // the 32-bit targets' unsigned form is the signed one.
+                        assert!(o.0 >= 0 && o.1 >= 0, "{o:?}");
+                        let unsigned = at_unsigned_offset(p.at_origin, p.wrapping_step, o.0 as u32, o.1 as u32);
+                        assert_eq!(unsigned, p.at_offset_signed(o));
                     }
                     checked += 1;
                 }
