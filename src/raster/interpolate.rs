@@ -379,7 +379,8 @@ impl<const N: usize> LinearVaryings<N> {
     pub fn flat(t: &TriangleSetup<N>) -> Self {
         let flat = t.flat_varyings();
         let planes = flat.map(|v| LinearPlane::constant(v.to_bits() as i64));
-        let max = flat.iter().fold(0u64, |m, v| m.max(v.to_bits().unsigned_abs() as u64));
+        // As in `new`: the or of the magnitudes has the largest one's bit length.
+        let max = flat.iter().fold(0u32, |m, v| m | v.to_bits().unsigned_abs()) as u64;
         Self::with_planes(planes, max)
     }
 
