@@ -568,6 +568,8 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
 pub(crate) struct PerspectiveVaryings<const N: usize> {
     /// `b1`, `b2`, `q`.
     planes: [LinearPlane; 3],
+    /// `a_0 2^30 + 2^29`: each vertex 0 value in the offsets' units with
+    /// their rounding bias.
     a0: [i64; N],
     d1: [i64; N],
     d2: [i64; N],
@@ -582,9 +584,9 @@ impl<const N: usize> PerspectiveVaryings<N> {
         let (mut a0, mut d1, mut d2) = ([0; N], [0; N], [0; N]);
         for i in 0..N {
             let raw = |k: usize| v[k].varyings[i].to_bits() as i64;
-            a0[i] = raw(0);
-            d1[i] = raw(1) - a0[i];
-            d2[i] = raw(2) - a0[i];
+            a0[i] = (raw(0) << BARY_BITS) + HALF;
+            d1[i] = raw(1) - raw(0);
+            d2[i] = raw(2) - raw(0);
         }
         Self { planes, a0, d1, d2 }
     }
@@ -624,8 +626,11 @@ impl<const N: usize> PerspectiveVaryings<N> {
     fn at_lambdas(&self, l1: i64, l2: i64) -> [Fx; N] {
         let mut out = [Fx::ZERO; N];
         for (i, o) in out.iter_mut().enumerate() {
+            // a_0 + round(off / 2^30) as one sum, `a_0 + floor((off + 2^29) /
+            // 2^30)` (a_0 an integer); wrapping, as the offsets are, for
+            // barycentrics far outside the triangle.
             let off = l1.wrapping_mul(self.d1[i]).wrapping_add(l2.wrapping_mul(self.d2[i]));
-            let v = self.a0[i] + ((off + HALF) >> BARY_BITS);
+            let v = self.a0[i].wrapping_add(off) >> BARY_BITS;
             *o = Fx::from_bits(crate::math::fixed_point::saturate_i32(v));
         }
         out
