@@ -12,8 +12,13 @@
 # scene (and, as many-small-gen, many-small's triangle generator alone), and
 # ends with "N passed, N failed" (", N skipped" when tools are missing).
 #
-#   bash examples/firmware/run.sh                          # both machines
+#   bash examples/firmware/run.sh                          # every machine
 #   MACHINES=m4 bash examples/firmware/run.sh              # one
+#
+# Machines: m0 (micro:bit, bands of 8 rows redrawn), m4 (mps2-an386, bands
+# of 16 rows from a display list) and m4full (mps2-an386 with the firmware's
+# `full-frame` feature: the frame in one band, drawn once, as tgx's counts
+# in issue 8 are; its frames are compared with the host's like the others).
 #   IMAGES=fixel-textured bash examples/firmware/run.sh    # some images
 #   FEATURES=texture-fast-paths bash examples/firmware/run.sh  # fixel's opt-in loops
 #
@@ -26,7 +31,7 @@
 set -u
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
-MACHINES="${MACHINES:-m0 m4}"
+MACHINES="${MACHINES:-m0 m4 m4full}"
 QEMU_TIMEOUT="${QEMU_TIMEOUT:-600}"
 export CARGO_TARGET_DIR="${FW_TARGET_DIR:-$HERE/target}"
 OUT="$CARGO_TARGET_DIR/frames"
@@ -44,10 +49,14 @@ loud() { echo "run.sh: !!!!!!!! $* !!!!!!!!" >&2; }
 cfg() {
   case "$1" in
     m0) echo "thumbv6m-none-eabi 62.5 -machine microbit" ;;
-    m4) echo "thumbv7em-none-eabihf 40 -machine mps2-an386 -cpu cortex-m4" ;;
+    m4|m4full) echo "thumbv7em-none-eabihf 40 -machine mps2-an386 -cpu cortex-m4" ;;
     *)  return 1 ;;
   esac
 }
+# machine tag -> the firmware's own tag (in its frame file names) and the
+# firmware features it adds
+fw_tag() { case "$1" in m4full) echo m4 ;; *) echo "$1" ;; esac; }
+fw_features() { case "$1" in m4full) echo full-frame ;; *) echo "" ;; esac; }
 
 # 1. host reference frames (fixel's own code, full frame in one call)
 rm -rf "$OUT"; mkdir -p "$OUT/host"
@@ -70,7 +79,9 @@ for m in $MACHINES; do
   read -r target factor qemu_args < <(cfg "$m") || { ko "unknown machine $m"; continue; }
   if [ $tools = 0 ]; then sk "$m (no embedded toolchain)"; continue; fi
   echo "=== $m: $target, qemu $qemu_args"
-  if ! cargo build -q --release --manifest-path "$HERE/Cargo.toml" --target "$target" --features "${FEATURES:-}"; then
+  tag=$(fw_tag "$m")
+  features=$(echo "${FEATURES:-} $(fw_features "$m")" | xargs | tr ' ' ',')
+  if ! cargo build -q --release --manifest-path "$HERE/Cargo.toml" --target "$target" --features "$features"; then
     ko "$m firmware build"; continue
   fi
   ok "$m firmware build"
@@ -106,15 +117,15 @@ for m in $MACHINES; do
       # A scene the peer cannot draw: a table row saying so, nothing to check.
       grep -q ' unsupported' <<<"$line" && { summary+=("$m $scene $renderer - - - - - unsupported"); continue; }
       if [ "$renderer" = fixel ]; then
-        ref="$OUT/host/$scene.bin"; frame="$run/$scene-$m.bin"
+        ref="$OUT/host/$scene.bin"; frame="$run/$scene-$tag.bin"
         if [ ! -f "$frame" ]; then ko "$m $scene: no frame written"
         elif [ ! -f "$ref" ]; then ko "$m $scene: no host frame to compare with"
-        elif cmp -s "$frame" "$ref"; then ok "$m $scene frame == host frame ($(stat -c %s "$frame") bytes)"; cp "$frame" "$OUT/"
-        else ko "$m $scene frame differs from the host frame"; cp "$frame" "$OUT/"; fi
+        elif cmp -s "$frame" "$ref"; then ok "$m $scene frame == host frame ($(stat -c %s "$frame") bytes)"; cp "$frame" "$OUT/$scene-$m.bin"
+        else ko "$m $scene frame differs from the host frame"; cp "$frame" "$OUT/$scene-$m.bin"; fi
       else
         # A peer's frames differ from fixel's by design: checked for size only.
-        frame="$run/$renderer-$scene-$m.bin"
-        if [ "$(stat -c %s "$frame" 2>/dev/null)" = $((2*W*H)) ]; then ok "$m $renderer $scene frame written (not compared)"; cp "$frame" "$OUT/"
+        frame="$run/$renderer-$scene-$tag.bin"
+        if [ "$(stat -c %s "$frame" 2>/dev/null)" = $((2*W*H)) ]; then ok "$m $renderer $scene frame written (not compared)"; cp "$frame" "$OUT/$renderer-$scene-$m.bin"
         else ko "$m $renderer $scene: no full frame written"; fi
       fi
       ticks=$(sed -n 's/.*systick_ticks=\([0-9]*\).*/\1/p' <<<"$line")
@@ -146,17 +157,17 @@ done
 
 echo
 echo "=== firmware footprint (bytes; flash = .text (with the vector table) + .rodata; RAM = .data + .bss + stack high-water, the band buffer and any display list live on the stack)"
-printf '%-3s %-15s %8s %8s %6s %6s %8s %8s\n' mach image .text .rodata .data .bss stack RAM
+printf '%-6s %-15s %8s %8s %6s %6s %8s %8s\n' mach image .text .rodata .data .bss stack RAM
 for s in "${sizes[@]+"${sizes[@]}"}"; do
   # shellcheck disable=SC2086
-  printf '%-3s %-15s %8s %8s %6s %6s %8s %8s\n' $s
+  printf '%-6s %-15s %8s %8s %6s %6s %8s %8s\n' $s
 done
 echo
 echo "=== instructions per ${W}x${H} frame (rendering only, -icount SysTick)"
-printf '%-3s %-17s %-5s %14s %9s %10s %10s %6s %s\n' mach scene with instructions insn/px insn/frag fragments bands how
+printf '%-6s %-17s %-5s %14s %9s %10s %10s %6s %s\n' mach scene with instructions insn/px insn/frag fragments bands how
 for s in "${summary[@]+"${summary[@]}"}"; do
   # shellcheck disable=SC2086
-  printf '%-3s %-17s %-5s %14s %9s %10s %10s %6s %s\n' $s
+  printf '%-6s %-17s %-5s %14s %9s %10s %10s %6s %s\n' $s
 done | sort -s -k1,1 -k2,2
 echo
 if [ $skip -gt 0 ]; then echo "$pass passed, $fail failed, $skip skipped"; else echo "$pass passed, $fail failed"; fi

@@ -36,7 +36,7 @@ pub mod config {
     pub const CACHE: usize = 12;
 }
 /// The mps2-an386's bands.
-#[cfg(not(fw_m0))]
+#[cfg(all(not(fw_m0), not(feature = "full-frame")))]
 pub mod config {
     /// Rows per band.
     pub const BAND_ROWS: u32 = 16;
@@ -49,6 +49,23 @@ pub mod config {
     /// Vertex cache slots for the sphere.
     pub const CACHE: usize = 40;
 }
+/// The mps2-an386 with the `full-frame` feature: one band of the whole
+/// frame (19,200 pixels of colour and depth, 75 KiB), drawn once.
+#[cfg(all(not(fw_m0), feature = "full-frame"))]
+pub mod config {
+    /// Rows per band: the frame's.
+    pub const BAND_ROWS: u32 = super::H;
+    /// Rows per band of the textured scenes.
+    pub const TEXTURED_BAND_ROWS: u32 = BAND_ROWS;
+    /// No display list: the one band draws the scene as it is submitted.
+    pub const LIST_TRIANGLES: usize = 0;
+    /// How the frame is banded.
+    pub const MODE: fixel::band::BandMode = fixel::band::BandMode::Redraw;
+    /// Vertex cache slots for the sphere.
+    pub const CACHE: usize = 40;
+}
+#[cfg(all(fw_m0, feature = "full-frame"))]
+compile_error!("full-frame needs 75 KiB for the frame's buffers: the micro:bit has 16 KiB of RAM");
 pub use config::{BAND_ROWS, CACHE, LIST_TRIANGLES, MODE, TEXTURED_BAND_ROWS};
 
 /// Pixels in one band buffer.

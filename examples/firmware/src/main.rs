@@ -10,6 +10,7 @@
 //! |---|---|---|---|
 //! | micro:bit (`m0`) | Cortex-M0, 16 KiB RAM | 8 rows (5 KiB colour + depth) | none: the geometry is re-run per band (`BandMode::Redraw`) |
 //! | mps2-an386 (`m4`) | Cortex-M4F | 16 rows (10 KiB) | 640 triangles (60 KiB at 3 varyings, 37.5 KiB flat); a frame that does not fit is redrawn per band (`ListedOrRedraw`) |
+//! | mps2-an386, feature `full-frame` (`m4full`) | Cortex-M4F | the whole frame, 120 rows (75 KiB) | none: one band, drawn once |
 //!
 //! The M4 list is sized like a 256 KiB part would allow, not like QEMU's
 //! 4 MiB: the sphere fits, many-small (20,000 triangles) falls back.

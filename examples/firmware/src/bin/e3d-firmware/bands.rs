@@ -112,7 +112,9 @@ pub fn run(
     let mut stats = BandStats::default();
 
     meter.begin();
-    let listed = assemble(scene, texture_id, &mut |p| list.push(p).map_err(|_| Full)).is_ok();
+    // Without a list (LIST_TRIANGLES = 0) no attempt to fill one, whose
+    // vertex work up to the first primitive would be counted for nothing.
+    let listed = LIST_TRIANGLES != 0 && assemble(scene, texture_id, &mut |p| list.push(p).map_err(|_| Full)).is_ok();
     if !listed {
         list.clear();
     }
