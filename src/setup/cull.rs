@@ -28,11 +28,10 @@ impl CullMode {
     #[inline]
     #[must_use]
     pub const fn culls(self, front_facing: bool) -> bool {
-        match self {
-            Self::None => false,
-            Self::Back => !front_facing,
-            Self::Front => front_facing,
-        }
+        // None: never; Back: when not front facing; Front: when front
+        // facing. As comparisons of the discriminant, not a branch per mode
+        // (the setup asks this of every triangle).
+        !matches!(self, Self::None) && front_facing == matches!(self, Self::Front)
     }
 }
 
@@ -45,9 +44,8 @@ impl FrontFace {
     #[inline]
     #[must_use]
     pub const fn is_front(self, area2: i64) -> bool {
-        match self {
-            Self::Ccw => area2 < 0,
-            Self::Cw => area2 > 0,
-        }
+        // Ccw: area2 < 0; Cw: area2 > 0. For a non-zero area (all the
+        // setup asks about) one comparison of the sign with the mode.
+        area2 != 0 && (area2 < 0) != matches!(self, Self::Cw)
     }
 }

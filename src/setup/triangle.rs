@@ -617,13 +617,8 @@ fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> O
     if area2 == 0 {
         return None;
     }
-    // front_face.is_front(area2) and cull.culls(front_facing) as
-    // comparisons of the modes' discriminants with the sign (the area is
-    // not zero): no branch per mode (measured: 14 instructions fewer a
-    // triangle on the M4).
-    let front_facing = (area2 < 0) != matches!(front_face, FrontFace::Cw);
-    let culled = !matches!(cull, CullMode::None) && front_facing == matches!(cull, CullMode::Front);
-    if culled {
+    let front_facing = front_face.is_front(area2);
+    if cull.culls(front_facing) {
         return None;
     }
     Some((area2, front_facing))
@@ -774,17 +769,29 @@ mod tests {
     #[test]
     fn rejections_cull_as_the_modes_say() {
         // A counter-clockwise (in window space, y down) and a clockwise
-        // triangle, and every mode: the branch-free test must be
-        // `cull.culls(front_face.is_front(area2))`.
+        // triangle, and every mode: the branch-free `is_front` and `culls`
+        // must be the modes' definitions, spelled out here.
         let ccw = [(0, 0), (0, 2560), (2560, 0)];
         let cw = [(0, 0), (2560, 0), (0, 2560)];
+        for face in [FrontFace::Ccw, FrontFace::Cw] {
+            assert!(!face.is_front(0), "{face:?}");
+        }
         for p in [ccw, cw] {
             let d = |k: usize| ((p[k].0 - p[0].0) as i64, (p[k].1 - p[0].1) as i64);
             let area2 = d(1).0 * d(2).1 - d(2).0 * d(1).1;
             for cull in [CullMode::None, CullMode::Back, CullMode::Front] {
                 for face in [FrontFace::Ccw, FrontFace::Cw] {
-                    let front = face.is_front(area2);
-                    let expect = if cull.culls(front) { None } else { Some((area2, front)) };
+                    let front = match face {
+                        FrontFace::Ccw => area2 < 0,
+                        FrontFace::Cw => area2 > 0,
+                    };
+                    let culled = match cull {
+                        CullMode::None => false,
+                        CullMode::Back => !front,
+                        CullMode::Front => front,
+                    };
+                    assert_eq!((face.is_front(area2), cull.culls(front)), (front, culled), "{cull:?} {face:?}");
+                    let expect = if culled { None } else { Some((area2, front)) };
                     assert_eq!(rejections_at(p, cull, face), expect, "{p:?} {cull:?} {face:?}");
                 }
             }

@@ -10,15 +10,15 @@ use crate::texture::combine::modulate_grey;
 use crate::texture::lod::{fragment_lod, LodMode};
 use crate::texture::sampler::sample_masked;
 use crate::texture::{Combine, Filter, MipChain, Sampler, TexelFormat};
+use crate::vertex::{ClipVertex, VertexShader};
 
 /// Whether [`TextureShader`] runs its usual layouts through span loops of
 /// their own (`UsualLayout`): always on 64-bit targets; on 32-bit ones only
 /// with the `texture-fast-paths` feature, as the extra loops cost flash
-/// (measured in the Cortex-M4 firmware: about 74 KB more for 4-5 % fewer
+/// (measured in the Cortex-M4 firmware: about 72 KB more for about 4 % fewer
 /// instructions on the textured scenes; the micro:bit's textured image no
 /// longer fits its 256 KiB).
 const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "texture-fast-paths"));
-use crate::vertex::{ClipVertex, VertexShader};
 
 /// Where the lit colour a texel is combined with comes from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
