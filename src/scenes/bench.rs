@@ -166,8 +166,15 @@ where
     let mut triangles = many_small::Triangles::new(width, height);
     loop {
         let mut n = 0;
-        for (slot, tri) in batch.chunks_exact_mut(3).zip(triangles.by_ref()) {
-            slot.copy_from_slice(&tri);
+        // Generated in place: a copy of each returned triangle was a
+        // library `memcpy` per triangle on a Cortex-M (7 % of the M4's
+        // frame).
+        for slot in batch.chunks_exact_mut(3) {
+            // Always three vertices (an exact chunk).
+            let Ok(slot) = slot.try_into() else { break };
+            if !triangles.next_into(slot) {
+                break;
+            }
             n += 3;
         }
         if n == 0 {

@@ -116,12 +116,15 @@ fn floor_div_small(n: i64, d: i64) -> i64 {
     q as i64
 }
 
-impl Iterator for Triangles {
-    type Item = [ClipVertex<0>; 3];
-
-    fn next(&mut self) -> Option<Self::Item> {
+impl Triangles {
+    /// Writes the next triangle into `out`, or returns `false` when all have
+    /// been generated: the same vertices as [`next`](Iterator::next), built
+    /// in place (a caller filling a batch of vertices saves the copy of the
+    /// returned array, a library `memcpy` per triangle on a Cortex-M).
+    #[inline]
+    pub fn next_into(&mut self, out: &mut [ClipVertex<0>; 3]) -> bool {
         if self.left == 0 {
-            return None;
+            return false;
         }
         self.left -= 1;
         // f has 24 fractional bits; f W in 32.32 is exact.
@@ -131,13 +134,21 @@ impl Iterator for Triangles {
         let z = ((self.next_f() * Z_SCALE + (1 << 23)) >> 24) - Z_OFFSET;
         let (s, c) = sin_cos_of_wide(Fx64::from_bits(theta));
         let (mut s, mut c) = (s.to_bits(), c.to_bits());
-        let mut out = [ClipVertex::new(DVec4::ZERO, []); 3];
-        for v in &mut out {
+        for v in out {
             *v = self.clip(cx + mul(RADIUS, c), cy - mul(RADIUS, s), z);
             // Rotate by 120 degrees: the next vertex.
             (c, s) = (mul(c, COS_120) - mul(s, SIN_120), mul(s, COS_120) + mul(c, SIN_120));
         }
-        Some(out)
+        true
+    }
+}
+
+impl Iterator for Triangles {
+    type Item = [ClipVertex<0>; 3];
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let mut out = [ClipVertex::new(DVec4::ZERO, []); 3];
+        self.next_into(&mut out).then_some(out)
     }
 
     fn size_hint(&self) -> (usize, Option<usize>) {

@@ -146,7 +146,7 @@ where
 
 /// Measures the many-small scene's triangle generator alone (20,000
 /// triangles, once per band as the redrawn scene runs it, each one
-/// materialised as `bench::draw_many_small` takes it) and prints a
+/// generated in place as `bench::draw_many_small` takes it) and prints a
 /// `generator=` line, so that the renderer's share of that scene's count
 /// can be told from the generator's (which both renderers run inside
 /// their measured region).
@@ -157,8 +157,10 @@ pub fn report_generator(band_rows: u32) {
     for _ in 0..bands {
         // One region per band: each must stay shorter than a SysTick wrap.
         meter.begin();
-        for tri in fixel::scenes::many_small::Triangles::new(W, H) {
-            core::hint::black_box(&tri);
+        let mut generator = fixel::scenes::many_small::Triangles::new(W, H);
+        let mut tri = [fixel::vertex::ClipVertex::new(fixel::math::DVec4::ZERO, []); 3];
+        while generator.next_into(&mut tri) {
+            core::hint::black_box(&mut tri);
             triangles += 1;
         }
         meter.end();

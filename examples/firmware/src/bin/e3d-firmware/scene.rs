@@ -202,7 +202,10 @@ pub fn assemble(
         }
         Scene::ManySmall => {
             let color = rgb565_8(MANY_SMALL_RGB);
-            for tri in many_small::Triangles::new(FRAME.0, FRAME.1) {
+            // Generated in place, as fixel's batch takes them.
+            let mut triangles = many_small::Triangles::new(FRAME.0, FRAME.1);
+            let mut tri = [fixel::vertex::ClipVertex::new(fixel::math::DVec4::ZERO, []); 3];
+            while triangles.next_into(&mut tri) {
                 let [a, b, c] = tri.map(|v| {
                     let p = v.position;
                     VOut::from_clip([p.x.to_num(), p.y.to_num(), p.z.to_num(), 1.0])
