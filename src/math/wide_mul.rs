@@ -382,6 +382,42 @@ pub(crate) fn saturating_mul_u32_halves(y: i64, m: u32) -> i64 {
     }
 }
 
+/// `floor(y m / 2^s)` for `m < 2^32` and `s < 64` whose value the caller
+/// knows to lie within `+-2^62` (then equal to [`mul_shift`], without its
+/// saturation and its checks on `s` and `m`); outside that range the value
+/// is meaningless, but computed without overflow panics.
+///
+/// From 32-bit halves on 32-bit targets, as in [`mul_shift_halves`]:
+/// `y m = 2^32 A + B`, `c = A + (B >> 32)`; for `s < 32` the quotient is
+/// `c 2^(32 - s) + ((B mod 2^32) >> s)` (the second term below `2^(32 - s)`,
+/// so an or), for `s >= 32` it is `c >> (s - 32)`.
+#[inline(always)]
+#[must_use]
+pub(crate) fn mul_shift_in_range(y: i64, m: u32, s: u32) -> i64 {
+    #[cfg(target_pointer_width = "64")]
+    {
+        ((y as i128 * m as i128) >> (s & 63)) as i64
+    }
+    #[cfg(not(target_pointer_width = "64"))]
+    {
+        mul_shift_in_range_halves(y, m, s)
+    }
+}
+
+/// [`mul_shift_in_range`] from 32-bit halves (tested on the host too).
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+pub(crate) fn mul_shift_in_range_halves(y: i64, m: u32, s: u32) -> i64 {
+    let a = ((y >> 32) as i32 as i64).wrapping_mul(m as i64);
+    let b = (y as u32 as u64) * m as u64;
+    let c = a.wrapping_add((b >> 32) as i64);
+    if s < 32 {
+        c.wrapping_shl(32 - s) | ((b as u32) >> s) as i64
+    } else {
+        c >> ((s - 32) & 63)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -530,6 +566,38 @@ mod tests {
                     let halves = saturating_mul_u32_halves(y, m as u32);
                     assert_eq!(halves, y.saturating_mul(m as i64), "{y} {m}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn in_range_products_equal_the_saturating_ones() {
+        // Every shift below 64, multipliers up to 2^32 - 1 and multiplicands
+        // whose quotient lies within +-2^62 (at its ends too), against
+        // mul_shift, on both forms.
+        let mut x = 0x2545_F491_4F6C_DD1Du64;
+        let ms = [1u32, 2, 3, 1 << 31, (1 << 31) + 1, u32::MAX, 0xDEAD_BEEF];
+        for n in 0..400_000u32 {
+            let s = n % 64;
+            let m = if n % 3 == 0 { ms[(n / 3) as usize % ms.len()] } else { rng(&mut x) as u32 | 1 };
+            // |y| below 2^(62 + s) / m, so the quotient is within 2^62.
+            let limit = ((1i128 << (62 + s)) / m as i128).min(i64::MAX as i128) as i64;
+            let r = rng(&mut x);
+            let y = match n % 5 {
+                0 => limit,
+                1 => -limit,
+                2 => (r % limit as u64) as i64 * if r >> 63 == 1 { -1 } else { 1 },
+                _ => ((r as i64) >> (r % 64)).clamp(-limit, limit),
+            };
+            let reference = mul_shift_i128(y, m as u64, s as i32, false);
+            assert!(reference.unsigned_abs() <= 1 << 62, "{y} {m} {s}");
+            assert_eq!(mul_shift_in_range(y, m, s), reference, "{y} {m} {s}");
+            assert_eq!(mul_shift_in_range_halves(y, m, s), reference, "{y} {m} {s}");
+        }
+        // Outside the range: no panic.
+        for y in [i64::MAX, i64::MIN] {
+            for s in 0..64 {
+                let _ = (mul_shift_in_range(y, u32::MAX, s), mul_shift_in_range_halves(y, u32::MAX, s));
             }
         }
     }
