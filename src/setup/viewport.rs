@@ -62,16 +62,19 @@ impl Viewport {
 
     /// Divides by `w` and maps to the window; `w` must be positive (clipping
     /// guarantees `w >= W_MIN`), other values are treated as `W_MIN`.
-    #[inline(always)]
+    #[inline(never)]
     #[must_use]
     pub fn project<const N: usize>(&self, v: &ClipVertex<N>) -> WindowVertex<N> {
         let WindowVertex { x, y, depth, inv_w, .. } = self.project_position(&v.position);
         WindowVertex { x, y, depth, inv_w, varyings: v.varyings }
     }
 
-    /// [`project`](Self::project) for the position alone: one copy of the
-    /// code for every varying count (flash on a microcontroller).
-    #[inline(never)]
+    /// [`project`](Self::project) for the position alone. Inline in each
+    /// `project` (measured: one out-of-line copy for every varying count
+    /// saved 2.3 KB of the M0's flash, but cost the M4's whole-frame
+    /// many-small 1.2 % and made LLVM split the whole-frame M4 firmware
+    /// differently, 16 KB larger).
+    #[inline(always)]
     fn project_position(&self, p: &DVec4) -> WindowVertex<0> {
         // w = 1 (every orthographic or 2D draw; W_MIN < 1, so it is its own
         // clamp) takes the copy without saturation near the screen, or one in
