@@ -116,11 +116,10 @@ impl Viewport {
 
     /// [`project_as`](Self::project_as) for a `w` (clamped, `r = 1/w`) that
     /// is not a power of two (the mantissa `m` below 2^32) nor above 2^59,
-    /// and `x, y, z` within NDC +-8 (`|c| <= 8 w + 7`, checked as
-    /// `|c| / 8 <= w`: every vertex on or near the screen), `None` for
-    /// others. With `1/w`'s relative error below 2^-30,
-    /// `x_ndc = floor(x m / 2^(shift - 40))` is then within
-    /// `(8 + 2^-17)(1 + 2^-30) 2^40 + 1 < 2^43.01` in magnitude and its
+    /// and `x, y, z` within NDC +-8 (`|c| <= 8 w`: every vertex on or near
+    /// the screen), `None` for others. With `1/w`'s relative error below
+    /// 2^-30, `x_ndc = floor(x m / 2^(shift - 40))` is then within
+    /// `8 (1 + 2^-30) 2^40 + 1 < 2^43.01` in magnitude and its
     /// product by `half <= 2^19` below 2^63: neither saturates, so both are
     /// single products. The snap is at most 2^22 in magnitude, so the
     /// window coordinates never reach the clamp (see
@@ -128,7 +127,11 @@ impl Viewport {
     #[inline(always)]
     fn project_near(&self, p: &DVec4, w: i64, r: Reciprocal) -> Option<WindowVertex<0>> {
         let (x, y, z) = (p.x.to_bits(), p.y.to_bits(), p.z.to_bits());
-        let near = |c: i64| c.unsigned_abs() >> 3 <= w as u64;
+        // For w < 2^59, -8w <= c <= 8w exactly when c + 8w (mod 2^64) is at
+        // most 16w: nothing below the range wraps under it, nothing above
+        // it wraps at all.
+        let (w8, w16) = ((w as u64) << 3, (w as u64) << 4);
+        let near = |c: i64| (c as u64).wrapping_add(w8) <= w16;
         let m = r.mantissa();
         if m >> 32 != 0 || w >> 59 != 0 || !(near(x) & near(y) & near(z)) {
             return None;
@@ -140,7 +143,7 @@ impl Viewport {
             |c: i64, half: u32| round_shift_half_even(mul_shift_in_range(c, m as u32, s) * half as i64, NDC_BITS);
         // round(v / 2^k) = (floor(v / 2^(k - 1)) + 1) >> 1, ties up as in
         // `mul_round`: the depths (z + w) / w 2^31 and z / w 2^32, whose
-        // doubles are below 2^36 for |z| <= 8 w + 7 (and z + w cannot
+        // doubles are below 2^36 for |z| <= 8 w (and z + w cannot
         // overflow for w < 2^59).
         let round = |c: i64, k: u32| (mul_shift_in_range(c, m as u32, r.shift() - k - 1) + 1) >> 1;
         let depth = match self.clip_space {
@@ -362,7 +365,7 @@ mod tests {
                 _ => (r % (1 << 40)) as i64 + (1 << 32),
             };
             let wc = cw.max(w_min);
-            let edge = (wc as i128 * 8 + 7).min(i64::MAX as i128) as i64;
+            let edge = (wc as i128 * 8).min(i64::MAX as i128) as i64;
             // Each coordinate independently: mostly within +-w (depths inside
             // [0, 1], on rounding ties too), else at the edges.
             let mut coord = || {
@@ -382,10 +385,12 @@ mod tests {
             let general = vp.project_as::<false>(&cv.position, wc);
             let expected = (general.x, general.y, general.depth, general.inv_w);
             let rc = Reciprocal::of(wc as u64).unwrap();
-            if let Some(v) = vp.project_near(&cv.position, wc, rc) {
+            let near = |c: i64| c.unsigned_abs() <= edge as u64;
+            let is_near = near(cx) && near(cy) && near(cz) && wc < 1 << 59 && rc.mantissa() < 1 << 32;
+            let v = vp.project_near(&cv.position, wc, rc);
+            assert_eq!(v.is_some(), is_near, "{cx} {cy} {cz} {cw}");
+            if let Some(v) = v {
                 near_taken += 1;
-                let near = |c: i64| c.unsigned_abs() <= edge as u64;
-                assert!(near(cx) && near(cy) && near(cz) && wc < 1 << 59 && rc.mantissa() < 1 << 32);
                 assert_eq!((v.x, v.y, v.depth, v.inv_w), expected, "{rect:?} {space:?} {cx} {cy} {cz} {cw}");
             }
             if wc != 1 << 32 {
