@@ -161,14 +161,13 @@ impl ClipVolume {
 }
 
 /// Whether every built-in bit of [`ClipVolume::outcode`] is clear, for
-/// `|w| <= 2^61`: `w >= W_MIN`, then for `a >= 0` the range `-a <= v <= a`
-/// as the one unsigned comparison `v + a <= 2a` (with `a <= 2^62`, a `v`
-/// below the range wraps to `2^64 + v + a >= 2^63 + a > 2a`, and one above
-/// it gives `2a < v + a < 2^64` without wrapping: no `v` slips in).
+/// `|w| <= 2^61`: `w >= W_MIN`, then each range `-a <= v <= a` (`a <= 2^62`
+/// for `w >= 0`; a negative `w` fails the first test) as one unsigned
+/// comparison.
 #[inline(always)]
 fn builtin_inside(space: ClipSpace, x: i64, y: i64, z: i64, w: i64) -> bool {
     let g = GUARD_BAND as i64 * w;
-    let within = |v: i64, a: i64| v.wrapping_add(a) as u64 <= (a as u64).wrapping_shl(1);
+    let within = crate::math::fixed_point::within_magnitude;
     let depth = match space {
         ClipSpace::NegOneToOne => within(z, w),
         ClipSpace::ZeroToOne => z as u64 <= w as u64,

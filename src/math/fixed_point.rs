@@ -111,6 +111,17 @@ pub const fn saturate_i32(v: i64) -> i32 {
     }
 }
 
+/// Whether `-a <= v <= a`, for `0 <= a <= 2^62`, as the one unsigned
+/// comparison `v + a <= 2a` (modulo 2^64): a `v` below the range wraps to
+/// at least `2^63 + a > 2a`, one above it gives `2a < v + a < 2^64` without
+/// wrapping. For other `a` the answer is unspecified (but computed without
+/// panics).
+#[inline(always)]
+#[must_use]
+pub(crate) const fn within_magnitude(v: i64, a: i64) -> bool {
+    v.wrapping_add(a) as u64 <= (a as u64).wrapping_shl(1)
+}
+
 /// `v / 2^shift` rounded to nearest, ties towards +infinity.
 #[inline]
 #[must_use]
@@ -275,6 +286,28 @@ mod tests {
         ] {
             assert_eq!(saturate_i32(v), want, "{v}");
             assert_eq!(saturate_i32(v), v.clamp(i32::MIN as i64, m) as i32, "{v}");
+        }
+    }
+
+    #[test]
+    fn within_magnitude_is_the_closed_range() {
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        for n in 0..200_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let a = match n % 3 {
+                0 => (x >> (2 + x % 62)) as i64,
+                1 => (1 << 62) - (x % 3) as i64,
+                _ => (x % 4) as i64,
+            };
+            let v = match (x >> 60) % 4 {
+                0 => a + ((x >> 8) % 5) as i64 - 2,
+                1 => -a + ((x >> 8) % 5) as i64 - 2,
+                2 => [i64::MIN, i64::MAX, 0, -1][((x >> 8) % 4) as usize],
+                _ => x as i64,
+            };
+            assert_eq!(within_magnitude(v, a), (-a..=a).contains(&v), "{v} {a}");
         }
     }
 

@@ -2,7 +2,7 @@
 //! post-processing"): clip space to snapped window coordinates.
 
 use super::WindowVertex;
-use crate::math::fixed_point::{round_shift, round_shift_half_even, SUBPIXEL_BITS};
+use crate::math::fixed_point::{round_shift, round_shift_half_even, within_magnitude, SUBPIXEL_BITS};
 use crate::math::wide_mul::{mul_shift_in_range, saturating_mul_u32};
 use crate::math::{DVec4, Reciprocal};
 use crate::target::{Depth, PixelRect};
@@ -82,11 +82,11 @@ impl Viewport {
         // unchanged.
         let w = p.w.to_bits();
         if w == 1 << 32 {
-            return self.project_unit_near(p).unwrap_or_else(|| self.project_as::<true>(p, w));
+            return self.project_unit_near(p).unwrap_or_else(|| self.project_as::<true>(p, w, UNIT_W));
         }
         let w = w.max(crate::math::wide::widen(crate::clip::W_MIN).to_bits());
         let r = Reciprocal::of(w as u64).unwrap_or(Reciprocal::ONE);
-        self.project_near(p, w, r).unwrap_or_else(|| self.project_as::<false>(p, w))
+        self.project_near(p, w, r).unwrap_or_else(|| self.project_as::<false>(p, w, r))
     }
 
     /// Half the rectangle's width and height in sub-pixels: at most
@@ -96,15 +96,24 @@ impl Viewport {
         (self.rect.width() * (1 << (SUBPIXEL_BITS - 1)), self.rect.height() * (1 << (SUBPIXEL_BITS - 1)))
     }
 
+    /// The rectangle's centre in sub-pixels, `x0 2^8 + half`: below 2^23 in
+    /// magnitude for rectangles within +-2^14 pixels.
+    #[inline(always)]
+    fn centre(&self) -> (i64, i64) {
+        let (half_w, half_h) = self.half_size();
+        (
+            ((self.rect.x0() as i64) << SUBPIXEL_BITS) + half_w as i64,
+            ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h as i64,
+        )
+    }
+
     /// The window vertex `(centre x + dx, centre y - dy)` for snapped
     /// offsets `|dx|, |dy| <= 2^22` (the near forms', which need no clamp:
-    /// the centre `x0 2^8 + half` is below 2^23 for rectangles within
-    /// +-2^14 pixels), depth clamped to `[0, 2^32)`.
+    /// the [`centre`](Self::centre) is below 2^23), depth clamped to
+    /// `[0, 2^32)`.
     #[inline(always)]
     fn near_window(&self, (dx, dy): (i64, i64), depth: i64, inv_w: Reciprocal) -> WindowVertex<0> {
-        let (half_w, half_h) = self.half_size();
-        let cx = ((self.rect.x0() as i64) << SUBPIXEL_BITS) + half_w as i64;
-        let cy = ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h as i64;
+        let (cx, cy) = self.centre();
         WindowVertex {
             x: (cx + dx) as i32,
             y: (cy - dy) as i32,
@@ -127,11 +136,9 @@ impl Viewport {
     #[inline(always)]
     fn project_near(&self, p: &DVec4, w: i64, r: Reciprocal) -> Option<WindowVertex<0>> {
         let (x, y, z) = (p.x.to_bits(), p.y.to_bits(), p.z.to_bits());
-        // For w < 2^59, -8w <= c <= 8w exactly when c + 8w (mod 2^64) is at
-        // most 16w: nothing below the range wraps under it, nothing above
-        // it wraps at all.
-        let (w8, w16) = ((w as u64) << 3, (w as u64) << 4);
-        let near = |c: i64| (c as u64).wrapping_add(w8) <= w16;
+        // -8w <= c <= 8w, one comparison (8w < 2^62 for the w that pass).
+        let w8 = w << 3;
+        let near = |c: i64| within_magnitude(c, w8);
         let m = r.mantissa();
         if m >> 32 != 0 || w >> 59 != 0 || !(near(x) & near(y) & near(z)) {
             return None;
@@ -182,12 +189,11 @@ impl Viewport {
     }
 
     /// [`project`](Self::project) for a `w` (clamped to `W_MIN`) that is 1
-    /// when `UNIT`. Dividing by 1 is exact, so each `UNIT` form equals the
+    /// when `UNIT`, with `r = 1/w`. Dividing by 1 is exact, so each `UNIT` form equals the
     /// reciprocal's product for `w = 1` (tested): `x 2^40` saturated, and
     /// the depths `round((z + w) / 2)` and `z`.
     #[inline(always)]
-    fn project_as<const UNIT: bool>(&self, p: &DVec4, w: i64) -> WindowVertex<0> {
-        let r = Reciprocal::of(w as u64).unwrap_or(Reciprocal::ONE);
+    fn project_as<const UNIT: bool>(&self, p: &DVec4, w: i64, r: Reciprocal) -> WindowVertex<0> {
         let (half_w, half_h) = self.half_size();
         // x_ndc = x / w with 40 fractional bits (x and w are both 32.32),
         // then x_ndc * width/2 in sub-pixels (saturating), rounded half to
@@ -198,8 +204,7 @@ impl Viewport {
         };
         let dx = snap(p.x.to_bits(), half_w);
         let dy = snap(p.y.to_bits(), half_h);
-        let cx = ((self.rect.x0() as i64) << SUBPIXEL_BITS) + half_w as i64;
-        let cy = ((self.rect.y0() as i64) << SUBPIXEL_BITS) + half_h as i64;
+        let (cx, cy) = self.centre();
         let clamp = |v: i64| v.clamp(i32::MIN as i64 / 2, i32::MAX as i64 / 2) as i32;
         let z = p.z.to_bits();
         let depth = match (self.clip_space, UNIT) {
@@ -269,7 +274,8 @@ mod tests {
                     crate::math::Fx64::from_bits(1 << 32),
                 );
                 let cv = ClipVertex::<0>::new(p, []);
-                let (v, general) = (vp.project(&cv), vp.project_as::<false>(&cv.position, 1 << 32));
+                let (v, general) =
+                    (vp.project(&cv), vp.project_as::<false>(&cv.position, 1 << 32, Reciprocal::of(1 << 32).unwrap()));
                 assert_eq!((v.x, v.y, v.depth, v.inv_w), (general.x, general.y, general.depth, general.inv_w));
             }
         }
@@ -313,7 +319,7 @@ mod tests {
             let (cx, cy, cz) = (coord(0), coord(1), coord(2));
             let b = crate::math::Fx64::from_bits;
             let cv = ClipVertex::<0>::new(crate::math::DVec4::new(b(cx), b(cy), b(cz), b(1 << 32)), []);
-            let unit = vp.project_as::<true>(&cv.position, 1 << 32);
+            let unit = vp.project_as::<true>(&cv.position, 1 << 32, UNIT_W);
             let expected = (unit.x, unit.y, unit.depth, unit.inv_w);
             let is_near = |c: i64| (-(1 << 35)..1 << 35).contains(&c);
             match vp.project_unit_near(&cv.position) {
@@ -382,7 +388,7 @@ mod tests {
             };
             let (cx, cy, cz) = (coord(), coord(), coord());
             let cv = ClipVertex::<0>::new(crate::math::DVec4::new(b(cx), b(cy), b(cz), b(cw)), []);
-            let general = vp.project_as::<false>(&cv.position, wc);
+            let general = vp.project_as::<false>(&cv.position, wc, Reciprocal::of(wc as u64).unwrap());
             let expected = (general.x, general.y, general.depth, general.inv_w);
             let rc = Reciprocal::of(wc as u64).unwrap();
             let near = |c: i64| c.unsigned_abs() <= edge as u64;
