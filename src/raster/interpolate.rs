@@ -105,6 +105,16 @@ fn shift_round(v: i64, s: u32) -> i64 {
     crate::math::fixed_point::round_shift(v, s)
 }
 
+/// `(x >> s) as i32` for `s < 32` (the accumulators' `down` is in
+/// [1, 30]): bits `s..s + 32` of `x`, the same for the arithmetic and the
+/// logical shift, which on a 32-bit core is two word shifts and an or with
+/// no test for `s >= 32`.
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+fn low_word_of_shift(x: i64, s: u32) -> i32 {
+    ((x as u64) >> (s & 31)) as u32 as i32
+}
+
 fn to_fx(v: i64) -> Fx {
     Fx::from_bits(crate::math::fixed_point::saturate_i32(shift_round(v, BARY_BITS)))
 }
@@ -489,10 +499,13 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
             {
                 *a = (x & (-1i64 << self.down)) << 2;
             }
+            // 32-bit: in range, only the low word of `x >> down` is kept
+            // (three instructions where the 64-bit shift took eight on the
+            // M4: gouraud-mesh -1 %).
             #[cfg(not(target_pointer_width = "64"))]
             {
-                let v = x >> self.down;
-                *a = if self.saturate { crate::math::fixed_point::saturate_i32(v) } else { v as i32 };
+                let low = low_word_of_shift(x, self.down);
+                *a = if self.saturate { crate::math::fixed_point::saturate_i32(x >> self.down) } else { low };
             }
         }
         acc
@@ -887,6 +900,20 @@ mod tests {
             });
             TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip).map(|t| (t, ratio))
         })
+    }
+
+    #[test]
+    fn low_word_of_shift_is_the_truncated_shift() {
+        // Every shift the accumulators use, on the i64 range's edges, the
+        // words' edges and random values.
+        let mut rnd = xorshift(0x51ED_2701);
+        let edges = [0i64, 1, -1, i64::MAX, i64::MIN, 1 << 31, -(1 << 31), 1 << 32, -(1 << 32)];
+        let random = (0..20_000).map(|_| ((rnd(u32::MAX) as i64) << 32 | rnd(u32::MAX) as i64) >> rnd(63));
+        for x in edges.into_iter().chain(random) {
+            for s in 0..32 {
+                assert_eq!(low_word_of_shift(x, s), (x >> s) as i32, "x = {x:#x}, s = {s}");
+            }
+        }
     }
 
     #[test]
