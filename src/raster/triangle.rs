@@ -377,12 +377,12 @@ where
     let mut written = 0u32;
     Spans::within(t, &clip).for_each_span(|span| {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
-        let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { return };
+        let Some(crow) = color.row_span_mut(span.y, a, b) else { return };
         let l = bary.offset(span.x0, span.y);
         let mut z = Z::start(&depth_plane, l);
         let mut acc = varyings.start_span(l, (span.x1 - span.x0) as u32);
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
-        match depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b)) {
+        match depth.as_mut().and_then(|d| d.row_span_mut(span.y, a, b)) {
             Some(drow) => {
                 let drow = &mut drow[..crow.len()];
                 written += match &bounds {

@@ -147,6 +147,21 @@ impl<'a, T: Copy> Surface<'a, T> {
         self.data.get_mut(start..start + w)
     }
 
+    /// Elements `a..b` of row `y` (counted from the row's first element)
+    /// for writing, or `None` outside the row: `row_mut(y)?.get_mut(a..b)`
+    /// with one range check on the whole slice instead of two (a span
+    /// start's bounds checks, for colour and depth).
+    #[inline]
+    pub(crate) fn row_span_mut(&mut self, y: i32, a: usize, b: usize) -> Option<&mut [T]> {
+        let start = self.row_start(y)?;
+        if a > b || b > self.width() as usize {
+            return None;
+        }
+        // start + a <= start + b <= stride (height - 1) + width <= len: no
+        // overflow.
+        self.data.get_mut(start + a..start + b)
+    }
+
     /// The underlying slice.
     #[must_use]
     pub fn as_slice(&self) -> &[T] {
@@ -189,6 +204,25 @@ fn check_dims(width: u32, height: u32, stride: usize) -> Result<(), Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn row_spans_are_the_rows_sub_slices() {
+        // With a stride beyond the width and an origin, every row inside and
+        // around the surface and every pair of offsets up to past the width
+        // (including a > b and usize::MAX): the same memory, or None.
+        let mut d: [u16; 23] = core::array::from_fn(|i| i as u16);
+        let mut s = Surface::with_stride(&mut d, 5, 4, 6).unwrap().with_origin(3, -2).unwrap();
+        let offsets = [0, 1, 2, 4, 5, 6, 7, usize::MAX - 1, usize::MAX];
+        for y in -5..5 {
+            for a in offsets {
+                for b in offsets {
+                    let expected = s.row_mut(y).and_then(|r| r.get_mut(a..b)).map(|r| (r.as_ptr() as usize, r.len()));
+                    let got = s.row_span_mut(y, a, b).map(|r| (r.as_ptr() as usize, r.len()));
+                    assert_eq!(got, expected, "y = {y}, a = {a}, b = {b}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn sizes_are_checked() {
