@@ -156,11 +156,11 @@ where
     let mut written = 0u32;
     for span in Spans::within(t, &clip) {
         let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
-        let Some(crow) = color.row_mut(span.y).and_then(|r| r.get_mut(a..b)) else { continue };
+        let Some(crow) = color.row_span_mut(span.y, a, b) else { continue };
         // All attachments cover the colour buffer's rectangle (checked when
         // attached), so these rows exist whenever the colour row does.
-        let mut drow = depth.as_mut().and_then(|d| d.row_mut(span.y)).and_then(|r| r.get_mut(a..b));
-        let mut srow = stencil.as_mut().and_then(|s| s.row_mut(span.y)).and_then(|r| r.get_mut(a..b));
+        let mut drow = depth.as_mut().and_then(|d| d.row_span_mut(span.y, a, b));
+        let mut srow = stencil.as_mut().and_then(|s| s.row_span_mut(span.y, a, b));
         let l = bary.offset(span.x0, span.y);
         let (mut z, mut acc) = (Z::start(&depth_plane, l), varyings.start_span(l, (span.x1 - span.x0) as u32));
         for (k, c) in crow.iter_mut().enumerate() {

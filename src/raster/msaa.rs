@@ -320,8 +320,8 @@ where
         let mut rows: [(&mut [C], &mut [D]); S] = core::array::from_fn(|_| {
             let Some(p) = it.next() else { return (&mut [][..], &mut [][..]) };
             let (c, d) = p.split();
-            let c = c.row_mut(j).and_then(|r| r.get_mut(a..b)).unwrap_or(&mut []);
-            let d = d.and_then(|d| d.row_mut(j)).and_then(|r| r.get_mut(a..b)).unwrap_or(&mut []);
+            let c = c.row_span_mut(j, a, b).unwrap_or(&mut []);
+            let d = d.and_then(|d| d.row_span_mut(j, a, b)).unwrap_or(&mut []);
             (c, d)
         });
         // Barycentrics and depth at the centre of pixel lo, from the first

@@ -104,7 +104,7 @@ impl<'a, T: Copy> Surface<'a, T> {
         let a = (r.x0() - self.rect.x0()) as usize;
         let b = (r.x1() - self.rect.x0()) as usize;
         for y in r.y0()..r.y1() {
-            if let Some(row) = self.row_mut(y).and_then(|row| row.get_mut(a..b)) {
+            if let Some(row) = self.row_span_mut(y, a, b) {
                 row.fill(value);
             }
         }
@@ -150,7 +150,7 @@ impl<'a, T: Copy> Surface<'a, T> {
     /// Elements `a..b` of row `y` (counted from the row's first element)
     /// for writing, or `None` outside the row: `row_mut(y)?.get_mut(a..b)`
     /// with one range check on the whole slice instead of two (a span
-    /// start's bounds checks, for colour and depth).
+    /// start's bounds checks, for every attachment).
     #[inline]
     pub(crate) fn row_span_mut(&mut self, y: i32, a: usize, b: usize) -> Option<&mut [T]> {
         let start = self.row_start(y)?;
