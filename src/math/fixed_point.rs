@@ -180,7 +180,7 @@ pub const fn round_shift_half_even_i128(v: i128, shift: u32) -> i128 {
 #[inline]
 #[must_use]
 pub const fn mul(a: Fx, b: Fx) -> Fx {
-    let p = a.to_bits() as i64 * b.to_bits() as i64;
+    let p = super::wide_mul::widening_mul(a.to_bits(), b.to_bits());
     Fx::from_bits(saturate_i32(round_shift(p, FX_FRAC_BITS)))
 }
 

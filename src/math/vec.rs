@@ -60,7 +60,7 @@ macro_rules! vector {
             #[must_use]
             pub fn dot_wide(self, rhs: Self) -> i64 {
                 let mut acc = 0i64;
-                $(acc = acc.saturating_add(self.$f.to_bits() as i64 * rhs.$f.to_bits() as i64);)+
+                $(acc = acc.saturating_add(super::wide_mul::widening_mul(self.$f.to_bits(), rhs.$f.to_bits()));)+
                 acc
             }
 

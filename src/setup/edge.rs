@@ -73,7 +73,8 @@ impl EdgeFunction {
         // nothing panics.
         let a = from.1.wrapping_sub(to.1);
         let b = to.0.wrapping_sub(from.0);
-        let c = -(a as i64 * from.0 as i64 + b as i64 * from.1 as i64);
+        let mul = crate::math::wide_mul::widening_mul;
+        let c = -(mul(a, from.0) + mul(b, from.1));
         let top_left = a > 0 || (a == 0 && b > 0);
         Self { a: a as i64, b: b as i64, c, bias: if top_left { 0 } else { -1 } }
     }

@@ -611,9 +611,10 @@ fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> O
     }
     // Within +-limit (2^22) the differences fit an i32 and the products
     // are 32 x 32 -> 64-bit.
-    let d = |k: usize| ((v[k].0 - v[0].0) as i64, (v[k].1 - v[0].1) as i64);
+    let d = |k: usize| (v[k].0 - v[0].0, v[k].1 - v[0].1);
     let ((x1, y1), (x2, y2)) = (d(1), d(2));
-    let area2 = x1 * y2 - x2 * y1;
+    let mul = crate::math::wide_mul::widening_mul;
+    let area2 = mul(x1, y2) - mul(x2, y1);
     if area2 == 0 {
         return None;
     }

@@ -1,0 +1,15 @@
+//! One cfg for the cores without a 32 x 32 -> 64-bit multiply.
+//!
+//! ARMv6-M (Cortex-M0, M0+, M1) has no `SMULL`: there `a as i64 * b as i64`
+//! is a call of the library's 64 x 64-bit multiply, and
+//! `fixel_no_long_multiply` makes `math::wide_mul::widening_mul` form the
+//! same product from four 16 x 16-bit ones inline.
+
+fn main() {
+    println!("cargo::rustc-check-cfg=cfg(fixel_no_long_multiply)");
+    println!("cargo::rerun-if-changed=build.rs");
+    let target = std::env::var("TARGET").unwrap_or_default();
+    if target.starts_with("thumbv6m") {
+        println!("cargo::rustc-cfg=fixel_no_long_multiply");
+    }
+}
