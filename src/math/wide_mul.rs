@@ -166,9 +166,11 @@ pub(crate) fn dot4_shr16_smlal(a: [i64; 4], b: [i32; 4]) -> (i64, u32) {
 
 /// `a b`, exact. Where the core has no 32 x 32 -> 64-bit multiply
 /// (`fixel_no_long_multiply`: ARMv6-M, see `build.rs`) by
-/// [`widening_mul_by_halves`] inline, which took the Cortex-M0's
-/// gouraud-mesh frame 5.7 % fewer instructions than the library call of
-/// `a as i64 * b as i64`; elsewhere that product (one `SMULL`).
+/// [`widening_mul_by_halves`] inline, where `a as i64 * b as i64` is a
+/// call of the library's 64 x 64-bit multiply (measured over the uses in
+/// the vertex and setup paths: the Cortex-M0's gouraud-mesh frame 8.9 %
+/// fewer instructions, for 9.9 KB more .text); elsewhere that product
+/// (one `SMULL`).
 #[inline(always)]
 #[must_use]
 pub(crate) const fn widening_mul(a: i32, b: i32) -> i64 {
