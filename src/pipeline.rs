@@ -173,7 +173,7 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         volume: &ClipVolume,
         stats: &mut DrawStats,
     ) -> usize {
-        let k = i % S;
+        let k = crate::math::small_rem::rem::<S>(i);
         let s = &mut self.slots[k];
         if s.index != i {
             let clip = shader.shade(input);
@@ -535,7 +535,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
     {
-        let ks = idx.map(|i| i % S);
+        let ks = idx.map(crate::math::small_rem::rem::<S>);
         if ks[0] == ks[1] || ks[1] == ks[2] || ks[0] == ks[2] {
             // Two vertices share a slot: one may evict the other mid-way.
             self.triangle_sharing_slots(vertices, idx, cache, vp, clip, stage, stats, emit);

@@ -14,6 +14,7 @@ pub mod mat4;
 pub mod prepared_mat4;
 pub mod projection;
 pub mod reciprocal;
+pub(crate) mod small_rem;
 pub mod transform;
 pub mod trig;
 pub mod vec;
