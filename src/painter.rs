@@ -7,6 +7,7 @@
 //! depth memory at all, which matters on the smallest devices, and because
 //! transparent geometry must be drawn back to front anyway.
 
+use crate::clip::BandRows;
 use crate::color::Merge;
 use crate::fragment::FragmentShader;
 use crate::pipeline::{DrawStats, Pipeline, VertexCache};
@@ -72,6 +73,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let vp = self.viewport_for(fb)?;
         let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
         let mut cache = VertexCache::<N, 4>::new();
+        let rows = BandRows::new(&vp.rect, &clip);
         let mut stats = DrawStats::default();
         let mut fragments = 0;
         for key in keys.iter() {
@@ -84,6 +86,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 &mut cache,
                 &vp,
                 &clip,
+                rows,
                 FullSetup(SampleExtent::Centre),
                 &mut stats,
                 &mut |s| {

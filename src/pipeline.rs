@@ -12,7 +12,7 @@
 //! vertex shared by several triangles is shaded, tested against the clip
 //! planes and projected once.
 
-use crate::clip::{clip_segment, ClipPolygon, ClipVolume, Outcode};
+use crate::clip::{clip_segment, BandRows, BandSide, ClipPolygon, ClipVolume, Outcode};
 use crate::color::Merge;
 use crate::fragment::FragmentShader;
 use crate::math::Fx;
@@ -56,55 +56,6 @@ impl DrawStats {
     }
 }
 
-/// Whether the triangle `cv` lies wholly above or wholly below the rows of
-/// `clip` when `clip` is a band narrower than the viewport, judged in clip
-/// space before any projection (a band drawn by redrawing the scene would
-/// otherwise project and set up every triangle of the frame). Conservative:
-/// a triangle it rejects has no pixel or sample in `clip`, so the result
-/// equals what setup would find.
-///
-/// The window row of a vertex is `top + (1 - y/w) h / 2` (`h` the
-/// viewport's height): it is below row `Y` exactly when
-/// `y h < (h - 2 (Y - top)) w`, for `w > 0`. The test keeps two rows of
-/// margin on either side of the band (projection rounds and snaps by far
-/// less), and declines (`false`) for `w <= 0` and for coordinates beyond
-/// `2^49` (32.32), whose products would leave `i64`.
-#[inline]
-fn outside_band<const N: usize>(cv: [&ClipVertex<N>; 3], vp: &Viewport, clip: &PixelRect) -> bool {
-    let (top, bottom) = (vp.rect.y0(), vp.rect.y1());
-    if clip.y0() <= top && clip.y1() >= bottom {
-        return false;
-    }
-    const LIMIT: i64 = 1 << 49;
-    // |limits| <= h + 4 < 2^13: every product below stays inside i64.
-    let h = (bottom - top) as i64;
-    let below = h - 2 * (clip.y1() as i64 + 2 - top as i64);
-    let above = h - 2 * (clip.y0() as i64 - 2 - top as i64);
-    // A vertex is below, above or neither (`below < above` and `w > 0`):
-    // the first decides which side the others are tested against.
-    let mut all_below = true;
-    for (k, v) in cv.iter().enumerate() {
-        let (y, w) = (v.position.y.to_bits(), v.position.w.to_bits());
-        if w <= 0 || w >= LIMIT || y <= -LIMIT || y >= LIMIT {
-            return false;
-        }
-        let yh = y * h;
-        if all_below {
-            if yh < below * w {
-                continue;
-            }
-            if k > 0 {
-                return false;
-            }
-            all_below = false;
-        }
-        if yh <= above * w {
-            return false;
-        }
-    }
-    true
-}
-
 /// [`Error::IndexOutOfBounds`] for the first index not below `len`: checked
 /// before a draw starts, so a bad index list draws nothing.
 fn check_indices<I: Index>(indices: &[I], len: usize) -> Result<(), Error> {
@@ -119,6 +70,8 @@ struct Slot<const N: usize> {
     index: usize,
     clip: ClipVertex<N>,
     outcode: Outcode,
+    /// The vertex's side of the draw's band, classified on first use.
+    band: BandSide,
 }
 
 /// A direct-mapped post-transform vertex cache of `S` entries, in caller
@@ -147,6 +100,7 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         index: usize::MAX,
         clip: ClipVertex { position: crate::math::DVec4::ZERO, varyings: [Fx::ZERO; N] },
         outcode: Outcode::INSIDE,
+        band: BandRows::UNCLASSIFIED,
     };
 
     /// An empty cache. `S` must be at least 1 (checked at compile time).
@@ -178,7 +132,7 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         if s.index != i {
             let clip = shader.shade(input);
             stats.vertices_shaded += 1;
-            *s = Slot { index: i, clip, outcode: volume.outcode(clip.position) };
+            *s = Slot { index: i, clip, outcode: volume.outcode(clip.position), band: BandRows::UNCLASSIFIED };
             self.windows[k] = None;
         }
         k
@@ -194,6 +148,17 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
     ) -> &Slot<N> {
         let k = self.fill(i, input, shader, volume, stats);
         &self.slots[k]
+    }
+
+    /// The side of `rows` that slot `k < S` lies on, classified on first
+    /// use (a vertex shared by several triangles is classified once).
+    #[inline(always)]
+    fn band_side(&mut self, k: usize, rows: &BandRows) -> BandSide {
+        let s = &mut self.slots[k];
+        if s.band == BandRows::UNCLASSIFIED {
+            s.band = rows.side(&s.clip.position);
+        }
+        s.band
     }
 
     /// The window vertex of slot `k < S`, projected by `project` on first
@@ -483,6 +448,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         FS: FragmentShader<N>,
     {
         cache.clear();
+        let rows = BandRows::new(&vp.rect, clip);
         let mut stats = DrawStats::default();
         for n in 0..topology.triangle_count(stream_len) {
             let idx = topology.triangle(n).map(&index_of);
@@ -493,7 +459,7 @@ impl<VS, FS> Pipeline<VS, FS> {
                 });
             }
             stats.primitives += 1;
-            self.triangle(vertices, idx, cache, vp, clip, stage, &mut stats, &mut emit);
+            self.triangle(vertices, idx, cache, vp, clip, rows, stage, &mut stats, &mut emit);
         }
         Ok(stats)
     }
@@ -512,10 +478,11 @@ impl<VS, FS> Pipeline<VS, FS> {
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
     {
+        let rows = BandRows::new(&vp.rect, clip);
         let mut stats = DrawStats::default();
         for t in vertices.chunks_exact(3) {
             stats.primitives += 1;
-            self.triangle_uncached([&t[0], &t[1], &t[2]], vp, clip, stage, &mut stats, &mut emit);
+            self.triangle_uncached([&t[0], &t[1], &t[2]], vp, clip, rows, stage, &mut stats, &mut emit);
         }
         stats
     }
@@ -528,6 +495,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
+        rows: BandRows,
         stage: St,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&St::Output),
@@ -538,12 +506,16 @@ impl<VS, FS> Pipeline<VS, FS> {
         let ks = idx.map(crate::math::small_rem::rem::<S>);
         if ks[0] == ks[1] || ks[1] == ks[2] || ks[0] == ks[2] {
             // Two vertices share a slot: one may evict the other mid-way.
-            self.triangle_sharing_slots(vertices, idx, cache, vp, clip, stage, stats, emit);
+            self.triangle_sharing_slots(vertices, idx, cache, vp, clip, rows, stage, stats, emit);
             return;
         }
         // Each vertex has a slot of its own for the whole triangle.
         for i in idx {
             cache.fill(i, &vertices[i], &self.vertex, &self.volume, stats);
+        }
+        if rows.rejects(|k| cache.band_side(ks[k], &rows)) {
+            stats.rejected += 1;
+            return;
         }
         let VertexCache { slots, windows } = cache;
         let s = ks.map(|k| &slots[k]);
@@ -565,6 +537,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         cache: &mut VertexCache<N, S>,
         vp: &Viewport,
         clip: &PixelRect,
+        rows: BandRows,
         stage: St,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&St::Output),
@@ -578,6 +551,10 @@ impl<VS, FS> Pipeline<VS, FS> {
             let s = cache.slot(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
             cv[k] = s.clip;
             codes[k] = s.outcode.0;
+        }
+        if rows.rejects_triangle(cv.each_ref().map(|v| &v.position)) {
+            stats.rejected += 1;
+            return;
         }
         let window = |k: usize, stats: &mut DrawStats| {
             let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
@@ -594,6 +571,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         input: [&VS::Input; 3],
         vp: &Viewport,
         clip: &PixelRect,
+        rows: BandRows,
         stage: St,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&St::Output),
@@ -604,18 +582,22 @@ impl<VS, FS> Pipeline<VS, FS> {
         let cv = [self.vertex.shade(input[0]), self.vertex.shade(input[1]), self.vertex.shade(input[2])];
         stats.vertices_shaded += 3;
         let cvr = [&cv[0], &cv[1], &cv[2]];
+        if rows.rejects_triangle(cv.each_ref().map(|v| &v.position)) {
+            stats.rejected += 1;
+            return;
+        }
         // Through the references: `cv.map` would copy the vertices.
         let codes = || cvr.map(|v| self.volume.outcode(v.position).0);
         let window = |k: usize, _: &mut DrawStats| self.window_vertex(vp, &cv[k % 3]);
         self.assemble(cvr, codes, Projected(window), vp, clip, stage, stats, emit);
     }
 
-    /// Band and trivial rejection, clipping when needed, projection and
-    /// setup of one triangle; `codes()` gives the vertices' outcodes (from a
-    /// cache, or computed only for a triangle the band test keeps: in a band
-    /// drawn by redrawing the scene most triangles lie outside it, and the
-    /// decision is the same in either order), `window(k)` projects vertex
-    /// `k` (possibly from a cache).
+    /// Trivial rejection, clipping when needed, projection and setup of one
+    /// triangle that the band test (by the caller) kept; `codes()` gives the
+    /// vertices' outcodes (from a cache, or computed only for a triangle the
+    /// band test keeps: in a band drawn by redrawing the scene most
+    /// triangles lie outside it, and the decision is the same in either
+    /// order), `window(k)` projects vertex `k` (possibly from a cache).
     #[allow(clippy::too_many_arguments)]
     fn assemble<const N: usize, St: SetupStage<N>>(
         &self,
@@ -630,10 +612,6 @@ impl<VS, FS> Pipeline<VS, FS> {
     ) where
         FS: FragmentShader<N>,
     {
-        if outside_band(cv, vp, clip) {
-            stats.rejected += 1;
-            return;
-        }
         let codes = codes();
         if codes[0] & codes[1] & codes[2] != 0 {
             stats.rejected += 1;
@@ -884,78 +862,7 @@ impl<VS, FS> Pipeline<VS, FS> {
 mod tests {
     use super::*;
     use crate::math::{DVec4, Fx64};
-    use crate::setup::{CullMode, FrontFace, TriangleSetup};
-
-    /// `outside_band` as first written: both sides tested at every vertex.
-    fn outside_band_reference(cv: [&ClipVertex<0>; 3], vp: &Viewport, clip: &PixelRect) -> bool {
-        let (top, bottom) = (vp.rect.y0(), vp.rect.y1());
-        if clip.y0() <= top && clip.y1() >= bottom {
-            return false;
-        }
-        let h = (bottom - top) as i64;
-        let below = h - 2 * (clip.y1() as i64 + 2 - top as i64);
-        let above = h - 2 * (clip.y0() as i64 - 2 - top as i64);
-        let (mut all_below, mut all_above) = (true, true);
-        for v in cv {
-            let (y, w) = (v.position.y.to_bits(), v.position.w.to_bits());
-            if w <= 0 || w >= 1 << 49 || y <= -(1 << 49) || y >= 1 << 49 {
-                return false;
-            }
-            all_below &= y * h < below * w;
-            all_above &= y * h > above * w;
-        }
-        all_below || all_above
-    }
-
-    /// A triangle the band test rejects has nothing in the band, whatever
-    /// its position, size, depth or sample extent; the test with its early
-    /// exits decides as the reference does.
-    #[test]
-    fn band_rejection_never_removes_covered_pixels() {
-        let vp = Viewport::new(PixelRect::new(0, 0, 96, 80).unwrap());
-        let mut s = 0x5eed_1234u32;
-        let mut rnd = |m: u32| {
-            s ^= s << 13;
-            s ^= s >> 17;
-            s ^= s << 5;
-            s % m
-        };
-        let (mut rejected, mut kept) = (0, 0);
-        for n in 0..20_000 {
-            let band = {
-                let y0 = rnd(78) as i32;
-                PixelRect::new(0, y0, 96, y0 + 1 + rnd(12) as i32).unwrap()
-            };
-            let w = ((rnd(3 << 16) as i64) + (1 << 14)) << 16;
-            // Rows (in 1/256 pixel) around the band, small and large triangles.
-            let spread = [1 << 8, 1 << 12, 1 << 16][n % 3];
-            let centre = (band.y0() as i64 - 12 + rnd(band.height() + 24) as i64) << 8;
-            let clip = |ndc: i64| Fx64::from_bits(((ndc as i128 * w as i128) >> 32) as i64);
-            let v: [ClipVertex<0>; 3] = core::array::from_fn(|_| {
-                let row = centre + rnd(spread) as i64 - spread as i64 / 2;
-                let x = (rnd(3 << 16) as i64 - (3 << 15)) << 16;
-                let y = ((80 * 256 - 2 * row) << 32) / (80 * 256);
-                ClipVertex::new(DVec4::new(clip(x), clip(y), Fx64::ZERO, Fx64::from_bits(w)), [])
-            });
-            let cv = [&v[0], &v[1], &v[2]];
-            let out = outside_band(cv, &vp, &band);
-            assert_eq!(out, outside_band_reference(cv, &vp, &band), "{v:?} {band:?}");
-            let wv = v.map(|c| vp.project(&c));
-            for extent in [SampleExtent::Centre, SampleExtent::Pixel] {
-                let t = TriangleSetup::with_extent(wv, [], CullMode::None, FrontFace::Ccw, &band, extent);
-                assert!(!(out && t.is_some()), "{v:?} {band:?}");
-            }
-            if out {
-                rejected += 1;
-            } else {
-                kept += 1;
-            }
-        }
-        assert!(rejected > 2000 && kept > 2000, "{rejected} {kept}");
-        // Not a band: never rejects.
-        let v = [ClipVertex::new(DVec4::new(Fx64::ZERO, Fx64::ONE * 3, Fx64::ZERO, Fx64::ONE), []); 3];
-        assert!(!outside_band([&v[0], &v[1], &v[2]], &vp, &vp.rect));
-    }
+    use crate::setup::{CullMode, FrontFace};
 
     /// The cached path, which rejects culled and degenerate triangles from
     /// the cache's positions before copying their vertices, draws the same

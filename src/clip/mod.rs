@@ -17,10 +17,12 @@
 //! edge saves work and changes no pixel: the rasterizer clips to the
 //! viewport and scissor exactly.
 
+mod band_rows;
 mod plane;
 mod polygon;
 mod segment;
 
+pub(crate) use band_rows::{BandRows, BandSide};
 pub use plane::{ClipPlane, ClipVolume, Outcode, GUARD_BAND, MAX_USER_PLANES, W_MIN};
 pub use polygon::{ClipPolygon, MAX_POLYGON_VERTICES};
 pub use segment::clip_segment;

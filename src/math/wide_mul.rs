@@ -197,6 +197,33 @@ pub(crate) const fn widening_mul_by_halves(a: i32, b: i32) -> i64 {
     (((hi as u64) << 32) | lo as u64) as i64
 }
 
+/// `y s` (wrapping) for a small factor, `|s| <= 2^15`. Where the core has
+/// no 32 x 32 -> 64-bit multiply (`fixel_no_long_multiply`) by
+/// [`mul_small_by_halves`] inline, three 32-bit products where
+/// `y.wrapping_mul(s)` would call the library's 64 x 64-bit multiply;
+/// elsewhere that product.
+#[inline(always)]
+#[must_use]
+pub(crate) const fn mul_small(y: i64, s: i32) -> i64 {
+    #[cfg(fixel_no_long_multiply)]
+    return mul_small_by_halves(y, s);
+    #[cfg(not(fixel_no_long_multiply))]
+    return y.wrapping_mul(s as i64);
+}
+
+/// `y s` modulo 2^64 from 32-bit products, for `|s| <= 2^15`: with
+/// `y = 2^32 y1 + 2^16 y01 + y00` (`y01`, `y00` the low word's 16-bit
+/// halves), `y s = 2^32 (y1 s) + 2^16 (y01 s) + y00 s`, and `|y01 s|`,
+/// `|y00 s| < 2^31` fit an `i32`.
+#[inline(always)]
+#[must_use]
+#[cfg_attr(not(any(fixel_no_long_multiply, test)), allow(dead_code))]
+pub(crate) const fn mul_small_by_halves(y: i64, s: i32) -> i64 {
+    let high = ((y >> 32) as i32).wrapping_mul(s) as i64;
+    let (y01, y00) = (((y as u32) >> 16) as i32, (y as u32 & 0xFFFF) as i32);
+    (high << 32).wrapping_add(((y01 * s) as i64) << 16).wrapping_add((y00 * s) as i64)
+}
+
 /// The reference: exact in `i128`.
 #[inline]
 pub(crate) fn dot4_shr16_i128(a: [i64; 4], b: [i32; 4]) -> i64 {
@@ -488,6 +515,28 @@ mod tests {
             let r = rng(&mut s);
             // Magnitudes of every bit length.
             check((r as i32) >> ((r >> 32) % 32), ((r >> 16) as i32) >> ((r >> 40) % 32));
+        }
+    }
+
+    #[test]
+    fn small_products_by_halves_equal_the_wrapping_product() {
+        let check = |y: i64, s: i32| {
+            assert_eq!(mul_small_by_halves(y, s), y.wrapping_mul(s as i64), "{y} * {s}");
+            assert_eq!(mul_small(y, s), y.wrapping_mul(s as i64), "{y} * {s}");
+        };
+        let ys =
+            [0, 1, -1, i64::MAX, i64::MIN, 1 << 49, -(1 << 49), (1 << 32) - 1, 1 << 32, 0xFFFF, 0x1_0000, -0x1_0000];
+        let ss = [0, 1, -1, 1 << 15, -(1 << 15), (1 << 15) - 1, -(1 << 15) + 1, 4096, -4100, 7];
+        for y in ys {
+            for s in ss {
+                check(y, s);
+            }
+        }
+        let mut x = 0x0BAD_CAFE_1234_5678u64;
+        for _ in 0..200_000 {
+            let r = rng(&mut x);
+            let s = ((rng(&mut x) as i32) >> 16).clamp(-(1 << 15), 1 << 15);
+            check((r as i64) >> (r % 64), s >> (r % 16));
         }
     }
 
