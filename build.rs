@@ -3,7 +3,10 @@
 //! ARMv6-M (Cortex-M0, M0+, M1) has no `SMULL`: there `a as i64 * b as i64`
 //! is a call of the library's 64 x 64-bit multiply, and
 //! `fixel_no_long_multiply` makes `math::wide_mul::widening_mul` form the
-//! same product from four 16 x 16-bit ones inline.
+//! same product from four 16 x 16-bit ones inline (and `mul_small` a
+//! product by a small factor from three). Without the high word of a
+//! product LLVM also divides by a constant through the library, so there
+//! `math::small_rem::rem` takes small remainders with one 32-bit multiply.
 
 fn main() {
     println!("cargo::rustc-check-cfg=cfg(fixel_no_long_multiply)");
