@@ -582,7 +582,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let cv = [self.vertex.shade(input[0]), self.vertex.shade(input[1]), self.vertex.shade(input[2])];
         stats.vertices_shaded += 3;
         let cvr = [&cv[0], &cv[1], &cv[2]];
-        if rows.rejects_triangle(cv.each_ref().map(|v| &v.position)) {
+        if rows.rejects_triangle(cvr.map(|v| &v.position)) {
             stats.rejected += 1;
             return;
         }
@@ -593,11 +593,11 @@ impl<VS, FS> Pipeline<VS, FS> {
     }
 
     /// Trivial rejection, clipping when needed, projection and setup of one
-    /// triangle that the band test (by the caller) kept; `codes()` gives the
-    /// vertices' outcodes (from a cache, or computed only for a triangle the
-    /// band test keeps: in a band drawn by redrawing the scene most
-    /// triangles lie outside it, and the decision is the same in either
-    /// order), `window(k)` projects vertex `k` (possibly from a cache).
+    /// triangle that the caller's band test kept; `codes()` gives the
+    /// vertices' outcodes (from a cache, or computed only now: in a band
+    /// drawn by redrawing the scene most triangles lie outside it, and the
+    /// decision is the same in either order), `window(k)` projects vertex
+    /// `k` (possibly from a cache).
     #[allow(clippy::too_many_arguments)]
     fn assemble<const N: usize, St: SetupStage<N>>(
         &self,
