@@ -143,7 +143,9 @@ impl ClipVolume {
             // axis, and the bits only for the others (measured: 79 -> 70
             // instructions a vertex on the M4, most of the rest saving
             // registers for the bits).
-            if builtin_inside(self.space, x, y, z, w) {
+            if (HIGH_WORDS_FIRST && builtin_inside_high_words(self.space, x, y, z, w))
+                || builtin_inside(self.space, x, y, z, w)
+            {
                 0
             } else {
                 builtin_outcode(self.space, x, y, z, w)
@@ -158,6 +160,42 @@ impl ClipVolume {
         }
         Outcode(code)
     }
+}
+
+/// Whether [`ClipVolume::outcode`] tries [`builtin_inside_high_words`]
+/// first: on 32-bit targets, where each 64-bit comparison of
+/// [`builtin_inside`] is a pair of word operations with a carry and the
+/// values compete for registers, and not on 64-bit ones, where it is one
+/// comparison.
+const HIGH_WORDS_FIRST: bool = cfg!(not(target_pointer_width = "64"));
+
+/// A sufficient condition for [`builtin_inside`] with the guard-band
+/// planes tested on the high words `h(v) = floor(v / 2^32)` of `x, y, w`
+/// alone (32-bit operations) and the depth planes exactly: `true` only
+/// when every built-in bit is clear (`false` decides nothing).
+///
+/// With `h(w) >= 1` (so `w >= 2^32`, above `W_MIN`) and `g = G h(w)`, `-g
+/// <= h(c) <= g - 1` gives `c >= h(c) 2^32 >= -g 2^32 >= -G w` and `c <
+/// (h(c) + 1) 2^32 <= g 2^32 <= G w`: `|c| <= G w`. For `|w| < 2^61` (the
+/// caller's range) `h(w) < 2^29`, so `2g < 2^32` and each range is one
+/// unsigned comparison. The guard band (`G = 2`) leaves every on-screen
+/// vertex with `w >= 1` a margin of at least `w` there, so it passes; the
+/// depth planes have no such margin (a vertex near the far plane has
+/// `h(z) = h(w)`), so they stay exact. Tested against [`builtin_outcode`].
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+fn builtin_inside_high_words(space: ClipSpace, x: i64, y: i64, z: i64, w: i64) -> bool {
+    let high = |v: i64| (v >> 32) as i32;
+    let hw = high(w);
+    // -a <= h(c) <= a - 1 exactly when h(c) + a lies in [0, 2a), for 1 <= a < 2^31.
+    let within = |c: i64, a: i32| (high(c).wrapping_add(a) as u32) < (a as u32).wrapping_mul(2);
+    let g = GUARD_BAND.wrapping_mul(hw);
+    let depth = match space {
+        ClipSpace::NegOneToOne => crate::math::fixed_point::within_magnitude(z, w),
+        ClipSpace::ZeroToOne => z as u64 <= w as u64,
+    };
+    // `&`, not `&&`: one branch for all of them.
+    (hw >= 1) & within(x, g) & within(y, g) & depth
 }
 
 /// Whether every built-in bit of [`ClipVolume::outcode`] is clear, for
@@ -216,7 +254,7 @@ mod tests {
             st
         };
         let w_min = (W_MIN.to_bits() as i64) << 16;
-        let mut inside = 0;
+        let (mut inside, mut high_words) = (0, 0);
         for k in 0..400_000u32 {
             // w of every size up to 2^61 (and the W_MIN edge), coordinates
             // near +-w and +-2w, anywhere, and at the extremes.
@@ -238,9 +276,43 @@ mod tests {
                 let fast = builtin_inside(space, x, y, z, w);
                 assert_eq!(fast, builtin_outcode(space, x, y, z, w) == 0, "{space:?} {x} {y} {z} {w}");
                 inside += usize::from(fast);
+                // The high-word test is sufficient, never wrong.
+                if builtin_inside_high_words(space, x, y, z, w) {
+                    assert!(fast, "high words: {space:?} {x} {y} {z} {w}");
+                    high_words += 1;
+                }
             }
         }
         assert!(inside > 10_000, "{inside}");
+        assert!(high_words > 1_000, "{high_words}");
+    }
+
+    /// The high-word test is decisive for on-screen vertices with `w >= 1`
+    /// (where it runs first on 32-bit targets): every one passes, up to
+    /// the depth planes themselves.
+    #[test]
+    fn high_words_pass_every_on_screen_vertex() {
+        let mut s = 0x0DDB_1A5E_5BAD_5EEDu64;
+        let mut rnd = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            s
+        };
+        for _ in 0..200_000 {
+            let w = (1i64 << 32) + (rnd() >> (4 + rnd() % 60)) as i64;
+            // |c| <= w in x and y, z anywhere in the depth range, its ends included.
+            let mut on_screen = |lo: i64| lo + (rnd() % ((w - lo) as u64 + 1)) as i64;
+            let (x, y) = (on_screen(-w), on_screen(-w));
+            for (space, z) in [(ClipSpace::NegOneToOne, on_screen(-w)), (ClipSpace::ZeroToOne, on_screen(0))] {
+                assert!(builtin_inside_high_words(space, x, y, z, w), "{space:?} {x} {y} {z} {w}");
+            }
+        }
+        // And exactly at the guard band's edges it leaves the decision to the exact test.
+        let w = 3i64 << 32;
+        assert!(!builtin_inside_high_words(ClipSpace::NegOneToOne, 2 * w, 0, 0, w));
+        assert!(builtin_inside(ClipSpace::NegOneToOne, 2 * w, 0, 0, w));
+        assert!(!builtin_inside_high_words(ClipSpace::NegOneToOne, 0, 0, 0, (1 << 32) - 1));
     }
 
     #[test]
