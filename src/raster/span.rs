@@ -239,9 +239,11 @@ impl Spans {
 
     /// Calls `f` for every span, top to bottom (the iterator's spans).
     #[inline(always)]
-    pub fn for_each_span(self, mut f: impl FnMut(Span)) {
+    pub fn for_each_span(mut self, mut f: impl FnMut(Span)) {
         // One call site of `f`: the span loop it holds is compiled once.
-        for span in self {
+        // Stepped in place: `for span in self` moved the walk into the
+        // loop's iterator, a `memcpy` call per triangle on x86-64.
+        for span in self.by_ref() {
             f(span);
         }
     }
