@@ -18,7 +18,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::triangle::{passes_rejections, FullSetup, SetupStage};
+use crate::setup::triangle::{passes_rejections, FullSetup, Passed, SetupStage};
 use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -626,18 +626,22 @@ impl<VS, FS> Pipeline<VS, FS> {
             // A triangle the setup would reject at once (most often a culled
             // one) copies none of its vertices out of a cache: the
             // rejections read only the positions.
+            // The signed area the rejections found (never 0 for a passing
+            // triangle), or 0 where they have not run yet.
+            let mut area2 = 0;
             if let Some(p) = window.positions() {
-                if !passes_rejections(p, self.state.cull, self.state.front_face) {
+                let Some(passed) = passes_rejections(p, self.state.cull, self.state.front_face) else {
                     stats.triangles_set_up += 1;
                     return;
-                }
+                };
+                area2 = passed.area2();
             }
             let wv = [window.vertex(0, stats), window.vertex(1, stats), window.vertex(2, stats)];
             // The provoking vertex's prepared varyings: projection passes
             // varyings through unchanged, so they are `prepare` of its
             // clip varyings, already computed.
             let flat = wv[provoking].varyings;
-            self.setup(wv, flat, clip, stage, stats, emit);
+            self.setup(wv, flat, area2, clip, stage, stats, emit);
             return;
         }
         let flat = self.fragment.prepare(cv[provoking].varyings);
@@ -652,7 +656,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut prev = self.window_vertex(vp, &pv[1]);
         for v in &pv[2..] {
             let next = self.window_vertex(vp, v);
-            self.setup([first, prev, next], flat, clip, stage, stats, emit);
+            self.setup([first, prev, next], flat, 0, clip, stage, stats, emit);
             prev = next;
         }
     }
@@ -667,19 +671,28 @@ impl<VS, FS> Pipeline<VS, FS> {
         raster::prepared(&self.fragment, vp.project(v))
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn setup<const N: usize, St: SetupStage<N>>(
         &self,
         mut wv: [WindowVertex<N>; 3],
         flat: [Fx; N],
+        area2: i64,
         clip: &PixelRect,
         stage: St,
         stats: &mut DrawStats,
         emit: &mut impl FnMut(&St::Output),
     ) {
         stats.triangles_set_up += 1;
+        // The offset moves depths only: the rejections of the positions stand.
         self.state.polygon_offset.offset_triangle(&mut wv);
+        let set_up = if area2 != 0 {
+            // Passed already (`area2` is that test's): only the facing again.
+            stage.run_passed(wv, flat, Passed::of(area2, self.state.front_face), clip)
+        } else {
+            stage.run(wv, flat, self.state.cull, self.state.front_face, clip)
+        };
         // By reference: moving the setup out of the option copied it.
-        if let Some(t) = &stage.run(wv, flat, self.state.cull, self.state.front_face, clip) {
+        if let Some(t) = &set_up {
             stats.triangles_rasterized += 1;
             emit(t);
         }

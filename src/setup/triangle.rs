@@ -243,6 +243,7 @@ pub(crate) trait SetupStage<const N: usize>: Copy {
     type Output;
     /// The triangle `v` (provoking varyings `flat`) for the pixels of
     /// `clip`, or `None` when it is skipped.
+    #[inline(always)]
     fn run(
         self,
         v: [WindowVertex<N>; 3],
@@ -250,7 +251,48 @@ pub(crate) trait SetupStage<const N: usize>: Copy {
         cull: CullMode,
         front_face: FrontFace,
         clip: &PixelRect,
+    ) -> Option<Self::Output> {
+        let passed = rejections_at(positions(&v), cull, front_face)?;
+        self.run_passed(v, flat, passed, clip)
+    }
+    /// [`run`](Self::run) for a triangle whose rejections `passed` gave
+    /// (its positions' [`rejections`]).
+    fn run_passed(
+        self,
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        passed: Passed,
+        clip: &PixelRect,
     ) -> Option<Self::Output>;
+}
+
+/// What a triangle that passed the setup's first tests keeps of them: its
+/// non-zero signed area and its facing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Passed {
+    area2: i64,
+    front_facing: bool,
+}
+
+impl Passed {
+    /// The result for a triangle of signed area `area2` that passed (for
+    /// facing `front_face`).
+    #[inline(always)]
+    pub(crate) fn of(area2: i64, front_face: FrontFace) -> Self {
+        Self { area2, front_facing: front_face.is_front(area2) }
+    }
+
+    /// The signed area: never 0.
+    #[inline(always)]
+    pub(crate) fn area2(&self) -> i64 {
+        self.area2
+    }
+}
+
+/// The window positions of `v`.
+#[inline(always)]
+fn positions<const N: usize>(v: &[WindowVertex<N>; 3]) -> [(i32, i32); 3] {
+    [(v[0].x, v[0].y), (v[1].x, v[1].y), (v[2].x, v[2].y)]
 }
 
 /// [`SetupStage`] to the full [`TriangleSetup`], for samples within the
@@ -261,15 +303,8 @@ pub(crate) struct FullSetup(pub SampleExtent);
 impl<const N: usize> SetupStage<N> for FullSetup {
     type Output = TriangleSetup<N>;
     #[inline(always)]
-    fn run(
-        self,
-        v: [WindowVertex<N>; 3],
-        flat: [Fx; N],
-        cull: CullMode,
-        front_face: FrontFace,
-        clip: &PixelRect,
-    ) -> Option<TriangleSetup<N>> {
-        TriangleSetup::with_extent(v, flat, cull, front_face, clip, self.0)
+    fn run_passed(self, v: [WindowVertex<N>; 3], flat: [Fx; N], p: Passed, clip: &PixelRect) -> Option<Self::Output> {
+        TriangleSetup::accepted(&v, flat, p.area2, p.front_facing, clip, self.0)
     }
 }
 
@@ -281,15 +316,8 @@ pub(crate) struct OrientOnly(pub SampleExtent);
 impl<const N: usize> SetupStage<N> for OrientOnly {
     type Output = OrientedTriangle<N>;
     #[inline(always)]
-    fn run(
-        self,
-        v: [WindowVertex<N>; 3],
-        flat: [Fx; N],
-        cull: CullMode,
-        front_face: FrontFace,
-        clip: &PixelRect,
-    ) -> Option<OrientedTriangle<N>> {
-        TriangleSetup::oriented(v, flat, cull, front_face, clip, self.0)
+    fn run_passed(self, v: [WindowVertex<N>; 3], flat: [Fx; N], p: Passed, clip: &PixelRect) -> Option<Self::Output> {
+        TriangleSetup::oriented_passed(v, flat, p, clip, self.0)
     }
 }
 
@@ -352,14 +380,15 @@ impl<const N: usize> TriangleSetup<N> {
     ) -> Option<Self> {
         // The rejections first, inline in the caller: a culled triangle
         // (half of a closed mesh) costs no call and no copy of its vertices.
-        let (area2, front_facing) = Self::rejections(&v, cull, front_face)?;
-        Self::accepted(v, flat, area2, front_facing, clip, extent)
+        let Passed { area2, front_facing } = rejections_at(positions(&v), cull, front_face)?;
+        Self::accepted(&v, flat, area2, front_facing, clip, extent)
     }
 
     /// The triangle [`with_extent`](Self::with_extent) would set up, up to
     /// its pixel box only (no edge functions or barycentrics): what a
     /// display list stores. `None` exactly when `with_extent` is `None`.
-    #[inline]
+    /// (The pipeline takes it as [`OrientOnly`]; the tests by name.)
+    #[cfg(test)]
     pub(crate) fn oriented(
         v: [WindowVertex<N>; 3],
         flat: [Fx; N],
@@ -368,23 +397,30 @@ impl<const N: usize> TriangleSetup<N> {
         clip: &PixelRect,
         extent: SampleExtent,
     ) -> Option<OrientedTriangle<N>> {
-        let (area2, front_facing) = Self::rejections(&v, cull, front_face)?;
-        let OrientedParts { vertices, bbox, .. } = Self::oriented_parts(v, area2, clip, extent)?;
-        Some(OrientedTriangle { vertices, flat, front_facing, extent, bbox })
+        let passed = rejections_at(positions(&v), cull, front_face)?;
+        Self::oriented_passed(v, flat, passed, clip, extent)
     }
 
-    /// The signed area and facing of `v`, or `None` when a coordinate is out
-    /// of range, the area is zero or `cull` removes it.
+    /// [`oriented`](Self::oriented) after the rejections, which `passed`
+    /// gave.
     #[inline(always)]
-    fn rejections(v: &[WindowVertex<N>; 3], cull: CullMode, front_face: FrontFace) -> Option<(i64, bool)> {
-        rejections_at([(v[0].x, v[0].y), (v[1].x, v[1].y), (v[2].x, v[2].y)], cull, front_face)
+    fn oriented_passed(
+        v: [WindowVertex<N>; 3],
+        flat: [Fx; N],
+        passed: Passed,
+        clip: &PixelRect,
+        extent: SampleExtent,
+    ) -> Option<OrientedTriangle<N>> {
+        let Passed { area2, front_facing } = passed;
+        let OrientedParts { vertices, bbox, .. } = Self::oriented_parts(&v, area2, clip, extent)?;
+        Some(OrientedTriangle { vertices, flat, front_facing, extent, bbox })
     }
 
     /// [`with_extent`](Self::with_extent) after the rejections: `area2` is
     /// the non-zero signed area of `v`, every vertex within range.
     #[inline(never)]
-    fn accepted(
-        v: [WindowVertex<N>; 3],
+    pub(crate) fn accepted(
+        v: &[WindowVertex<N>; 3],
         flat: [Fx; N],
         area2: i64,
         front_facing: bool,
@@ -422,12 +458,12 @@ impl<const N: usize> TriangleSetup<N> {
     /// the unclipped box's first pixel; `None` when the box is empty.
     #[inline(always)]
     fn oriented_parts(
-        v: [WindowVertex<N>; 3],
+        v: &[WindowVertex<N>; 3],
         area2: i64,
         clip: &PixelRect,
         extent: SampleExtent,
     ) -> Option<OrientedParts<N>> {
-        let (mut vertices, area2) = if area2 > 0 { (v, area2) } else { ([v[0], v[2], v[1]], -area2) };
+        let (mut vertices, area2) = if area2 > 0 { (*v, area2) } else { ([v[0], v[2], v[1]], -area2) };
         // Keep interpolated depth inside [0, 2^32) without per-pixel clamps
         // (see raster::interpolate).
         for p in &mut vertices {
@@ -586,21 +622,22 @@ impl<const N: usize> TriangleSetup<N> {
     }
 }
 
-/// Whether a triangle with window positions `p` survives the setup's
-/// first tests: `false` exactly when [`TriangleSetup::new`] (or any setup
+/// What a triangle with window positions `p` keeps of the setup's first
+/// tests, or `None` exactly when [`TriangleSetup::new`] (or any setup
 /// stage) rejects it before its pixel box (a coordinate out of range, zero
 /// area, culled). The pipeline asks this of a cached triangle before
-/// copying its vertices out of the cache.
+/// copying its vertices out of the cache, and hands the answer on to
+/// [`SetupStage::run_passed`].
 #[inline(always)]
-pub(crate) fn passes_rejections(p: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> bool {
-    rejections_at(p, cull, front_face).is_some()
+pub(crate) fn passes_rejections(p: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<Passed> {
+    rejections_at(p, cull, front_face)
 }
 
 /// The signed area and facing of a triangle with window positions `v`, or
 /// `None` when a coordinate is out of range, the area is zero or `cull`
 /// removes it.
 #[inline(always)]
-fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<(i64, bool)> {
+fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<Passed> {
     let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
     // -limit < c < limit exactly when c + limit - 1 lies in
     // [0, 2 limit - 2]: one unsigned compare per coordinate (a wrapped
@@ -622,7 +659,7 @@ fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> O
     if cull.culls(front_facing) {
         return None;
     }
-    Some((area2, front_facing))
+    Some(Passed { area2, front_facing })
 }
 
 #[cfg(test)]
@@ -675,8 +712,9 @@ mod tests {
                         let d = |k: usize| (v[k].x as i64 - v[0].x as i64, v[k].y as i64 - v[0].y as i64);
                         d(1).0 * d(2).1 - d(2).0 * d(1).1
                     };
-                    let r = TriangleSetup::<0>::rejections(&v, CullMode::None, FrontFace::Ccw);
-                    let expected = (inside && area(&v) != 0).then(|| (area(&v), FrontFace::Ccw.is_front(area(&v))));
+                    let r = rejections_at(positions(&v), CullMode::None, FrontFace::Ccw);
+                    let expected = (inside && area(&v) != 0)
+                        .then(|| Passed { area2: area(&v), front_facing: FrontFace::Ccw.is_front(area(&v)) });
                     assert_eq!(r, expected, "vertex {k} axis {axis} at {c}");
                 }
             }
@@ -792,7 +830,7 @@ mod tests {
                         CullMode::Front => front,
                     };
                     assert_eq!((face.is_front(area2), cull.culls(front)), (front, culled), "{cull:?} {face:?}");
-                    let expect = if culled { None } else { Some((area2, front)) };
+                    let expect = if culled { None } else { Some(Passed { area2, front_facing: front }) };
                     assert_eq!(rejections_at(p, cull, face), expect, "{p:?} {cull:?} {face:?}");
                 }
             }
