@@ -18,7 +18,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::triangle::{passes_rejections, FullSetup, Passed, SetupStage};
+use crate::setup::triangle::{rejections_at, FullSetup, Passed, SetupStage};
 use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -630,7 +630,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             // triangle), or 0 where they have not run yet.
             let mut area2 = 0;
             if let Some(p) = window.positions() {
-                let Some(passed) = passes_rejections(p, self.state.cull, self.state.front_face) else {
+                let Some(passed) = rejections_at(p, self.state.cull, self.state.front_face) else {
                     stats.triangles_set_up += 1;
                     return;
                 };

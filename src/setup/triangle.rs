@@ -255,8 +255,8 @@ pub(crate) trait SetupStage<const N: usize>: Copy {
         let passed = rejections_at(positions(&v), cull, front_face)?;
         self.run_passed(v, flat, passed, clip)
     }
-    /// [`run`](Self::run) for a triangle whose rejections `passed` gave
-    /// (its positions' [`rejections`]).
+    /// [`run`](Self::run) for a triangle whose rejections gave `passed`
+    /// ([`rejections_at`] of its positions).
     fn run_passed(
         self,
         v: [WindowVertex<N>; 3],
@@ -401,8 +401,8 @@ impl<const N: usize> TriangleSetup<N> {
         Self::oriented_passed(v, flat, passed, clip, extent)
     }
 
-    /// [`oriented`](Self::oriented) after the rejections, which `passed`
-    /// gave.
+    /// The [`OrientedTriangle`] of `v` (what [`OrientOnly`] stores) after
+    /// the rejections, which gave `passed`.
     #[inline(always)]
     fn oriented_passed(
         v: [WindowVertex<N>; 3],
@@ -622,22 +622,14 @@ impl<const N: usize> TriangleSetup<N> {
     }
 }
 
-/// What a triangle with window positions `p` keeps of the setup's first
-/// tests, or `None` exactly when [`TriangleSetup::new`] (or any setup
-/// stage) rejects it before its pixel box (a coordinate out of range, zero
-/// area, culled). The pipeline asks this of a cached triangle before
-/// copying its vertices out of the cache, and hands the answer on to
-/// [`SetupStage::run_passed`].
+/// What a triangle with window positions `v` keeps of the setup's first
+/// tests (its signed area and facing), or `None` exactly when
+/// [`TriangleSetup::new`] (or any setup stage) rejects it before its pixel
+/// box: a coordinate out of range, zero area, or `cull` removes it. The
+/// pipeline asks this of a cached triangle before copying its vertices out
+/// of the cache, and hands the answer on to [`SetupStage::run_passed`].
 #[inline(always)]
-pub(crate) fn passes_rejections(p: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<Passed> {
-    rejections_at(p, cull, front_face)
-}
-
-/// The signed area and facing of a triangle with window positions `v`, or
-/// `None` when a coordinate is out of range, the area is zero or `cull`
-/// removes it.
-#[inline(always)]
-fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<Passed> {
+pub(crate) fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<Passed> {
     let limit = MAX_WINDOW_COORD << SUBPIXEL_BITS;
     // -limit < c < limit exactly when c + limit - 1 lies in
     // [0, 2 limit - 2]: one unsigned compare per coordinate (a wrapped
