@@ -224,10 +224,19 @@ pub(crate) struct OrientedTriangle<const N: usize> {
     pub bbox: PixelRect,
 }
 
-/// What setup knows of a triangle after orienting it: its vertices in
-/// order, positive area, pixel box in the clip and unclipped first pixel.
-struct OrientedParts<const N: usize> {
-    vertices: [WindowVertex<N>; 3],
+/// Keeps a vertex depth inside the interpolation's margin, so interpolated
+/// depth stays in `[0, 2^32)` without per-pixel clamps (see
+/// raster::interpolate).
+#[inline(always)]
+fn clamp_depth<const N: usize>(p: &mut WindowVertex<N>) {
+    p.depth.0 = p.depth.0.clamp(DEPTH_MARGIN, u32::MAX - DEPTH_MARGIN);
+}
+
+/// What setup knows of a triangle after orienting it: the order of its
+/// vertices, positive area, pixel box in the clip and unclipped first pixel.
+struct OrientedParts {
+    /// The vertices in positive order, as indices into the given three.
+    order: [usize; 3],
     area2: i64,
     bbox: PixelRect,
     origin: (i32, i32),
@@ -412,7 +421,12 @@ impl<const N: usize> TriangleSetup<N> {
         extent: SampleExtent,
     ) -> Option<OrientedTriangle<N>> {
         let Passed { area2, front_facing } = passed;
-        let OrientedParts { vertices, bbox, .. } = Self::oriented_parts(&v, area2, clip, extent)?;
+        let OrientedParts { order, bbox, .. } = Self::oriented_parts(&v, area2, clip, extent)?;
+        // Chosen as whole arrays: `v` is a value here, and copied by index
+        // (`ordered`) it went through a `memcpy` call per triangle (the M4's
+        // display-list recording pass +6 %).
+        let mut vertices = if order[1] == 1 { v } else { [v[0], v[2], v[1]] };
+        vertices.iter_mut().for_each(clamp_depth);
         Some(OrientedTriangle { vertices, flat, front_facing, extent, bbox })
     }
 
@@ -427,9 +441,9 @@ impl<const N: usize> TriangleSetup<N> {
         clip: &PixelRect,
         extent: SampleExtent,
     ) -> Option<Self> {
-        let OrientedParts { vertices, area2, bbox, origin: (i0, j0), vertex_extent } =
+        let OrientedParts { order, area2, bbox, origin: (i0, j0), vertex_extent } =
             Self::oriented_parts(v, area2, clip, extent)?;
-        let pos = |k: usize| (vertices[k].x, vertices[k].y);
+        let pos = |k: usize| (v[order[k]].x, v[order[k]].y);
         // Every vertex within +-2^22 (the rejections).
         let edge = EdgeFunction::new_in_range;
         let edges = [edge(pos(1), pos(2)), edge(pos(2), pos(0)), edge(pos(0), pos(1))];
@@ -450,31 +464,31 @@ impl<const N: usize> TriangleSetup<N> {
         };
         // At most 64: a byte, in the padding beside the flags.
         let step_bits = bary.step_bits() as u8;
+        // Copied once, last, straight into the result: chosen as whole
+        // arrays first (`*v` or `[v[0], v[2], v[1]]`), the vertices were
+        // scalarised field by field and spilled (M4: about 170
+        // instructions per triangle).
+        let vertices = Self::ordered(v, order);
         Some(Self { vertices, edges, area2, bary, bbox, front_facing, extent, step_bits, vertex_extent, flat })
     }
 
-    /// `v` ordered to a positive area with depths kept inside the
-    /// interpolation's margin, that area, the pixel box inside `clip` and
-    /// the unclipped box's first pixel; `None` when the box is empty.
+    /// The order of `v` to a positive area, that area, the pixel box inside
+    /// `clip` and the unclipped box's first pixel; `None` when the box is
+    /// empty.
     #[inline(always)]
     fn oriented_parts(
         v: &[WindowVertex<N>; 3],
         area2: i64,
         clip: &PixelRect,
         extent: SampleExtent,
-    ) -> Option<OrientedParts<N>> {
-        let (mut vertices, area2) = if area2 > 0 { (*v, area2) } else { ([v[0], v[2], v[1]], -area2) };
-        // Keep interpolated depth inside [0, 2^32) without per-pixel clamps
-        // (see raster::interpolate).
-        for p in &mut vertices {
-            p.depth.0 = p.depth.0.clamp(DEPTH_MARGIN, u32::MAX - DEPTH_MARGIN);
-        }
+    ) -> Option<OrientedParts> {
+        let (order, area2) = if area2 > 0 { ([0, 1, 2], area2) } else { ([0, 2, 1], -area2) };
 
         // Pixel (i, j) is a candidate when its centre lies inside the
         // vertices' bounding box: 256 i + 128 in [x_min, x_max]; for the
         // whole pixel, when [256 i, 256 i + 256) meets [x_min, x_max].
         let (mut xmin, mut xmax, mut ymin, mut ymax) = (i32::MAX, i32::MIN, i32::MAX, i32::MIN);
-        for p in &vertices {
+        for p in v {
             xmin = xmin.min(p.x);
             xmax = xmax.max(p.x);
             ymin = ymin.min(p.y);
@@ -498,7 +512,17 @@ impl<const N: usize> TriangleSetup<N> {
         // Vertices within +-2^22: the extent fits an i32.
         let e = (xmax - xmin).max(ymax - ymin);
         let vertex_extent = ((e + SUBPIXEL_ONE - 1) >> SUBPIXEL_BITS).min(u8::MAX as i32) as u8;
-        Some(OrientedParts { vertices, area2, bbox, origin: (i0, j0), vertex_extent })
+        Some(OrientedParts { order, area2, bbox, origin: (i0, j0), vertex_extent })
+    }
+
+    /// `v` in `order`, depths clamped ([`clamp_depth`]).
+    #[inline(always)]
+    fn ordered(v: &[WindowVertex<N>; 3], order: [usize; 3]) -> [WindowVertex<N>; 3] {
+        order.map(|k| {
+            let mut p = v[k];
+            clamp_depth(&mut p);
+            p
+        })
     }
 
     /// The barycentrics at arbitrary sub-pixel positions (one reciprocal
