@@ -12,7 +12,7 @@
 //! ```
 //!
 //! or a plain power `c^(1 / gamma)`. The tables are built in integers
-//! ([`pow_q32`](crate::math::exp::pow_q32), error below 2^-26) by `const
+//! ([`pow_q32`], error below 2^-26) by `const
 //! fn`, so [`GammaTable::SRGB`] is computed at compile time and lives in
 //! flash; every entry equals the correctly rounded value (test
 //! `tables_match_the_exact_curves`).

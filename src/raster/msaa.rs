@@ -139,7 +139,7 @@ struct EdgeSteps<const S: usize> {
 /// For sample `k` at `(dx, dy)` from the centre, row `j`, and an edge with
 /// `A != 0`, pixel `x0 + i` is inside the edge's half-plane when
 /// `256 A i + K >= 0` with `K = A (128 + dx) + B (256 j + 128 + dy) + C +
-/// bias + 256 A x0` — the centre test of [`Spans`] for the moved triangle.
+/// bias + 256 A x0` — the centre test of [`Spans`](super::span::Spans) for the moved triangle.
 /// A left edge (`A > 0`) bounds the span by `i >= -floor(K / 256|A|)`, a
 /// right edge by `i <= floor(K / 256|A|)`; a horizontal edge keeps or drops
 /// the whole row. From one row to the next `K` grows by `256 B` for every

@@ -46,7 +46,7 @@ pub struct BuildReport {
 /// Every facet is welded by `mode`; triangles whose corners weld together
 /// are dropped (and counted). If `smooth_normals` is set, vertex normals
 /// are then recomputed from the geometry
-/// ([`vertex_normals`](crate::geometry::normals::vertex_normals)). The first
+/// ([`vertex_normals`]). The first
 /// error of the stream, or a caller buffer that is too small, is returned
 /// and no mesh is: never a partial mesh.
 pub fn build_mesh<'m, I: VertexIndex>(

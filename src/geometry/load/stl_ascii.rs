@@ -13,7 +13,7 @@
 //!
 //! Several `solid ... endsolid` blocks may follow each other; after the last
 //! only whitespace may follow. Numbers are read by
-//! [`parse_decimal`](super::number::parse_decimal) (exponent notation such as
+//! [`parse_decimal`] (exponent notation such as
 //! `0.167500E+02` included) and rounded exactly to [`Fx`](crate::math::Fx).
 
 use super::error::ParseError;

@@ -4,7 +4,7 @@
 //! facet 50 bytes: normal, three vertices (12 IEEE 754 `f32`s) and a `u16`
 //! attribute word (ignored). The file length must be exactly
 //! `84 + 50 * count`; floats are converted bit-exactly by
-//! [`fx_from_f32_bits`](super::number::fx_from_f32_bits).
+//! [`fx_from_f32_bits`].
 
 use super::error::ParseError;
 use super::facet::Facet;

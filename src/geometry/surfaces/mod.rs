@@ -4,7 +4,7 @@
 //! - [`BezierPatch`]: the bicubic Bezier patch (the teapot's);
 //! - [`CoonsPatch`]: the surface between four boundary curves, and
 //!   [`PointGrid`], which builds one per cell of a terrain grid;
-//! - [`polygonise`]: any patch to a triangle mesh at a chosen resolution,
+//! - [`fn@polygonise`]: any patch to a triangle mesh at a chosen resolution,
 //!   with vertex normals for Gouraud or Phong shading.
 
 mod bezier_patch;
