@@ -4,7 +4,7 @@
 use super::mat4::Mat4;
 use super::vec::{Vec3, Vec4};
 use super::wide::{narrow, DVec4, Fx64};
-use super::wide_mul::{entries_narrow, mat_vec_shr16_narrow};
+use super::wide_mul::{entries_narrow, mat_vec_shr16_narrow, split_rows, SplitRows};
 use super::Fx;
 
 /// A matrix with the range of its entries checked once, for transforming
@@ -15,10 +15,12 @@ use super::Fx;
 /// call, because the fast 32x32-bit multiply-accumulate form is exact only
 /// for entries below 2^30 in magnitude (any ordinary transform) and for
 /// coordinates up to 16384; a `PreparedMat4` checks the entries when it is
-/// made and only the vector per call (measured on the Cortex-M4: about
-/// 170 instructions fewer per vertex of the lit benchmark sphere, which
-/// applies two matrices). Other matrices and coordinates take the exact
-/// general path, as with `Mat4`. On 64-bit hosts the two are the same code.
+/// made and only the vector per call, and it keeps each entry split into
+/// the two signed words the multiply-accumulates take (measured on the
+/// Cortex-M4: about 170 and 23 instructions fewer per vertex of the lit
+/// benchmark sphere, which applies two matrices). Other matrices and
+/// coordinates take the exact general path, as with `Mat4`. On 64-bit hosts
+/// the two are the same code.
 ///
 /// ```
 /// use fixel::math::{Mat4, PreparedMat4, Vec4, fx};
@@ -31,18 +33,21 @@ use super::Fx;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PreparedMat4 {
     m: Mat4,
+    /// The entries split for the 32-bit products (derived from `m`; unused
+    /// on 64-bit targets, whose products are `i128`).
+    split: SplitRows,
     /// Every entry's integer part is in [-2^30, 2^30).
     narrow: bool,
 }
 
 impl PreparedMat4 {
     /// The identity, prepared.
-    pub const IDENTITY: Self = Self { m: Mat4::IDENTITY, narrow: true };
+    pub const IDENTITY: Self = Self { m: Mat4::IDENTITY, split: split_rows(&Mat4::IDENTITY), narrow: true };
 
     /// Prepares `m`.
     #[must_use]
     pub fn new(m: Mat4) -> Self {
-        Self { m, narrow: entries_narrow(&m) }
+        Self { m, split: split_rows(&m), narrow: entries_narrow(&m) }
     }
 
     /// The matrix.
@@ -56,7 +61,7 @@ impl PreparedMat4 {
     #[must_use]
     pub fn mul_vec4(&self, v: Vec4) -> DVec4 {
         let [x, y, z, w] =
-            mat_vec_shr16_narrow(&self.m, self.narrow, v.to_array().map(Fx::to_bits)).map(Fx64::from_bits);
+            mat_vec_shr16_narrow(&self.m, &self.split, self.narrow, v.to_array().map(Fx::to_bits)).map(Fx64::from_bits);
         DVec4::new(x, y, z, w)
     }
 
@@ -82,7 +87,7 @@ impl PreparedMat4 {
     #[must_use]
     pub fn transform_vector(&self, v: Vec3) -> Vec3 {
         let b = v.to_direction().to_array().map(Fx::to_bits);
-        let [x, y, z] = mat_vec_shr16_narrow(&self.m, self.narrow, b).map(|c| narrow(Fx64::from_bits(c)));
+        let [x, y, z] = mat_vec_shr16_narrow(&self.m, &self.split, self.narrow, b).map(|c| narrow(Fx64::from_bits(c)));
         Vec3::new(x, y, z)
     }
 }

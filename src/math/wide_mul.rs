@@ -76,30 +76,69 @@ pub(crate) fn entries_narrow(m: &Mat4) -> bool {
     out_of_range >> 31 == 0
 }
 
-/// [`mat_vec_shr16`] for a matrix whose entries are known to be narrow
-/// ([`entries_narrow`]): on 32-bit targets only `b` is checked per call.
+/// A matrix's rows with every entry in [`split_entry`]'s form: what a
+/// [`PreparedMat4`](super::PreparedMat4) keeps for its products on 32-bit
+/// targets.
+pub(crate) type SplitRows = [[i64; 4]; 4];
+
+/// `a = 2^32 hi + lo` as `2^32 ah + al`, with `al` the low word read as
+/// signed (in [-2^31, 2^31)) and `ah = hi + [lo >= 2^31]` (wrapping), in
+/// one `i64` whose high word is `ah` and low word `al`: the two factors of
+/// [`dot4_split_shr16`]. Equal to `a` but for that high word.
 #[inline(always)]
 #[must_use]
-pub(crate) fn mat_vec_shr16_narrow<const R: usize>(m: &Mat4, narrow: bool, b: [i32; 4]) -> [i64; R] {
+pub(crate) const fn split_entry(a: i64) -> i64 {
+    a.wrapping_add((((a as u32) >> 31) as i64) << 32)
+}
+
+/// The rows of `m` in [`split_entry`]'s form.
+#[must_use]
+pub(crate) const fn split_rows(m: &Mat4) -> SplitRows {
+    let mut rows = [[0i64; 4]; 4];
+    let mut i = 0;
+    while i < 4 {
+        let mut k = 0;
+        while k < 4 {
+            rows[i][k] = split_entry(m.get(i, k).to_bits());
+            k += 1;
+        }
+        i += 1;
+    }
+    rows
+}
+
+/// [`mat_vec_shr16`] for a matrix whose entries are known to be narrow
+/// ([`entries_narrow`]), with its rows `split` ([`split_rows`]): on 32-bit
+/// targets only `b` is checked per call, and the rows' entries are taken
+/// already split.
+#[inline(always)]
+#[must_use]
+pub(crate) fn mat_vec_shr16_narrow<const R: usize>(m: &Mat4, split: &SplitRows, narrow: bool, b: [i32; 4]) -> [i64; R] {
     #[cfg(target_pointer_width = "64")]
     {
-        let _ = narrow;
+        let _ = (split, narrow);
         mat_vec_shr16_i128(m, b)
     }
     #[cfg(not(target_pointer_width = "64"))]
     {
-        mat_vec_shr16_narrow_smlal(m, narrow, b)
+        mat_vec_shr16_narrow_smlal(m, split, narrow, b)
     }
 }
 
 /// [`mat_vec_shr16_narrow`] on 32-bit targets: the rows of
-/// [`dot4_shr16_smlal`] without their matrix checks when `narrow`, else
-/// [`mat_vec_shr16_smlal`]. Without the checks in the rows the M4 spends
-/// about 170 instructions fewer per vertex of the lit sphere (two
-/// transforms).
+/// [`dot4_split_shr16`] from the split entries without their matrix checks
+/// when `narrow`, else [`mat_vec_shr16_smlal`]. Without the checks in the
+/// rows the M4 spends about 170 instructions fewer per vertex of the lit
+/// sphere (two transforms), and with the entries split once, not per
+/// product, 23 fewer.
 #[inline(always)]
 #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
-pub(crate) fn mat_vec_shr16_narrow_smlal<const R: usize>(m: &Mat4, narrow: bool, b: [i32; 4]) -> [i64; R] {
+pub(crate) fn mat_vec_shr16_narrow_smlal<const R: usize>(
+    m: &Mat4,
+    split: &SplitRows,
+    narrow: bool,
+    b: [i32; 4],
+) -> [i64; R] {
     let mut out_of_range = 0u32;
     for bk in b {
         out_of_range |= bk.wrapping_add((1 << 30) - 1) as u32;
@@ -107,7 +146,7 @@ pub(crate) fn mat_vec_shr16_narrow_smlal<const R: usize>(m: &Mat4, narrow: bool,
     if !narrow || out_of_range >> 31 != 0 {
         return mat_vec_shr16_smlal(m, b);
     }
-    core::array::from_fn(|i| dot4_shr16_smlal(row_bits(m, i), b).0)
+    core::array::from_fn(|i| dot4_split_shr16(split[i], b))
 }
 
 /// [`mat_vec_shr16`] by [`dot4_shr16_halves`], for inputs outside the range
@@ -137,31 +176,41 @@ fn mat_vec_shr16_halves<const R: usize>(m: &Mat4, b: [i32; 4]) -> [i64; R] {
 #[inline(always)]
 #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
 pub(crate) fn dot4_shr16_smlal(a: [i64; 4], b: [i32; 4]) -> (i64, u32) {
+    let mut out_of_range = 0u32;
+    for ak in a {
+        out_of_range |= ((ak >> 32) as i32).wrapping_add(1 << 30) as u32;
+    }
+    (dot4_split_shr16(a.map(split_entry), b), out_of_range)
+}
+
+/// [`dot4_shr16_smlal`]'s value for entries already in [`split_entry`]'s
+/// form, `s[k] = 2^32 ah + al`: `high = sum ah b` and `low = sum al b`,
+/// each product one 32x32->64-bit multiply-accumulate. Exact for entries
+/// whose integer part lies in [-2^30, 2^30) and `b` in
+/// [-2^30 + 1, 2^30], as there.
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+pub(crate) fn dot4_split_shr16(s: [i64; 4], b: [i32; 4]) -> i64 {
     let mut high = 0i64;
     let mut low = 0i64;
-    let mut out_of_range = 0u32;
     for k in 0..4 {
-        let hi = (a[k] >> 32) as i32;
-        let lo = a[k] as u32;
-        out_of_range |= hi.wrapping_add(1 << 30) as u32;
-        let ah = hi.wrapping_add((lo >> 31) as i32);
+        let (ah, al) = ((s[k] >> 32) as i32, s[k] as i32);
         // Both products are exact and the sums in range for in-range
         // inputs (wrapping only so that others cannot panic).
         high = high.wrapping_add(widening_mul(ah, b[k]));
-        low = low.wrapping_add(widening_mul(lo as i32, b[k]));
+        low = low.wrapping_add(widening_mul(al, b[k]));
     }
     // In range, |low| <= 2^63 - 2^33 (+ 2^15 cannot overflow) and
     // |high| <= 2^62.
     let low = low.wrapping_add(1 << 15) >> 16;
     let high = high.wrapping_add(low >> 16);
-    let v = if high >= 1 << 47 {
+    if high >= 1 << 47 {
         i64::MAX
     } else if high < -(1 << 47) {
         i64::MIN
     } else {
         (high << 16) | (low & 0xFFFF)
-    };
-    (v, out_of_range)
+    }
 }
 
 /// `a b`, exact. Where the core has no 32 x 32 -> 64-bit multiply
@@ -606,6 +655,9 @@ mod tests {
             let m = matrix(a);
             assert_eq!(mat_vec_shr16_smlal::<4>(&m, b), mat_vec_shr16_i128::<4>(&m, b), "{a:?} {b:?}");
             assert_eq!(mat_vec_shr16_smlal::<3>(&m, b), mat_vec_shr16_i128::<3>(&m, b), "{a:?} {b:?}");
+            // The prepared form: entries split once, range checked once.
+            let prepared = mat_vec_shr16_narrow_smlal::<4>(&m, &split_rows(&m), entries_narrow(&m), b);
+            assert_eq!(prepared, mat_vec_shr16_i128::<4>(&m, b), "{a:?} {b:?}");
             // Where the fast path claims its range, it must be exact itself.
             let b_ok = b.iter().all(|&v| (-(1 << 30) + 1..=1 << 30).contains(&v));
             for row in a {
@@ -730,9 +782,12 @@ mod tests {
             let m = matrix(a);
             proptest::prop_assert_eq!(mat_vec_shr16_smlal::<4>(&m, b), mat_vec_shr16_i128::<4>(&m, b));
             // The prepared form, its entries checked once.
-            let narrow = entries_narrow(&m);
-            proptest::prop_assert_eq!(mat_vec_shr16_narrow_smlal::<4>(&m, narrow, b), mat_vec_shr16_i128::<4>(&m, b));
-            proptest::prop_assert_eq!(mat_vec_shr16_narrow::<3>(&m, narrow, b), mat_vec_shr16_i128::<3>(&m, b));
+            let (narrow, split) = (entries_narrow(&m), split_rows(&m));
+            proptest::prop_assert_eq!(
+                mat_vec_shr16_narrow_smlal::<4>(&m, &split, narrow, b),
+                mat_vec_shr16_i128::<4>(&m, b)
+            );
+            proptest::prop_assert_eq!(mat_vec_shr16_narrow::<3>(&m, &split, narrow, b), mat_vec_shr16_i128::<3>(&m, b));
         }
 
         #[test]
