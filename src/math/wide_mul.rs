@@ -229,21 +229,21 @@ pub(crate) const fn widening_mul(a: i32, b: i32) -> i64 {
     return a as i64 * b as i64;
 }
 
-/// `a b` from the four 16 x 16-bit products of the operands' halves:
-/// `u v = 2^32 a1 b1 + 2^16 (a0 b1 + a1 b0) + a0 b0` for the unsigned
-/// words, then `a b = u v - 2^32 ([a < 0] v + [b < 0] u)` modulo 2^64.
+/// `a b` from the four 16 x 16-bit products of the operands' halves, the
+/// high half signed and the low one unsigned: with `a = 2^16 a1 + a0` and
+/// `b = 2^16 b1 + b0` (`a1, b1` in [-2^15, 2^15), `a0, b0` in [0, 2^16)),
+/// `a b = 2^32 a1 b1 + 2^16 (a1 b0 + a0 b1) + a0 b0`, where `a1 b1`,
+/// `a1 b0` and `a0 b1` fit an `i32` and `a0 b0` a `u32`: no sign
+/// corrections (with unsigned high halves they took a quarter of the
+/// Cortex-M0's vertex shading).
 #[inline(always)]
 #[must_use]
 #[cfg_attr(not(any(fixel_no_long_multiply, test)), allow(dead_code))]
 pub(crate) const fn widening_mul_by_halves(a: i32, b: i32) -> i64 {
-    let (u, v) = (a as u32, b as u32);
-    let (a0, a1, b0, b1) = (u & 0xFFFF, u >> 16, v & 0xFFFF, v >> 16);
-    // The middle sum has 33 bits: its carry is worth 2^48.
-    let (mid, carry) = (a0 * b1).overflowing_add(a1 * b0);
-    let (lo, lo_carry) = (a0 * b0).overflowing_add(mid << 16);
-    let hi = (a1 * b1).wrapping_add(mid >> 16).wrapping_add((carry as u32) << 16).wrapping_add(lo_carry as u32);
-    let hi = hi.wrapping_sub(if a < 0 { v } else { 0 }).wrapping_sub(if b < 0 { u } else { 0 });
-    (((hi as u64) << 32) | lo as u64) as i64
+    let (a1, a0, b1, b0) = (a >> 16, a & 0xFFFF, b >> 16, b & 0xFFFF);
+    // |a1 b0|, |a0 b1| < 2^31: the middle sum has 33 bits.
+    let mid = (a1 * b0) as i64 + (a0 * b1) as i64;
+    (((a1 * b1) as i64) << 32) + (mid << 16) + (a0 as u32 * b0 as u32) as i64
 }
 
 /// `y s` (wrapping) for a small factor, `|s| <= 2^15`. Where the core has
