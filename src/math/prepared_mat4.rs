@@ -17,7 +17,7 @@ use super::Fx;
 /// coordinates up to 16384; a `PreparedMat4` checks the entries when it is
 /// made and only the vector per call, and it keeps each entry split into
 /// the two signed words the multiply-accumulates take (measured on the
-/// Cortex-M4: about 170 and 23 instructions fewer per vertex of the lit
+/// Cortex-M4: about 170 and 13 instructions fewer per vertex of the lit
 /// benchmark sphere, which applies two matrices). Other matrices and
 /// coordinates take the exact general path, as with `Mat4`. On 64-bit hosts
 /// the two are the same code.

@@ -130,7 +130,7 @@ pub(crate) fn mat_vec_shr16_narrow<const R: usize>(m: &Mat4, split: &SplitRows, 
 /// when `narrow`, else [`mat_vec_shr16_smlal`]. Without the checks in the
 /// rows the M4 spends about 170 instructions fewer per vertex of the lit
 /// sphere (two transforms), and with the entries split once, not per
-/// product, 23 fewer.
+/// product, 13 fewer.
 #[inline(always)]
 #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
 pub(crate) fn mat_vec_shr16_narrow_smlal<const R: usize>(
