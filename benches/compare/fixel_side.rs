@@ -71,7 +71,7 @@ impl Mesh {
 
 enum Draw<C: 'static> {
     Fill(Pipeline<PassThrough, VertexColor<C>>, [ClipVertex<3>; 4]),
-    Gouraud(Box<Pipeline<LitSphere, VertexColor<C>>>, Mesh),
+    Gouraud(Pipeline<LitSphere, VertexColor<C>>, Mesh),
     Textured(Box<Pipeline<TexturedSphere, TextureShader<'static, Typed<Rgba8888>>>>),
     ManySmall(Pipeline<PassThrough, SolidColor<C>>, Vec<ClipVertex<0>>),
 }
@@ -169,7 +169,7 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
                 fill_quad(),
             ),
             Scene::GouraudMesh => Draw::Gouraud(
-                Box::new(Pipeline::new(lit, VertexColor::new()).with_state(gouraud_state(sphere_state()))),
+                Pipeline::new(lit, VertexColor::new()).with_state(gouraud_state(sphere_state())),
                 Mesh::Standard,
             ),
             Scene::TexturedNearest => Draw::Textured(Box::new(
@@ -194,7 +194,7 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
     pub fn tessellated(n: usize, w: u32, h: u32) -> Self {
         let pipeline =
             Pipeline::new(LitSphere::new(w, h), VertexColor::new()).with_state(gouraud_state(sphere_state()));
-        Self::with_draw(Draw::Gouraud(Box::new(pipeline), sphere_mesh(n)), w, h)
+        Self::with_draw(Draw::Gouraud(pipeline, sphere_mesh(n)), w, h)
     }
 
     fn with_draw(draw: Draw<C>, w: u32, h: u32) -> Self {

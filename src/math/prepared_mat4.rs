@@ -4,7 +4,10 @@
 use super::mat4::Mat4;
 use super::vec::{Vec3, Vec4};
 use super::wide::{narrow, DVec4, Fx64};
-use super::wide_mul::{entries_narrow, mat_vec_shr16_narrow, split_rows, SplitRows};
+#[cfg(target_pointer_width = "64")]
+use super::wide_mul::mat_vec_shr16_i128;
+#[cfg(not(target_pointer_width = "64"))]
+use super::wide_mul::{entries_narrow, mat_vec_shr16_narrow_smlal, split_rows, SplitRows};
 use super::Fx;
 
 /// A matrix with the range of its entries checked once, for transforming
@@ -33,21 +36,35 @@ use super::Fx;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PreparedMat4 {
     m: Mat4,
-    /// The entries split for the 32-bit products (derived from `m`; unused
-    /// on 64-bit targets, whose products are `i128`).
+    /// The entries split for the 32-bit products (derived from `m`; 64-bit
+    /// targets have neither this nor `narrow`: their products are `i128`).
+    #[cfg(not(target_pointer_width = "64"))]
     split: SplitRows,
     /// Every entry's integer part is in [-2^30, 2^30).
+    #[cfg(not(target_pointer_width = "64"))]
     narrow: bool,
 }
 
 impl PreparedMat4 {
     /// The identity, prepared.
-    pub const IDENTITY: Self = Self { m: Mat4::IDENTITY, split: split_rows(&Mat4::IDENTITY), narrow: true };
+    pub const IDENTITY: Self = Self {
+        m: Mat4::IDENTITY,
+        #[cfg(not(target_pointer_width = "64"))]
+        split: split_rows(&Mat4::IDENTITY),
+        #[cfg(not(target_pointer_width = "64"))]
+        narrow: true,
+    };
 
     /// Prepares `m`.
     #[must_use]
     pub fn new(m: Mat4) -> Self {
-        Self { m, split: split_rows(&m), narrow: entries_narrow(&m) }
+        Self {
+            m,
+            #[cfg(not(target_pointer_width = "64"))]
+            split: split_rows(&m),
+            #[cfg(not(target_pointer_width = "64"))]
+            narrow: entries_narrow(&m),
+        }
     }
 
     /// The matrix.
@@ -56,12 +73,22 @@ impl PreparedMat4 {
         &self.m
     }
 
+    /// The first `R` rows of `M b` for raw 16.16 `b` (see
+    /// `wide_mul::mat_vec_shr16`): `i128` rows on 64-bit targets, the split
+    /// rows with only `b` checked elsewhere.
+    #[inline(always)]
+    fn rows<const R: usize>(&self, b: [i32; 4]) -> [i64; R] {
+        #[cfg(target_pointer_width = "64")]
+        return mat_vec_shr16_i128(&self.m, b);
+        #[cfg(not(target_pointer_width = "64"))]
+        return mat_vec_shr16_narrow_smlal(&self.m, &self.split, self.narrow, b);
+    }
+
     /// `M * v`, equal to [`Mat4::mul_vec4`].
     #[inline]
     #[must_use]
     pub fn mul_vec4(&self, v: Vec4) -> DVec4 {
-        let [x, y, z, w] =
-            mat_vec_shr16_narrow(&self.m, &self.split, self.narrow, v.to_array().map(Fx::to_bits)).map(Fx64::from_bits);
+        let [x, y, z, w] = self.rows(v.to_array().map(Fx::to_bits)).map(Fx64::from_bits);
         DVec4::new(x, y, z, w)
     }
 
@@ -87,7 +114,7 @@ impl PreparedMat4 {
     #[must_use]
     pub fn transform_vector(&self, v: Vec3) -> Vec3 {
         let b = v.to_direction().to_array().map(Fx::to_bits);
-        let [x, y, z] = mat_vec_shr16_narrow(&self.m, &self.split, self.narrow, b).map(|c| narrow(Fx64::from_bits(c)));
+        let [x, y, z] = self.rows(b).map(|c| narrow(Fx64::from_bits(c)));
         Vec3::new(x, y, z)
     }
 }

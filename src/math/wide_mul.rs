@@ -66,6 +66,7 @@ pub(crate) fn mat_vec_shr16_smlal<const R: usize>(m: &Mat4, b: [i32; 4]) -> [i64
 /// matrix half of [`dot4_shr16_smlal`]'s range, checked once for a
 /// [`PreparedMat4`](super::PreparedMat4).
 #[must_use]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
 pub(crate) fn entries_narrow(m: &Mat4) -> bool {
     let mut out_of_range = 0u32;
     for i in 0..4 {
@@ -79,6 +80,7 @@ pub(crate) fn entries_narrow(m: &Mat4) -> bool {
 /// A matrix's rows with every entry in [`split_entry`]'s form: what a
 /// [`PreparedMat4`](super::PreparedMat4) keeps for its products on 32-bit
 /// targets.
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
 pub(crate) type SplitRows = [[i64; 4]; 4];
 
 /// `a = 2^32 hi + lo` as `2^32 ah + al`, with `al` the low word read as
@@ -93,6 +95,7 @@ pub(crate) const fn split_entry(a: i64) -> i64 {
 
 /// The rows of `m` in [`split_entry`]'s form.
 #[must_use]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
 pub(crate) const fn split_rows(m: &Mat4) -> SplitRows {
     let mut rows = [[0i64; 4]; 4];
     let mut i = 0;
@@ -107,27 +110,10 @@ pub(crate) const fn split_rows(m: &Mat4) -> SplitRows {
     rows
 }
 
-/// [`mat_vec_shr16`] for a matrix whose entries are known to be narrow
-/// ([`entries_narrow`]), with its rows `split` ([`split_rows`]): on 32-bit
-/// targets only `b` is checked per call, and the rows' entries are taken
-/// already split.
-#[inline(always)]
-#[must_use]
-pub(crate) fn mat_vec_shr16_narrow<const R: usize>(m: &Mat4, split: &SplitRows, narrow: bool, b: [i32; 4]) -> [i64; R] {
-    #[cfg(target_pointer_width = "64")]
-    {
-        let _ = (split, narrow);
-        mat_vec_shr16_i128(m, b)
-    }
-    #[cfg(not(target_pointer_width = "64"))]
-    {
-        mat_vec_shr16_narrow_smlal(m, split, narrow, b)
-    }
-}
-
-/// [`mat_vec_shr16_narrow`] on 32-bit targets: the rows of
-/// [`dot4_split_shr16`] from the split entries without their matrix checks
-/// when `narrow`, else [`mat_vec_shr16_smlal`]. Without the checks in the
+/// [`mat_vec_shr16`] on 32-bit targets for a matrix whose entries are known
+/// to be narrow ([`entries_narrow`]), with its rows `split` ([`split_rows`]):
+/// the rows of [`dot4_split_shr16`] from the split entries without their
+/// matrix checks when `narrow`, else [`mat_vec_shr16_smlal`]. Without the checks in the
 /// rows the M4 spends about 170 instructions fewer per vertex of the lit
 /// sphere (two transforms), and with the entries split once, not per
 /// product, 13 fewer.
@@ -787,7 +773,10 @@ mod tests {
                 mat_vec_shr16_narrow_smlal::<4>(&m, &split, narrow, b),
                 mat_vec_shr16_i128::<4>(&m, b)
             );
-            proptest::prop_assert_eq!(mat_vec_shr16_narrow::<3>(&m, &split, narrow, b), mat_vec_shr16_i128::<3>(&m, b));
+            proptest::prop_assert_eq!(
+                mat_vec_shr16_narrow_smlal::<3>(&m, &split, narrow, b),
+                mat_vec_shr16_i128::<3>(&m, b)
+            );
         }
 
         #[test]
