@@ -90,10 +90,18 @@ impl<'a, T: Copy> Surface<'a, T> {
     /// Sets every pixel to `value`.
     pub fn clear(&mut self, value: T) {
         let w = self.width() as usize;
+        if self.stride == w {
+            // Rows back to back: one run over the whole surface.
+            let n = w * self.height() as usize;
+            if let Some(all) = self.data.get_mut(..n) {
+                fill_pairs(all, value);
+            }
+            return;
+        }
         for y in 0..self.height() as usize {
             let start = y * self.stride;
             if let Some(row) = self.data.get_mut(start..start + w) {
-                row.fill(value);
+                fill_pairs(row, value);
             }
         }
     }
@@ -191,6 +199,21 @@ impl<'a, T: Copy> Surface<'a, T> {
             return None;
         }
         Some((y - self.rect.y0()) as usize * self.stride + (x - self.rect.x0()) as usize)
+    }
+}
+
+/// `run.fill(value)`, written two elements at a time: for 16-bit pixels on
+/// a core with unaligned word stores (thumbv7em), LLVM merges each pair
+/// into one 32-bit store, where `fill` stored every pixel alone.
+#[inline(always)]
+fn fill_pairs<T: Copy>(run: &mut [T], value: T) {
+    let mut pairs = run.chunks_exact_mut(2);
+    for p in &mut pairs {
+        p[0] = value;
+        p[1] = value;
+    }
+    for p in pairs.into_remainder() {
+        *p = value;
     }
 }
 
