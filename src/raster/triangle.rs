@@ -206,7 +206,10 @@ where
     // a shader that reads varyings by index keeps the fragment in memory,
     // and the pixel then stores only what changes.
     let mut frag = Fragment::with_source(cx.x, cx.y, Depth::FAR, cx.front_facing, [Fx::ZERO; N], cx.derivatives);
-    for (k, (c, d)) in crow.iter_mut().zip(drow.iter_mut()).enumerate() {
+    let n = crow.len().min(drow.len());
+    let (crow, drow) = (&mut crow[..n], &mut drow[..n]);
+    for k in 0..n {
+        let (c, d) = (&mut crow[k], &mut drow[k]);
         let zw = z.depth();
         let zs = D::from_depth(zw);
         if T::pass(zs, *d, &state) {
