@@ -368,7 +368,13 @@ where
     let depth_plane = DepthPlane::new(t);
     let bary = t.barycentrics();
     let derivatives = WithBarycentrics { bary, varyings };
-    let clip = super::clip_rect(fb, state);
+    // Inside the colour buffer (the clip rectangle's definition) and the
+    // depth buffer (equal rectangles, but checked here once): every span
+    // lies inside both, so `run_mut` finds its rows with one bounds check.
+    let mut clip = super::clip_rect(fb, state);
+    if let Some(d) = fb.depth() {
+        clip = clip.intersect(&d.rect());
+    }
     let ox = fb.color.rect().x0();
     let (color, mut depth) = fb.split();
     let front_facing = t.front_facing();
@@ -379,15 +385,14 @@ where
     let bounds = if CLAMP_FREE_SPANS { shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b)) } else { None };
     let mut written = 0u32;
     Spans::within(t, &clip).for_each_span(|span| {
-        let (a, b) = ((span.x0 - ox) as usize, (span.x1 - ox) as usize);
-        let Some(crow) = color.row_span_mut(span.y, a, b) else { return };
+        let (a, len) = ((span.x0 - ox) as usize, (span.x1 - span.x0) as usize);
+        let Some(crow) = color.run_mut(span.y, a, len) else { return };
         let l = bary.offset(span.x0, span.y);
         let mut z = Z::start(&depth_plane, l);
         let mut acc = varyings.start_span(l, (span.x1 - span.x0) as u32);
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
-        match depth.as_mut().and_then(|d| d.row_span_mut(span.y, a, b)) {
+        match depth.as_mut().and_then(|d| d.run_mut(span.y, a, len)) {
             Some(drow) => {
-                let drow = &mut drow[..crow.len()];
                 written += match &bounds {
                     Some(b) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
                         depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)

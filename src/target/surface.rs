@@ -170,6 +170,20 @@ impl<'a, T: Copy> Surface<'a, T> {
         self.data.get_mut(start + a..start + b)
     }
 
+    /// `len` elements from column `a` of row `y` (counted from the row's
+    /// first element) for writing, with only the slice's bounds checked:
+    /// for `y` inside the surface and `a + len <= width` the same run as
+    /// [`row_span_mut`](Self::row_span_mut) of `a..a + len`; otherwise
+    /// `None` or some other run of the slice, never out of bounds. For span
+    /// loops whose spans lie inside the surface by construction: a span
+    /// start's range checks were six compares per attachment.
+    #[inline(always)]
+    pub(crate) fn run_mut(&mut self, y: i32, a: usize, len: usize) -> Option<&mut [T]> {
+        let row = y.wrapping_sub(self.rect.y0()) as u32 as usize;
+        let start = row.wrapping_mul(self.stride).wrapping_add(a);
+        self.data.get_mut(start..)?.get_mut(..len)
+    }
+
     /// The underlying slice.
     #[must_use]
     pub fn as_slice(&self) -> &[T] {
@@ -242,6 +256,32 @@ mod tests {
                     let expected = s.row_mut(y).and_then(|r| r.get_mut(a..b)).map(|r| (r.as_ptr() as usize, r.len()));
                     let got = s.row_span_mut(y, a, b).map(|r| (r.as_ptr() as usize, r.len()));
                     assert_eq!(got, expected, "y = {y}, a = {a}, b = {b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn runs_are_the_row_spans_inside_and_in_bounds_outside() {
+        // Inside the surface `run_mut(y, a, len)` is `row_span_mut(y, a, a +
+        // len)`; for any other row or offsets (past the width, around
+        // usize::MAX, rows above and below) it never panics, and what it
+        // returns lies inside the slice.
+        let mut d: [u16; 23] = core::array::from_fn(|i| i as u16);
+        let (base, end) = (d.as_ptr() as usize, d.as_ptr() as usize + 2 * d.len());
+        let mut s = Surface::with_stride(&mut d, 5, 4, 6).unwrap().with_origin(3, -2).unwrap();
+        let offsets = [0, 1, 2, 4, 5, 6, 7, 20, usize::MAX - 1, usize::MAX];
+        for y in [i32::MIN, -1000, -5, -4, -3, -2, -1, 0, 1, 2, 3, 1000, i32::MAX] {
+            for a in offsets {
+                for len in offsets {
+                    let got = s.run_mut(y, a, len).map(|r| (r.as_ptr() as usize, r.len()));
+                    let inside = (-2..2).contains(&y) && a.checked_add(len).is_some_and(|b| b <= 5);
+                    if inside {
+                        let expected = s.row_span_mut(y, a, a + len).map(|r| (r.as_ptr() as usize, r.len()));
+                        assert_eq!(got, expected, "y = {y}, a = {a}, len = {len}");
+                    } else if let Some((p, n)) = got {
+                        assert!(p >= base && p + 2 * n <= end, "y = {y}, a = {a}, len = {len}");
+                    }
                 }
             }
         }
