@@ -389,7 +389,7 @@ where
         let Some(crow) = color.run_mut(span.y, a, len) else { return };
         let l = bary.offset(span.x0, span.y);
         let mut z = Z::start(&depth_plane, l);
-        let mut acc = varyings.start_span(l, (span.x1 - span.x0) as u32);
+        let mut acc = varyings.start_span(l, len as u32);
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
         match depth.as_mut().and_then(|d| d.run_mut(span.y, a, len)) {
             Some(drow) => {
