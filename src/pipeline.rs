@@ -85,8 +85,12 @@ pub struct VertexCache<const N: usize, const S: usize> {
     slots: [Slot<N>; S],
     /// Each slot's vertex after the divide, projected on first use (a
     /// separate array so that it can be filled while the clip vertices are
-    /// borrowed).
-    windows: [Option<WindowVertex<N>>; S],
+    /// borrowed); one not projected yet has an
+    /// [`UNSET`](crate::math::Reciprocal::UNSET) `inv_w` (no `Option` tag:
+    /// a slot with three varyings is 88 bytes on a 32-bit core, which lets
+    /// a Cortex-M0's 16 KiB hold the 34 slots that make every vertex of the
+    /// benchmark sphere a hit).
+    windows: [WindowVertex<N>; S],
 }
 
 impl<const N: usize, const S: usize> Default for VertexCache<N, S> {
@@ -103,11 +107,19 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         band: BandRows::UNCLASSIFIED,
     };
 
+    const UNPROJECTED: WindowVertex<N> = WindowVertex {
+        x: 0,
+        y: 0,
+        depth: crate::target::Depth(0),
+        inv_w: crate::math::Reciprocal::UNSET,
+        varyings: [Fx::ZERO; N],
+    };
+
     /// An empty cache. `S` must be at least 1 (checked at compile time).
     #[must_use]
     pub const fn new() -> Self {
         const { assert!(S > 0, "a VertexCache needs at least one slot") };
-        Self { slots: [Self::EMPTY; S], windows: [None; S] }
+        Self { slots: [Self::EMPTY; S], windows: [Self::UNPROJECTED; S] }
     }
 
     fn clear(&mut self) {
@@ -133,7 +145,7 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
             let clip = shader.shade(input);
             stats.vertices_shaded += 1;
             *s = Slot { index: i, clip, outcode: volume.outcode(clip.position), band: BandRows::UNCLASSIFIED };
-            self.windows[k] = None;
+            self.windows[k].inv_w = crate::math::Reciprocal::UNSET;
         }
         k
     }
@@ -168,11 +180,15 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
     #[inline(always)]
     fn window_of<'w>(
         slots: &[Slot<N>; S],
-        windows: &'w mut [Option<WindowVertex<N>>; S],
+        windows: &'w mut [WindowVertex<N>; S],
         k: usize,
         project: impl FnOnce(&ClipVertex<N>) -> WindowVertex<N>,
     ) -> &'w WindowVertex<N> {
-        windows[k].get_or_insert_with(|| project(&slots[k].clip))
+        let w = &mut windows[k];
+        if w.inv_w.is_unset() {
+            *w = project(&slots[k].clip);
+        }
+        w
     }
 }
 
@@ -203,7 +219,7 @@ impl<const N: usize, F: FnMut(usize, &mut DrawStats) -> WindowVertex<N>> WindowV
 /// projected by `project` on first use.
 struct CachedWindows<'c, const N: usize, const S: usize, P> {
     slots: &'c [Slot<N>; S],
-    windows: &'c mut [Option<WindowVertex<N>>; S],
+    windows: &'c mut [WindowVertex<N>; S],
     ks: [usize; 3],
     project: P,
 }

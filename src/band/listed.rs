@@ -118,7 +118,7 @@ mod tests {
         assert_eq!(core::mem::size_of::<ListedTriangle<3>>(), 96);
         assert_eq!(core::mem::size_of::<ListedTriangle<6>>(), 132);
         // What storing the setup itself would cost.
-        assert_eq!(core::mem::size_of::<TriangleSetup<3>>(), 312);
+        assert_eq!(core::mem::size_of::<TriangleSetup<3>>(), 288);
     }
 
     #[test]

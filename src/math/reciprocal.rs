@@ -25,15 +25,36 @@
 //! floor by the sign of the remainder `2^63 - m d`, computed modulo 2^64.
 
 /// `1 / x` as `mantissa / 2^shift`; see the [module docs](self).
+///
+/// Eight bytes, 4-aligned: the mantissa in [2^31, 2^32] is kept as
+/// `mantissa - 1`, which fits a `u32` (a `u64` made every vertex that holds
+/// one 8-aligned and 8 bytes larger on a 32-bit core).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Reciprocal {
-    mantissa: u64,
+    mantissa_minus_one: u32,
     shift: u32,
 }
 
 impl Reciprocal {
     /// The reciprocal of 1.
-    pub const ONE: Self = Self { mantissa: 1 << 32, shift: 32 };
+    pub const ONE: Self = Self::new(1 << 32, 32);
+
+    /// Not a reciprocal (shift 0, outside every valid one's [32, 95]): a
+    /// crate-internal "empty" marker that no public constructor produces.
+    pub(crate) const UNSET: Self = Self { mantissa_minus_one: 0, shift: 0 };
+
+    /// From a mantissa in [2^31, 2^32] and a shift in [32, 95] (the
+    /// callers' ranges, not checked).
+    #[inline(always)]
+    const fn new(mantissa: u64, shift: u32) -> Self {
+        Self { mantissa_minus_one: (mantissa - 1) as u32, shift }
+    }
+
+    /// Whether this is [`UNSET`](Self::UNSET).
+    #[inline(always)]
+    pub(crate) const fn is_unset(self) -> bool {
+        self.shift == 0
+    }
 
     /// The reciprocal of a positive integer; `None` for zero.
     #[inline]
@@ -48,10 +69,10 @@ impl Reciprocal {
             // general path computes (d = 2^31, floor(2^63 / d) = 2^32), taken
             // past the iteration (every pixel of an orthographic draw has a
             // power of two here); one division computes it as fast.
-            return Some(Self { mantissa: 1 << 32, shift: 95 - s });
+            return Some(Self::new(1 << 32, 95 - s));
         }
         let d = ((x << s) >> 32) as u32;
-        Some(Self { mantissa: recip_normalised(d), shift: 95 - s })
+        Some(Self::new(recip_normalised(d), 95 - s))
     }
 
     /// [`of`](Self::of) for a 32-bit `x`: the same value, without 64-bit
@@ -68,9 +89,9 @@ impl Reciprocal {
         // As a u64, x has s + 32 leading zeros.
         let s = x.leading_zeros();
         if !DIVIDES && x & (x - 1) == 0 {
-            return Some(Self { mantissa: 1 << 32, shift: 63 - s });
+            return Some(Self::new(1 << 32, 63 - s));
         }
-        Some(Self { mantissa: recip_normalised(x << s), shift: 63 - s })
+        Some(Self::new(recip_normalised(x << s), 63 - s))
     }
 
     /// Rebuilds a reciprocal from its [`mantissa`](Self::mantissa) and
@@ -82,7 +103,7 @@ impl Reciprocal {
         if mantissa < 1 << 31 || mantissa > 1 << 32 || shift < 32 || shift > 95 {
             return None;
         }
-        Some(Self { mantissa, shift })
+        Some(Self::new(mantissa, shift))
     }
 
     /// The mantissa `m`, in [2^31, 2^32] (2^31 only for `x` just below a
@@ -90,7 +111,7 @@ impl Reciprocal {
     #[inline]
     #[must_use]
     pub const fn mantissa(self) -> u64 {
-        self.mantissa
+        self.mantissa_minus_one as u64 + 1
     }
 
     /// The exponent: `1/x ≈ mantissa / 2^shift`, with `shift` in [32, 95].
@@ -106,7 +127,7 @@ impl Reciprocal {
     #[inline]
     #[must_use]
     pub fn mul_floor(self, y: i64, extra: u32) -> i64 {
-        super::wide_mul::mul_shift(y, self.mantissa, self.shift as i32 - extra as i32, false)
+        super::wide_mul::mul_shift(y, self.mantissa(), self.shift as i32 - extra as i32, false)
     }
 
     /// `y / x` scaled by `2^extra`, rounded to nearest (ties towards +inf).
@@ -115,7 +136,7 @@ impl Reciprocal {
     #[inline]
     #[must_use]
     pub fn mul_round(self, y: i64, extra: u32) -> i64 {
-        super::wide_mul::mul_shift(y, self.mantissa, self.shift as i32 - extra as i32, true)
+        super::wide_mul::mul_shift(y, self.mantissa(), self.shift as i32 - extra as i32, true)
     }
 }
 
@@ -195,7 +216,7 @@ mod tests {
 
     fn check(x: u64) {
         let r = Reciprocal::of(x).unwrap();
-        let approx = r.mantissa as f64 / 2f64.powi(r.shift as i32);
+        let approx = r.mantissa() as f64 / 2f64.powi(r.shift as i32);
         let exact = 1.0 / x as f64;
         assert!(((approx - exact) / exact).abs() < 2f64.powi(-30), "x = {x}: {approx} vs {exact}");
     }
@@ -261,7 +282,7 @@ mod tests {
         // Whether or not the path for them runs (it does not when dividing):
         // mantissa 2^32, shift 32 + k.
         for k in 0..64 {
-            assert_eq!(Reciprocal::of(1 << k), Some(Reciprocal { mantissa: 1 << 32, shift: 32 + k }), "2^{k}");
+            assert_eq!(Reciprocal::of(1 << k), Some(Reciprocal::new(1 << 32, 32 + k)), "2^{k}");
         }
         for k in 0..63 {
             let r = Reciprocal::of(1 << k).unwrap();
@@ -283,6 +304,21 @@ mod tests {
         assert_eq!(Reciprocal::from_parts((1 << 32) + 1, 40), None);
         assert_eq!(Reciprocal::from_parts(1 << 32, 31), None);
         assert_eq!(Reciprocal::from_parts(1 << 32, 96), None);
+    }
+
+    #[test]
+    fn both_ends_of_the_mantissa_fit_the_compact_form() {
+        // 2^32 (powers of two) and 2^31 (just below one) are the extremes
+        // `mantissa - 1` must hold in a u32.
+        for x in [1u64, 2, 1 << 40, u64::MAX, (1 << 33) - 1, 3] {
+            let r = Reciprocal::of(x).unwrap();
+            assert_eq!(Reciprocal::from_parts(r.mantissa(), r.shift()), Some(r));
+            assert!(!r.is_unset());
+        }
+        assert_eq!(Reciprocal::ONE.mantissa(), 1 << 32);
+        assert!(Reciprocal::UNSET.is_unset() && !Reciprocal::ONE.is_unset());
+        assert_eq!(Reciprocal::from_parts(1 << 32, 0), None);
+        assert_eq!((core::mem::size_of::<Reciprocal>(), core::mem::align_of::<Reciprocal>()), (8, 4));
     }
 
     #[test]

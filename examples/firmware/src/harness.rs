@@ -32,8 +32,12 @@ pub mod config {
     pub const LIST_TRIANGLES: usize = 0;
     /// How the frame is banded.
     pub const MODE: fixel::band::BandMode = fixel::band::BandMode::Redraw;
-    /// Vertex cache slots for the sphere (a grid row is 33 vertices).
-    pub const CACHE: usize = 12;
+    /// Vertex cache slots for the sphere: a grid row is 33 vertices, so 34
+    /// direct-mapped slots keep each vertex until the next row's triangles
+    /// use it again: every vertex is shaded once per band (12 slots shaded
+    /// most of them twice: the sphere's frame took 71 % more instructions).
+    /// About 1 KiB of the 16 KiB stays free at the stack's high water.
+    pub const CACHE: usize = 34;
 }
 /// The mps2-an386's bands.
 #[cfg(all(not(fw_m0), not(feature = "full-frame")))]
