@@ -37,6 +37,8 @@ impl FragmentShader<3> for Shader {
 struct Draw {
     shader: Shader,
     state: RasterState,
+    /// A viewport other than the frame, if any.
+    viewport: Option<PixelRect>,
     vertices: Vec<ClipVertex<3>>,
 }
 
@@ -84,15 +86,22 @@ fn draw() -> impl Strategy<Value = Draw> {
         Just(Shader::Gouraud),
         Just(Shader::Facing)
     ];
-    (shader, state(), prop::collection::vec(vertex(), 3..=18)).prop_map(|(shader, state, mut vertices)| {
-        vertices.truncate(vertices.len() / 3 * 3);
-        Draw { shader, state, vertices }
-    })
+    let viewport = prop_oneof![3 => Just(None), 1 => (-40i32..300, -40i32..220, 1u32..300, 1u32..260)
+        .prop_map(|(x, y, w, h)| Some(PixelRect::from_origin_size(x, y, w, h).unwrap()))];
+    (shader, state(), viewport, prop::collection::vec(vertex(), 3..=18)).prop_map(
+        |(shader, state, viewport, mut vertices)| {
+            vertices.truncate(vertices.len() / 3 * 3);
+            Draw { shader, state, viewport, vertices }
+        },
+    )
 }
 
 fn scene<S: DrawSink<Shader, 3>>(sink: &mut S, draws: &[Draw]) -> Result<(), Error> {
     for d in draws {
-        let p = Pipeline::new(PassThrough, d.shader).with_state(d.state);
+        let mut p = Pipeline::new(PassThrough, d.shader).with_state(d.state);
+        if let Some(v) = d.viewport {
+            p = p.with_viewport(v);
+        }
         sink.draw(&p, &d.vertices, Topology::TriangleList)?;
     }
     Ok(())
@@ -161,10 +170,11 @@ fn depth_ties_resolve_in_submission_order() {
     let state = RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE);
     let draws: Vec<Draw> = [1.0, 0.6, 0.3]
         .iter()
-        .map(|&c| Draw { shader: Shader::Gouraud, state, vertices: quad(c) })
+        .map(|&c| Draw { shader: Shader::Gouraud, state, viewport: None, vertices: quad(c) })
         .chain([Draw {
             shader: Shader::Solid(Rgb565::RED),
             state: state.with_depth(DepthState::LESS_WRITE),
+            viewport: None,
             vertices: quad(0.8),
         }])
         .collect();
@@ -175,4 +185,28 @@ fn depth_ties_resolve_in_submission_order() {
     }
     // The solid quad failed the LESS test against the equal depths.
     assert!(!reference.contains(&Rgb565::RED));
+}
+
+/// A pipeline with a viewport smaller than the frame draws only inside it,
+/// in bands as in one piece, even where its triangles reach into the guard
+/// band beyond the view volume (a quad from -1.9 to 1.9 in x and y).
+#[test]
+fn bands_keep_to_the_viewport() {
+    let viewport = PixelRect::new(40, 30, 200, 150).unwrap();
+    let tri = [(-1.9, -1.9), (1.9, -1.9), (1.9, 1.9), (-1.9, -1.9), (1.9, 1.9), (-1.9, 1.9)]
+        .map(|(x, y)| ClipVertex::from_vec4(Vec4::from_f32(x, y, 0.0, 1.0), [fx(1.0), fx(0.5), fx(0.25)]));
+    let draws =
+        [Draw { shader: Shader::Gouraud, state: RasterState::new(), viewport: Some(viewport), vertices: tri.to_vec() }];
+    let reference = full_frame(&draws);
+    for y in 0..H as i32 {
+        for x in 0..W as i32 {
+            let drawn = reference[(y * W as i32 + x) as usize] != BG;
+            assert_eq!(drawn, viewport.contains(x, y), "full frame at ({x}, {y})");
+        }
+    }
+    for mode in [BandMode::Listed, BandMode::Redraw] {
+        for h in [1, 7, 16, 240] {
+            assert!(banded(&draws, h, mode).0 == reference, "{mode:?} bands of {h} rows differ from the full frame");
+        }
+    }
 }

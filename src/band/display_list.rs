@@ -19,6 +19,7 @@ use crate::Error;
 #[derive(Clone, Debug, PartialEq)]
 struct ListedDraw<FS> {
     shader: FS,
+    /// The pipeline's state with its scissor narrowed to the viewport.
     state: RasterState,
 }
 
@@ -220,9 +221,14 @@ impl<'a, FS, const N: usize, const DRAWS: usize> DisplayList<'a, FS, N, DRAWS> {
         FS: Clone + PartialEq,
     {
         self.status()?;
-        let draw = self.bind(&pipeline.fragment, &pipeline.state)?;
-        let flat = pipeline.state.interpolation == Interpolation::Flat;
-        let clip = raster::scissored(self.frame, &pipeline.state);
+        // The draw's viewport folded into the scissor it is replayed with,
+        // so that every band clips to it (the guard band lets clipped
+        // triangles reach beyond the viewport).
+        let viewport = pipeline.viewport_in(self.frame)?.rect;
+        let state = pipeline.state.with_scissor(Some(raster::scissored(viewport, &pipeline.state)));
+        let draw = self.bind(&pipeline.fragment, &state)?;
+        let flat = state.interpolation == Interpolation::Flat;
+        let clip = raster::scissored(self.frame, &state);
         let (triangles, len, needed) = (&mut *self.triangles, &mut self.len, &mut self.needed);
         let stats = geometry(&clip, &mut |t: &OrientedTriangle<N>| {
             *needed += 1;
