@@ -9,12 +9,13 @@
 //!
 //! Then the checkerboard floor of the texture goldens without mipmaps, with
 //! the nearest mip level, and trilinear with per-pixel and per-triangle
-//! level of detail.
+//! level of detail; without mipmaps and trilinear per triangle also
+//! subdivided (its long spans are where that mode pays).
 //!
 //! `... texture_bench once SCENE [frames]` draws one 320x240 scene
-//! (`gouraud`, `nearest`, `bilinear`, with `-sub16` for the subdivided
-//! mode; `floor-nomip`, `floor-nearest-mip`, `floor-trilinear`,
-//! `floor-trilinear-triangle`) `frames` times and nothing else, for
+//! (`gouraud`, `nearest`, `bilinear`; `floor-nomip`, `floor-nearest-mip`,
+//! `floor-trilinear`, `floor-trilinear-triangle`; any with `-sub16` for
+//! the subdivided mode) `frames` times and nothing else, for
 //! instruction counts under `valgrind --tool=callgrind` on a loaded
 //! machine where wall-clock time is noise.
 
@@ -111,6 +112,7 @@ fn floor_draw<'t>(
     chain: MipChain<'t, Typed<Rgba8888>>,
     sampler: Sampler,
     lod: LodMode,
+    mode: Interpolation,
 ) -> impl FnMut() -> u32 + 't {
     let n = 16;
     let mut vertices = Vec::new();
@@ -137,7 +139,12 @@ fn floor_draw<'t>(
     .unwrap();
     let view = Mat4::try_look_at_rh(Vec3::from_f32(0.0, 1.0, 2.0), Vec3::from_f32(0.0, 0.8, -10.0), Vec3::Y).unwrap();
     let p = Pipeline::new(TexturedMesh::new(projection * view), TextureShader::new(chain, sampler).with_lod(lod))
-        .with_state(RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE));
+        .with_state(
+            RasterState::new()
+                .with_cull(CullMode::Back)
+                .with_depth(DepthState::LESS_EQUAL_WRITE)
+                .with_interpolation(mode),
+        );
     move || {
         let mut fb = t.framebuffer();
         fb.clear(Rgba8888::opaque(110, 160, 220));
@@ -190,7 +197,7 @@ fn once(scene: &str, frames: u32, texture: &MipChain<'_, Typed<Rgba8888>>) {
                 "floor-trilinear-triangle" => (Sampler::TRILINEAR, LodMode::PerTriangle),
                 _ => (Sampler::TRILINEAR, LodMode::PerPixel),
             };
-            let mut d = floor_draw(&mut t, chain, sampler, lod);
+            let mut d = floor_draw(&mut t, chain, sampler, lod, mode);
             (0..frames).for_each(|_| n = d());
         }
         other => eprintln!("unknown scene {other}"),
@@ -238,17 +245,20 @@ fn main() {
         }
     }
 
-    println!("\nfloor (320x240, 16x16 quads to the horizon, 64x64 checker, perspective-correct)");
+    println!("\nfloor (320x240, 16x16 quads to the horizon, 64x64 checker, perspective-correct or subdivided)");
     let (base, levels) = floor_texture();
     let chain = MipChain::new(Texture::from_colors(&base, 64, 64).unwrap(), &levels).unwrap();
     let mut t = Target::new(320, 240);
-    for (name, sampler, lod) in [
-        ("bilinear, no mips", Sampler::BILINEAR, LodMode::PerPixel),
-        ("nearest mip, LOD per pixel", Sampler::NEAREST_MIP, LodMode::PerPixel),
-        ("trilinear, LOD per pixel", Sampler::TRILINEAR, LodMode::PerPixel),
-        ("trilinear, LOD per triangle", Sampler::TRILINEAR, LodMode::PerTriangle),
+    let sub16 = Interpolation::Subdivided { every: 16 };
+    for (name, sampler, lod, mode) in [
+        ("bilinear, no mips", Sampler::BILINEAR, LodMode::PerPixel, Interpolation::Perspective),
+        ("bilinear, no mips, subdivided 16", Sampler::BILINEAR, LodMode::PerPixel, sub16),
+        ("nearest mip, LOD per pixel", Sampler::NEAREST_MIP, LodMode::PerPixel, Interpolation::Perspective),
+        ("trilinear, LOD per pixel", Sampler::TRILINEAR, LodMode::PerPixel, Interpolation::Perspective),
+        ("trilinear, LOD per triangle", Sampler::TRILINEAR, LodMode::PerTriangle, Interpolation::Perspective),
+        ("trilinear per triangle, sub. 16", Sampler::TRILINEAR, LodMode::PerTriangle, sub16),
     ] {
-        let (ms, n) = time(frames, runs, floor_draw(&mut t, chain.clone(), sampler, lod));
+        let (ms, n) = time(frames, runs, floor_draw(&mut t, chain.clone(), sampler, lod, mode));
         println!("{name:<32} {ms:>10.4} ms {:>8.1} Mpix/s  ({n} fragments)", n as f64 / ms / 1e3);
     }
 }

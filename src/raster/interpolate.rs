@@ -39,8 +39,10 @@
 //!
 //! - **Span-subdivided perspective** ([`SubdividedVaryings`]) does that
 //!   divide only at the first pixel of every run of `every` pixels and at
-//!   the span's last pixel, and steps `lambda'_k` linearly in between (the
-//!   classic software-renderer trade-off). Both ends of a run are exact, so
+//!   the span's last pixel, and steps each varying linearly in between
+//!   (one addition per varying and pixel, with 16 bits below the raw
+//!   value and the step rounded towards zero: the classic
+//!   software-renderer trade-off). Both ends of a run are exact, so
 //!   the error is that of linear interpolation of the hyperbola `f = B / Q`
 //!   between two exact samples `n <= every` pixels apart: `|err| <= n^2 / 8
 //!   max |f''|`, and with `f'' = -2 (Q'/Q) f'` (`B`, `Q` affine in x,
@@ -727,13 +729,14 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
     }
 }
 
-/// Extra fractional bits of the stepped barycentrics of the subdivided mode
-/// (on top of [`BARY_BITS`]), so `every` steps of a rounded increment stay
-/// far below one step of the result.
+/// Fractional bits below the raw 16.16 value of the subdivided mode's
+/// stepped varyings, so `every` steps of a truncated increment stay far
+/// below one step of the result.
 const STEP_BITS: u32 = 16;
 
 /// Span-subdivided perspective-correct varyings: exact at run starts and
-/// span ends, barycentrics stepped linearly between.
+/// span ends, each varying stepped linearly between (one addition per
+/// varying and pixel).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct SubdividedVaryings<const N: usize> {
     exact: PerspectiveVaryings<N>,
@@ -742,17 +745,37 @@ pub(crate) struct SubdividedVaryings<const N: usize> {
 
 /// The per-pixel state of [`SubdividedVaryings`].
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct RunAcc {
-    /// The exact accumulators, stepped every pixel: they give the next
-    /// run's start.
+pub(crate) struct RunAcc<const N: usize> {
+    /// The exact accumulators at the run's last pixel (at the current
+    /// pixel when `run_left` is 0).
     exact: [i64; 3],
-    /// The run's linearly stepped `(lambda'_1, lambda'_2)` in
-    /// `BARY_BITS + STEP_BITS` fractional bits, and their step.
-    run: [i64; 2],
-    run_dx: [i64; 2],
+    /// The current pixel's varyings (raw, times `2^STEP_BITS`) and their
+    /// step along the run.
+    value: [i64; N],
+    step: [i64; N],
+    /// The exact varyings at the run's last pixel.
+    end: [Fx; N],
     /// Pixels left in the run and in the span after the current one.
     run_left: u32,
     span_left: u32,
+}
+
+/// `x << STEP_BITS` for a raw varying.
+#[inline(always)]
+fn widened(v: Fx) -> i64 {
+    (v.to_bits() as i64) << STEP_BITS
+}
+
+/// `d / n` rounded towards zero for `|d| < 2^48` and `1 <= n < 2^16`: a
+/// 32-bit division where the quotient's operands fit (one instruction on
+/// cores with a divider), else a 64-bit one; exact either way, so the
+/// same on every target.
+#[inline(always)]
+fn run_step(d: i64, n: u32) -> i64 {
+    match i32::try_from(d) {
+        Ok(d) => (d / n as i32) as i64,
+        Err(_) => d / n as i64,
+    }
 }
 
 impl<const N: usize> SubdividedVaryings<N> {
@@ -762,75 +785,92 @@ impl<const N: usize> SubdividedVaryings<N> {
         Self { exact: PerspectiveVaryings::new(t), every: every.max(1) as u32 }
     }
 
-    /// Starts a run at the cursor's pixel, exact there and at its end
-    /// `min(every, span_left)` pixels on (never past the span, so both
-    /// samples are inside the triangle).
+    /// Starts a run at the current pixel, whose varyings are exact (in
+    /// `c.value`) at accumulators `c.exact`: the run ends `n = min(every,
+    /// span_left)` pixels on (never past the span, so both samples are
+    /// inside the triangle), exact there, with each varying stepped by
+    /// `(end - start) / n` (rounded towards zero, so every step stays
+    /// between the two exact values) in between.
     #[inline(never)]
-    fn begin_run(&self, c: &mut RunAcc) {
-        let (l1, l2) = PerspectiveVaryings::<N>::lambdas(&c.exact);
-        c.run = [l1 << STEP_BITS, l2 << STEP_BITS];
+    fn begin_run(&self, c: &mut RunAcc<N>) {
         let n = c.span_left.min(self.every);
         c.run_left = n;
         if n == 0 {
-            c.run_dx = [0; 2];
             return;
         }
-        let mut end = c.exact;
-        for (e, p) in end.iter_mut().zip(self.exact.planes.iter()) {
+        for (e, p) in c.exact.iter_mut().zip(self.exact.planes.iter()) {
             *e = e.wrapping_add(p.dx.wrapping_mul(n as i64));
         }
-        let (e1, e2) = PerspectiveVaryings::<N>::lambdas(&end);
-        // |e - l| <= 2^31, so the shifted difference fits easily.
-        c.run_dx = [((e1 - l1) << STEP_BITS) / n as i64, ((e2 - l2) << STEP_BITS) / n as i64];
+        c.end = self.exact.value(&c.exact);
+        for i in 0..N {
+            // Both ends are i32 values: the difference is below 2^33.
+            c.step[i] = run_step(widened(c.end[i]) - c.value[i], n);
+        }
+    }
+
+    /// The exact varyings one pixel on, for a state with no run (its span
+    /// length unknown, as [`start`](Varyings::start) makes it).
+    #[cold]
+    #[inline(never)]
+    fn step_exact(&self, c: &mut RunAcc<N>) {
+        self.exact.step(&mut c.exact);
+        c.value = self.exact.value(&c.exact).map(widened);
     }
 }
 
 impl<const N: usize> Varyings<N> for SubdividedVaryings<N> {
-    type Acc = RunAcc;
+    type Acc = RunAcc<N>;
 
     #[inline(always)]
-    fn start(&self, l: impl PlanePoint) -> RunAcc {
+    fn start(&self, l: impl PlanePoint) -> RunAcc<N> {
         // Without the span's length every pixel is a run's last: exact.
         self.start_span(l, 0)
     }
 
     #[inline(always)]
-    fn start_span(&self, l: impl PlanePoint, len: u32) -> RunAcc {
+    fn start_span(&self, l: impl PlanePoint, len: u32) -> RunAcc<N> {
+        let exact = self.exact.start(l);
         let mut c = RunAcc {
-            exact: self.exact.start(l),
-            run: [0; 2],
-            run_dx: [0; 2],
+            exact,
+            value: [0; N],
+            step: [0; N],
+            end: [Fx::ZERO; N],
             run_left: 0,
             span_left: len.saturating_sub(1),
         };
         if N > 0 {
+            c.value = self.exact.value(&exact).map(widened);
             self.begin_run(&mut c);
         }
         c
     }
 
     #[inline(always)]
-    fn step(&self, c: &mut RunAcc) {
+    fn step(&self, c: &mut RunAcc<N>) {
         if N == 0 {
             return;
         }
-        self.exact.step(&mut c.exact);
         c.span_left = c.span_left.saturating_sub(1);
-        c.run_left = c.run_left.saturating_sub(1);
         if c.run_left == 0 {
+            self.step_exact(c);
+            return;
+        }
+        c.run_left -= 1;
+        if c.run_left == 0 {
+            c.value = c.end.map(widened);
             self.begin_run(c);
         } else {
-            c.run[0] = c.run[0].wrapping_add(c.run_dx[0]);
-            c.run[1] = c.run[1].wrapping_add(c.run_dx[1]);
+            for (v, d) in c.value.iter_mut().zip(&c.step) {
+                *v += d;
+            }
         }
     }
 
     #[inline(always)]
-    fn value(&self, c: &RunAcc) -> [Fx; N] {
-        if N == 0 {
-            return [Fx::ZERO; N];
-        }
-        self.exact.at_lambdas(c.run[0] >> STEP_BITS, c.run[1] >> STEP_BITS)
+    fn value(&self, c: &RunAcc<N>) -> [Fx; N] {
+        // Between two i32 values (the steps round towards zero): no
+        // saturation.
+        c.value.map(|v| Fx::from_bits((v >> STEP_BITS) as i32))
     }
 
     fn derivatives(&self, l: (i64, i64), i: usize) -> (Fx, Fx) {
@@ -1106,6 +1146,22 @@ mod tests {
         }
         assert!(checked > 50_000, "{checked}");
         std::eprintln!("worst derivative difference: {worst} steps over {checked}");
+    }
+
+    #[test]
+    fn run_steps_are_the_truncated_quotient_on_either_path() {
+        let mut rnd = xorshift(0x57e9);
+        for k in 0..20_000u32 {
+            // Both sides of the i32 path's limit, and up to the 2^48 the
+            // widened differences reach.
+            let bits = [20, 31, 32, 40, 48][(k % 5) as usize];
+            let d = ((rnd(u32::MAX) as i64) << 16 | rnd(1 << 16) as i64) >> (48 - bits);
+            let d = if k & 1 == 0 { d } else { -d };
+            let n = 1 + rnd(u16::MAX as u32);
+            assert_eq!(run_step(d, n), d / n as i64, "{d} / {n}");
+        }
+        assert_eq!(run_step(i32::MIN as i64, 1), i32::MIN as i64);
+        assert_eq!(run_step(i32::MIN as i64 - 1, 2), (i32::MIN as i64 - 1) / 2);
     }
 
     #[test]
