@@ -15,7 +15,7 @@
 mod common;
 
 use fixel::fragment::{Fragment, FragmentShader};
-use fixel::math::{fixed_point::mul, Angle, PreparedMat4};
+use fixel::math::{fixed_point::mul, Angle};
 use fixel::prelude::*;
 use fixel::scenes::sphere::{self, LitSphere};
 
@@ -54,10 +54,7 @@ fn main() {
         let model = sphere::model() * Mat4::from_rotation_y(Angle::from_radians_f32(frame as f32 * 0.05));
         let proj = common::lens(w, h);
         let view = Mat4::from_translation(Vec3::from_f32(0.0, 0.0, -2.5));
-        let mut shader = LitSphere::new(w, h);
-        shader.model = PreparedMat4::new(model);
-        // The stored positions are scaled by 2^POSITION_SHIFT.
-        shader.mvp = PreparedMat4::new(proj * view * model * Mat4::from_scale_pow2(sphere::POSITION_SHIFT));
+        let shader = LitSphere::with_model(model, proj * view);
         let pipeline = Pipeline::new(shader, Checker)
             .with_state(RasterState::new().with_cull(CullMode::Back).with_depth(DepthState::LESS_EQUAL_WRITE));
         pipeline

@@ -64,13 +64,18 @@ fn sphere_fingerprint<FS: FragmentShader<6, Color = Rgba8888>>(
 /// All four were fingerprinted again when the barycentrics became exact at
 /// one origin pixel per triangle and integer-linear from there (the depth
 /// buffer, part of every fingerprint, changed with them).
+///
+/// The varyings were fingerprinted again when the benchmark sphere's
+/// shader turned the light into model space once per draw instead of
+/// every normal into world space (its intensity varying moves by a step
+/// here and there); the texture coordinates' derivatives did not change.
 #[test]
 fn existing_modes_are_unchanged() {
     let cases = [
-        (Interpolation::Perspective, 320, 240, 0x4f77_24a8_ecbd_aa4d, 0x8cfe_5e03_96e0_789a),
-        (Interpolation::Linear, 320, 240, 0x5aa1_0203_e009_7cbf, 0x18fc_0330_08cb_04ba),
-        (Interpolation::Flat, 320, 240, 0x2ab2_964a_3c20_8b1e, 0xf9d0_6284_e559_263c),
-        (Interpolation::Perspective, 640, 480, 0x587e_648c_00a3_3da9, 0x8fcb_f5a3_f2d5_1386),
+        (Interpolation::Perspective, 320, 240, 0xa721_0a0b_e948_9fde, 0x8cfe_5e03_96e0_789a),
+        (Interpolation::Linear, 320, 240, 0x8f53_3abb_d0bc_c547, 0x18fc_0330_08cb_04ba),
+        (Interpolation::Flat, 320, 240, 0x5414_2106_203b_d76f, 0xf9d0_6284_e559_263c),
+        (Interpolation::Perspective, 640, 480, 0xd1ad_dbe3_5c51_8a46, 0x8fcb_f5a3_f2d5_1386),
     ];
     for (mode, w, h, varyings, derivatives) in cases {
         let expected_fragments = if w == 320 { 25_709 } else { 102_915 };

@@ -127,15 +127,22 @@ pub fn model_scaled() -> Mat4 {
     model() * Mat4::from_scale_pow2(POSITION_SHIFT)
 }
 
-/// `projection * view * model` for a `width x height` target: view is
+/// `projection * view` for a `width x height` target: view is
 /// `translate(0, 0, -2.5)`, projection `gluPerspective(60 deg, W/H, 0.1, 100)`.
 #[must_use]
-pub fn model_view_projection(width: u32, height: u32) -> Mat4 {
+pub fn view_projection(width: u32, height: u32) -> Mat4 {
     let aspect = crate::math::aspect_ratio(width, height);
     let proj = Mat4::try_perspective_rh_gl(Angle::from_degrees(Fx::from_bits(60 << 16)), aspect, fx(0.1), fx(100.0))
         .unwrap_or(Mat4::IDENTITY);
     let view = Mat4::from_translation(Vec3::new(Fx::ZERO, Fx::ZERO, fx(-2.5)));
-    proj * view * model_scaled()
+    proj * view
+}
+
+/// `projection * view * model` for a `width x height` target (see
+/// [`view_projection`]), with the stored positions' scale.
+#[must_use]
+pub fn model_view_projection(width: u32, height: u32) -> Mat4 {
+    view_projection(width, height) * model_scaled()
 }
 
 /// The benchmark's vertex shader: `I = 0.15 + 0.85 max(0, (M n) . L)` with
@@ -145,24 +152,42 @@ pub fn model_view_projection(width: u32, height: u32) -> Mat4 {
 pub struct LitSphere {
     /// Clip transform, prepared once for every vertex.
     pub mvp: PreparedMat4,
-    /// Model transform (rotation only, so it also transforms normals).
-    pub model: PreparedMat4,
-    /// Unit light direction (towards the light) in world space.
-    pub light: Vec3,
+    /// The unit light direction (towards the light) in model space, `M^T L`
+    /// for the world-space `L`: `M` is a rotation, so `(M n) . L =
+    /// n . (M^T L)`, and the light is turned once per draw instead of every
+    /// normal once per vertex (lecture 1's inverse of a rotation is its
+    /// transpose).
+    pub light_in_model: Vec3,
 }
 
 impl LitSphere {
     /// The benchmark's shader for a `width x height` target.
     #[must_use]
     pub fn new(width: u32, height: u32) -> Self {
-        let light = Vec3::from_f32(-1.0, 1.0, 1.0).normalize_or_zero();
-        Self { mvp: PreparedMat4::new(model_view_projection(width, height)), model: PreparedMat4::new(model()), light }
+        Self::with_model(model(), view_projection(width, height))
     }
 
-    /// The Lambert intensity `0.15 + 0.85 max(0, (M n) . L)`.
+    /// The shader for the sphere turned by `model`, a rotation (its
+    /// transpose is its inverse, which the lighting relies on), seen
+    /// through `view_projection`.
+    ///
+    /// Out of line: its matrix products run once per draw, and inlined
+    /// into a firmware's draw closure they changed how the compiler split
+    /// the triangle loop around it (measured: Cortex-M4 sphere +1.3 %).
+    #[must_use]
+    #[inline(never)]
+    pub fn with_model(model: Mat4, view_projection: Mat4) -> Self {
+        let light = Vec3::from_f32(-1.0, 1.0, 1.0).normalize_or_zero();
+        let light_in_model = model.transpose().transform_vector(light);
+        let mvp = view_projection * (model * Mat4::from_scale_pow2(POSITION_SHIFT));
+        Self { mvp: PreparedMat4::new(mvp), light_in_model }
+    }
+
+    /// The Lambert intensity `0.15 + 0.85 max(0, (M n) . L)`, as
+    /// `n . (M^T L)`.
     #[must_use]
     pub fn intensity(&self, normal: Vec3) -> Fx {
-        let d = self.model.transform_vector(normal).dot(self.light).max(Fx::ZERO);
+        let d = normal.dot(self.light_in_model).max(Fx::ZERO);
         fx(0.15) + crate::math::fixed_point::mul(fx(0.85), d)
     }
 }
