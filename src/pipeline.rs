@@ -361,7 +361,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     {
         if topology == Topology::TriangleList {
             let vp = self.viewport_for(fb)?;
-            let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
+            let clip = raster::clip_rect(fb, &self.state);
             let mut fragments = 0;
             let mut stats = self.for_each_setup_list(vertices, &vp, &clip, FullSetup(SampleExtent::Centre), |t| {
                 fragments += raster::draw_setup(fb, t, &self.fragment, &self.state);
@@ -427,7 +427,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         D: DepthFormat,
     {
         let vp = self.viewport_for(fb)?;
-        let clip = raster::clip_rect(fb, &self.state).intersect(&vp.rect);
+        let clip = raster::clip_rect(fb, &self.state);
         let mut fragments = 0;
         let centre = SampleExtent::Centre;
         let mut stats =
@@ -440,8 +440,9 @@ impl<VS, FS> Pipeline<VS, FS> {
 
     /// The geometry half of a draw: vertex shading (cached), primitive
     /// assembly, trivial rejection, clipping, divide and viewport, and
-    /// triangle setup (culling, edges) against `clip` as far as `stage`
-    /// says (the full setup, or the oriented triangle a display list
+    /// triangle setup (culling, edges) against `clip` within the viewport
+    /// (the guard band lets clipped triangles reach beyond it) as far as
+    /// `stage` says (the full setup, or the oriented triangle a display list
     /// stores); every triangle that survives is handed to `emit`. The
     /// fragment half is [`raster::draw_setup`] (or the multisample
     /// rasterizer); splitting them lets a frame be set up once and
@@ -463,6 +464,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
     {
+        let clip = &clip.intersect(&vp.rect);
         cache.clear();
         let rows = BandRows::new(&vp.rect, clip);
         let mut stats = DrawStats::default();
@@ -481,7 +483,8 @@ impl<VS, FS> Pipeline<VS, FS> {
     }
 
     /// [`for_each_setup`](Self::for_each_setup) for a non-indexed triangle
-    /// list, whose vertices are never shared: no cache.
+    /// list, whose vertices are never shared: no cache (and the same clip
+    /// within the viewport).
     pub(crate) fn for_each_setup_list<const N: usize, St: SetupStage<N>>(
         &self,
         vertices: &[VS::Input],
@@ -494,6 +497,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         VS: VertexShader<N>,
         FS: FragmentShader<N>,
     {
+        let clip = &clip.intersect(&vp.rect);
         let rows = BandRows::new(&vp.rect, clip);
         let mut stats = DrawStats::default();
         for t in vertices.chunks_exact(3) {

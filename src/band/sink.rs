@@ -103,11 +103,8 @@ where
         return Err(Error::IndexOutOfBounds { index: bad.to_usize(), len: vertices.len() });
     }
     let vp = pipeline.viewport_in(frame)?;
-    // As `Pipeline::draw_indexed`: nothing outside the viewport (the guard
-    // band lets clipped triangles reach beyond it).
-    let clip = clip.intersect(&vp.rect);
     let index_of = |k: usize| indices[k].to_usize();
-    pipeline.for_each_setup(vertices, indices.len(), index_of, topology, cache, &vp, &clip, stage, emit)
+    pipeline.for_each_setup(vertices, indices.len(), index_of, topology, cache, &vp, clip, stage, emit)
 }
 
 /// [`setup_indexed`] for a non-indexed stream.
@@ -125,7 +122,6 @@ where
     FS: crate::fragment::FragmentShader<N>,
 {
     let vp = pipeline.viewport_in(frame)?;
-    let clip = &clip.intersect(&vp.rect);
     if topology == Topology::TriangleList {
         // No vertex is shared: shaded per triangle, without a cache (as
         // `Pipeline::draw`).
