@@ -758,6 +758,10 @@ pub(crate) struct RunAcc<const N: usize> {
     /// Pixels left in the run and in the span after the current one.
     run_left: u32,
     span_left: u32,
+    /// Started without the span's length ([`start`](Varyings::start)):
+    /// every pixel is exact. With it, a run is empty only past the span's
+    /// last pixel, which is never read.
+    open: bool,
 }
 
 /// `x << STEP_BITS` for a raw varying.
@@ -808,8 +812,8 @@ impl<const N: usize> SubdividedVaryings<N> {
         }
     }
 
-    /// The exact varyings one pixel on, for a state with no run (its span
-    /// length unknown, as [`start`](Varyings::start) makes it).
+    /// The exact varyings one pixel on, for a state whose span length is
+    /// unknown ([`start`](Varyings::start)).
     #[cold]
     #[inline(never)]
     fn step_exact(&self, c: &mut RunAcc<N>) {
@@ -824,7 +828,7 @@ impl<const N: usize> Varyings<N> for SubdividedVaryings<N> {
     #[inline(always)]
     fn start(&self, l: impl PlanePoint) -> RunAcc<N> {
         // Without the span's length every pixel is a run's last: exact.
-        self.start_span(l, 0)
+        RunAcc { open: true, ..self.start_span(l, 0) }
     }
 
     #[inline(always)]
@@ -837,6 +841,7 @@ impl<const N: usize> Varyings<N> for SubdividedVaryings<N> {
             end: [Fx::ZERO; N],
             run_left: 0,
             span_left: len.saturating_sub(1),
+            open: false,
         };
         if N > 0 {
             c.value = self.exact.value(&exact).map(widened);
@@ -852,7 +857,10 @@ impl<const N: usize> Varyings<N> for SubdividedVaryings<N> {
         }
         c.span_left = c.span_left.saturating_sub(1);
         if c.run_left == 0 {
-            self.step_exact(c);
+            // Past a known span's end nothing is read: no divide there.
+            if c.open {
+                self.step_exact(c);
+            }
             return;
         }
         c.run_left -= 1;
