@@ -153,6 +153,26 @@ pub trait FragmentShader<const N: usize> {
         self.shade(fragment)
     }
 
+    /// `Some([b0, b1, b2])` for a shader whose colour, for every fragment
+    /// whose varyings 0, 1, 2 have floors `f_i` in `[0, 2^b_i)` (`b_i <=
+    /// 16`), depends only on those floors: [`shade_floors`](Self::shade_floors)
+    /// gives it (a Gouraud shader of a format with integer channels). The
+    /// rasterizer then steps, for spans whose floors stay in range, each of
+    /// those varyings with its floor in the top bits of one register, with
+    /// nothing to shift or clamp per pixel. `None`, the default: no such form.
+    const FLOOR_BITS: Option<[u32; 3]> = None;
+
+    /// The colour of a fragment whose varyings 0, 1, 2 have floors
+    /// `floors`, each below `2^b_i` ([`FLOOR_BITS`](Self::FLOOR_BITS)):
+    /// what [`shade`](Self::shade) returns for it.
+    /// Called only when [`FLOOR_BITS`](Self::FLOOR_BITS) is `Some`; the
+    /// default, for shaders without that form, discards.
+    #[inline(always)]
+    fn shade_floors(&self, floors: [u32; 3]) -> Option<Self::Color> {
+        let _ = floors;
+        None
+    }
+
     /// Runs `run` with this shader, or with one that returns the same colour
     /// for every fragment but has this shader's current configuration (its
     /// run-time choices: which varyings it reads, which mode it is in) fixed
@@ -208,6 +228,13 @@ impl<FS: FragmentShader<N>, const N: usize> FragmentShader<N> for &FS {
     #[inline(always)]
     fn shade_in_bounds(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color> {
         (**self).shade_in_bounds(fragment)
+    }
+
+    const FLOOR_BITS: Option<[u32; 3]> = FS::FLOOR_BITS;
+
+    #[inline(always)]
+    fn shade_floors(&self, floors: [u32; 3]) -> Option<Self::Color> {
+        (**self).shade_floors(floors)
     }
 
     #[inline(always)]

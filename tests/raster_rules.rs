@@ -4,6 +4,7 @@
 
 mod common;
 
+use fixel::color::{BlendMode, FromUnitRgb, Merge};
 use fixel::prelude::*;
 use fixel::raster;
 use proptest::prelude::*;
@@ -293,4 +294,131 @@ fn clamp_free_spans_equal_the_clamped_shader() {
             }
         }
     }
+}
+
+/// [`VertexColor`] with only its general form: `shade` and `prepare`, no
+/// clamp-free or floor form.
+struct GeneralVertexColor<C>(VertexColor<C>);
+
+impl<C: FromUnitRgb, const N: usize> FragmentShader<N> for GeneralVertexColor<C> {
+    type Color = C;
+    fn shade(&self, f: &Fragment<'_, N>) -> Option<C> {
+        self.0.shade(f)
+    }
+}
+
+/// [`VertexColor`] with all its forms, counting the pixels its floor form
+/// shades.
+struct CountingVertexColor<'a, C> {
+    shader: VertexColor<C>,
+    floors: &'a std::cell::Cell<u32>,
+}
+
+impl<C: FromUnitRgb, const N: usize> FragmentShader<N> for CountingVertexColor<'_, C> {
+    type Color = C;
+    fn shade(&self, f: &Fragment<'_, N>) -> Option<C> {
+        self.shader.shade(f)
+    }
+    const CLAMP_FREE_VARYINGS: usize = <VertexColor<C> as FragmentShader<N>>::CLAMP_FREE_VARYINGS;
+    fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; N]> {
+        FragmentShader::<N>::clamp_free_bounds(&self.shader)
+    }
+    fn shade_in_bounds(&self, f: &Fragment<'_, N>) -> Option<C> {
+        self.shader.shade_in_bounds(f)
+    }
+    const FLOOR_BITS: Option<[u32; 3]> = <VertexColor<C> as FragmentShader<N>>::FLOOR_BITS;
+    fn shade_floors(&self, floors: [u32; 3]) -> Option<C> {
+        self.floors.set(self.floors.get() + 1);
+        FragmentShader::<N>::shade_floors(&self.shader, floors)
+    }
+}
+
+/// The floor form of Gouraud shading (`FragmentShader::FLOOR_BITS`) writes
+/// exactly the colours, depths and counts of the general form, for every
+/// integer-channel format, interpolation mode and depth state, on
+/// triangles whose colours run inside, across and outside the channel
+/// ranges; and both forms run.
+fn floor_form_equals_the_general_form<C>()
+where
+    C: FromUnitRgb + PartialEq + core::fmt::Debug + Default + Merge<C>,
+{
+    let (w, h) = (120u32, 90u32);
+    let mut s = 0x0f10_0a5eu32;
+    let mut rnd = |n: u32| {
+        s ^= s << 13;
+        s ^= s >> 17;
+        s ^= s << 5;
+        s % n
+    };
+    let max = C::PREPARED_MAX.unwrap();
+    let tris: Vec<[WindowVertex<4>; 3]> = (0..500)
+        .map(|_| {
+            let (cx, cy) = (rnd(w * 256) as i32, rnd(h * 256) as i32);
+            let r = [3, 12, 40, 100][rnd(4) as usize] * 256;
+            // Channels inside the range, or across its lower or upper end
+            // (by up to a quarter of it), so that many spans cross an end.
+            let kind = rnd(3) as i32;
+            core::array::from_fn(|_| {
+                let v = core::array::from_fn(|i| {
+                    let m = (max[i.min(2)] as i32 + 1) << 16;
+                    let lo = [0, -m / 4, 3 * m / 4][kind as usize];
+                    let span = if kind == 0 { m } else { m / 2 };
+                    Fx::from_bits(lo + rnd(span as u32) as i32)
+                });
+                let (x, y) = (cx + rnd(2 * r) as i32 - r as i32, cy + rnd(2 * r) as i32 - r as i32);
+                WindowVertex::new(x, y, Depth(rnd(u32::MAX)), v)
+            })
+        })
+        .collect();
+    let states = [
+        RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE),
+        RasterState::new().with_depth(DepthState::new(DepthFunc::Less, true)),
+        RasterState::new().with_depth(DepthState::new(DepthFunc::Greater, false)),
+        RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE).with_blend(BlendMode::Additive),
+    ];
+    for interpolation in [Interpolation::Linear, Interpolation::Flat, Interpolation::Perspective] {
+        for state in states {
+            let state = state.with_interpolation(interpolation);
+            let floors = std::cell::Cell::new(0);
+            let render = |floor_form: bool| {
+                let (mut px, mut z) = (vec![C::default(); (w * h) as usize], vec![u16::MAX / 2; (w * h) as usize]);
+                let mut fb =
+                    Framebuffer::new(ColorBuffer::new(&mut px, w, h).unwrap(), DepthBuffer::new(&mut z, w, h).unwrap())
+                        .unwrap();
+                let written: u32 = if floor_form {
+                    let shader = CountingVertexColor { shader: VertexColor::<C>::new(), floors: &floors };
+                    tris.iter().map(|t| raster::draw_triangle(&mut fb, *t, &shader, &state)).sum()
+                } else {
+                    let shader = GeneralVertexColor(VertexColor::<C>::new());
+                    tris.iter().map(|t| raster::draw_triangle(&mut fb, *t, &shader, &state)).sum()
+                };
+                (px, z, written)
+            };
+            let (general, floor) = (render(false), render(true));
+            assert_eq!(floor, general, "{interpolation:?} {state:?}");
+            // The form runs for screen-linear varyings in the usual opaque
+            // states (the others keep one span loop).
+            let usual =
+                state.blend == BlendMode::Replace && state.depth.write && state.depth.func != DepthFunc::Greater;
+            if interpolation == Interpolation::Perspective || !usual {
+                assert_eq!(floors.get(), 0, "{interpolation:?} {state:?}");
+            } else {
+                // Both forms ran: spans inside the ranges, and spans too
+                // short for the form or with a floor outside.
+                let (f, all) = (floors.get(), general.2);
+                assert!(f > 1000 && f < all, "{interpolation:?} {state:?}: {f} of {all}");
+            }
+        }
+    }
+}
+
+#[test]
+fn floor_form_of_gouraud_shading_equals_the_general_form() {
+    assert_eq!(<VertexColor<Rgb565> as FragmentShader<3>>::FLOOR_BITS, Some([5, 6, 5]));
+    assert_eq!(<VertexColor<Rgba8888> as FragmentShader<4>>::FLOOR_BITS, Some([8; 3]));
+    assert_eq!(<VertexColor<Rgb888> as FragmentShader<2>>::FLOOR_BITS, None);
+    assert_eq!(<VertexColor<Gray8> as FragmentShader<3>>::FLOOR_BITS, None);
+    floor_form_equals_the_general_form::<Rgb565>();
+    floor_form_equals_the_general_form::<Rgb888>();
+    floor_form_equals_the_general_form::<Rgba8888>();
 }

@@ -111,6 +111,16 @@ pub trait FromUnitRgb: Copy {
     fn from_prepared_rgb_in_range(rgb: [Fx; 3]) -> Self {
         Self::from_prepared_rgb(rgb)
     }
+
+    /// The colour of prepared channels with floors `floors`, each within
+    /// `[0, max_i]` ([`PREPARED_MAX`](Self::PREPARED_MAX)): the same as
+    /// [`from_prepared_rgb_in_range`](Self::from_prepared_rgb_in_range) of
+    /// any values with those floors, built from the channel values alone.
+    /// The default is that, of the floors themselves.
+    #[inline(always)]
+    fn from_floors(floors: [u32; 3]) -> Self {
+        Self::from_prepared_rgb_in_range(floors.map(|f| Fx::from_bits((f << 16) as i32)))
+    }
 }
 
 #[inline(always)]
@@ -158,6 +168,11 @@ macro_rules! integer_channels {
         #[inline(always)]
         fn from_prepared_rgb_in_range(c: [Fx; 3]) -> Self {
             $new(in_range_channel(c[0]), in_range_channel(c[1]), in_range_channel(c[2]))
+        }
+
+        #[inline(always)]
+        fn from_floors(f: [u32; 3]) -> Self {
+            $new(f[0] as u8, f[1] as u8, f[2] as u8)
         }
     };
 }
@@ -321,8 +336,9 @@ to_rgb_fx!(Rgb888, Rgb565, Rgba8888, Gray8);
 mod tests {
     use super::*;
 
-    /// `from_prepared_rgb_in_range` equals `from_prepared_rgb` on every
-    /// channel value whose floor lies within the format's maxima.
+    /// `from_prepared_rgb_in_range` and `from_floors` equal
+    /// `from_prepared_rgb` on every channel value whose floor lies within
+    /// the format's maxima.
     fn in_range_equals_clamped<C: FromUnitRgb + PartialEq + core::fmt::Debug>() {
         let max = C::PREPARED_MAX.expect("integer channels");
         for ch in 0..3 {
@@ -331,6 +347,8 @@ mod tests {
                     let mut c = [Fx::from_bits(0x8000); 3];
                     c[ch] = Fx::from_bits((v << 16) | frac);
                     assert_eq!(C::from_prepared_rgb_in_range(c), C::from_prepared_rgb(c), "{c:?}");
+                    let floors = c.map(|v| (v.to_bits() >> 16) as u32);
+                    assert_eq!(C::from_floors(floors), C::from_prepared_rgb(c), "{c:?}");
                 }
             }
         }

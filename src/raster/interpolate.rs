@@ -290,6 +290,25 @@ pub(crate) trait Varyings<const N: usize>: Sized {
         let _ = (acc, len, b, count);
         false
     }
+    /// The form of [`floor_accumulators`](Self::floor_accumulators) for
+    /// varyings 0..3 whose floors are read in `bits` bits (once per
+    /// triangle); `None` (the default) where the mode has no such form, or
+    /// where this triangle's accumulators carry too many fractional bits.
+    #[inline(always)]
+    fn floor_steps(&self, bits: [u32; 3]) -> Option<FloorSteps> {
+        let _ = bits;
+        None
+    }
+    /// Varyings 0..3 of the span of `len` pixels starting at `acc` as
+    /// `u32`s holding each floor in its top `bits_i` bits, stepped by
+    /// [`FloorSteps::dx`]; `None` unless every pixel of the span has each
+    /// floor in `[0, 2^bits_i)`, where that form is exact. Called only with
+    /// steps from [`floor_steps`](Self::floor_steps).
+    #[inline(always)]
+    fn floor_accumulators(&self, acc: &Self::Acc, len: u32, steps: &FloorSteps) -> Option<[u32; 3]> {
+        let _ = (acc, len, steps);
+        None
+    }
     /// `(d/dx, d/dy)` of varying `i` at barycentrics `l`, per pixel.
     fn derivatives(&self, l: (i64, i64), i: usize) -> (Fx, Fx);
     /// [`derivatives`](Self::derivatives) of the varyings `idx` into `out`
@@ -305,6 +324,17 @@ pub(crate) trait Varyings<const N: usize>: Sized {
     /// [`derivatives`](Self::derivatives) in the linear mode, zero in the
     /// flat one).
     fn affine_derivatives(&self, bary: &Barycentrics, i: usize) -> (Fx, Fx);
+}
+
+/// A triangle's form of [`Varyings::floor_accumulators`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FloorSteps {
+    /// The left shift from the mode's accumulators.
+    shift: [u32; 3],
+    /// The largest accumulator whose floor fits the bits.
+    limit: [u32; 3],
+    /// The per-pixel steps of the floor accumulators (modulo 2^32).
+    pub dx: [u32; 3],
 }
 
 /// Bounds on a [`Varyings`] mode's accumulators, from bounds on the
@@ -567,6 +597,49 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         } else {
             all.all(within)
         }
+    }
+
+    /// A raw value `v = acc >> out` has its floor `v >> 16 = acc >> (16 +
+    /// out)` in `[0, 2^b)` exactly when `0 <= acc <= 2^(16 + b + out) - 1`
+    /// (the `limit`, at most `i32::MAX`), and then in the top `b` bits of
+    /// `acc << (16 - b - out)`, below 2^32 (so `out <= 16 - b` is needed).
+    /// Shifting is a ring homomorphism modulo 2^32, so the shifted
+    /// accumulator stepped by the shifted step is the shifted accumulator at
+    /// every pixel, exactly, while the span stays within the limit.
+    #[inline(always)]
+    fn floor_steps(&self, bits: [u32; 3]) -> Option<FloorSteps> {
+        if N < 3 || self.saturate {
+            return None;
+        }
+        let (mut shift, mut limit) = ([0; 3], [0; 3]);
+        for i in 0..3 {
+            shift[i] = 16u32.checked_sub(bits[i] + self.out)?;
+            limit[i] = (u32::MAX >> shift[i]).min(i32::MAX as u32);
+        }
+        let dx = core::array::from_fn(|i| (self.dx[i] as u32).wrapping_shl(shift[i]));
+        Some(FloorSteps { shift, limit, dx })
+    }
+
+    /// The accumulator of pixel `k` is `acc + k dx` (the `i32` steps do not
+    /// wrap where the true values lie within the limit), monotone in `k`:
+    /// with both ends within the limit, every pixel is. With `len <= 2^16`
+    /// and `|dx| < 2^31` the `i64` product is exact.
+    #[inline(always)]
+    fn floor_accumulators(&self, acc: &[LinearAcc; N], len: u32, steps: &FloorSteps) -> Option<[u32; 3]> {
+        if len > 1 << 16 || N < 3 {
+            return None;
+        }
+        let last = len.saturating_sub(1) as i64;
+        let mut out = [0; 3];
+        for (i, o) in out.iter_mut().enumerate() {
+            let a = self.narrow(*acc.get(i)?);
+            let end = a as i64 + last * self.dx[i] as i64;
+            if a as u32 > steps.limit[i] || end as u64 > steps.limit[i] as u64 {
+                return None;
+            }
+            *o = (a as u32) << steps.shift[i];
+        }
+        Some(out)
     }
 
     fn derivatives(&self, _: (i64, i64), i: usize) -> (Fx, Fx) {

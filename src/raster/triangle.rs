@@ -3,7 +3,7 @@
 
 use core::marker::PhantomData;
 
-use super::interpolate::{DepthAcc, DepthPlane, Derivatives, Varyings, WithBarycentrics, WithVaryings};
+use super::interpolate::{DepthAcc, DepthPlane, Derivatives, FloorSteps, Varyings, WithBarycentrics, WithVaryings};
 use super::span::Spans;
 use super::RasterState;
 use crate::color::{BlendMode, Merge};
@@ -230,6 +230,81 @@ where
     written
 }
 
+/// One span of a shader with a floor form ([`FragmentShader::FLOOR_BITS`])
+/// whose floors fit that form on every pixel: varyings 0..3 held as their
+/// floors in the top bits of a `u32` each ([`Varyings::floor_accumulators`]),
+/// so a pixel is the depth test, one shift per channel and the shader's
+/// packing. The same pixels as [`depth_span`] (tests/raster_rules.rs).
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn floor_span<const N: usize, C, D, FS, T, B, Z>(
+    shader: &FS,
+    crow: &mut [C],
+    drow: &mut [D],
+    mut z: Z,
+    dz: Z,
+    mut acc: [u32; 3],
+    dx: [u32; 3],
+    state: DepthState,
+    blend: BlendMode,
+) -> u32
+where
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
+{
+    let Some(bits) = FS::FLOOR_BITS else { return 0 };
+    // `b` is a constant of the shader: one immediate shift.
+    let floor = |a: u32, b: u32| a.checked_shr(32u32.wrapping_sub(b)).unwrap_or(0);
+    let n = crow.len().min(drow.len());
+    let (crow, drow) = (&mut crow[..n], &mut drow[..n]);
+    let skipped = core::cell::Cell::new(0u32);
+    for k in 0..n {
+        let (c, d) = (&mut crow[k], &mut drow[k]);
+        let zs = D::from_depth(z.depth());
+        // Early depth test: shaded only where it passes.
+        let shaded = if T::pass(zs, *d, &state) {
+            shader.shade_floors([floor(acc[0], bits[0]), floor(acc[1], bits[1]), floor(acc[2], bits[2])])
+        } else {
+            None
+        };
+        match shaded {
+            Some(col) => {
+                C::merge(c, col, B::mode(blend));
+                if T::write(&state) {
+                    *d = zs;
+                }
+            }
+            _ => count_skipped(&skipped),
+        }
+        z.step(dz);
+        for (a, d) in acc.iter_mut().zip(dx) {
+            *a = a.wrapping_add(d);
+        }
+    }
+    n as u32 - skipped.get()
+}
+
+/// The shortest span [`floor_span`] takes, and the narrowest triangle
+/// that tries it: its check and call cost about 100 instructions per span
+/// on the M4, which it saves back at about 7 per pixel (taken for every
+/// span, it cost the M4's Gouraud sphere, 3 pixels per span, +5 %).
+const FLOOR_SPAN_MIN: usize = 16;
+
+/// One more pixel that [`floor_span`] did not write, out of line. The
+/// count kept in a register cost the M4's loop a spill on every pixel
+/// written (the usual case), and a call in the loop also keeps LLVM from
+/// unrolling it four times, which spilled more (measured, M4 fill: 35.3
+/// instructions per pixel with the count in a register, 28.5 without).
+#[cold]
+#[inline(never)]
+fn count_skipped(n: &core::cell::Cell<u32>) {
+    n.set(n.get() + 1);
+}
+
 fn fill_with<const N: usize, V, C, D, FS>(
     varyings: &V,
     t: &TriangleSetup<N>,
@@ -320,7 +395,7 @@ where
 
     #[inline(always)]
     fn run<S: FragmentShader<N, Color = Col>>(self, shader: &S) -> u32 {
-        fill_spans::<N, V, C, D, S, T, B, Z>(self.varyings, self.t, self.fb, shader, self.state)
+        fill_spans::<N, V, C, D, S, T, B, Z, true>(self.varyings, self.t, self.fb, shader, self.state)
     }
 }
 
@@ -341,20 +416,77 @@ where
     FS: FragmentShader<N>,
     Z: DepthAcc,
 {
-    fill_spans::<N, V, C, D, FS, AnyTest, StateBlend, Z>(varyings, t, fb, shader, state)
+    fill_spans::<N, V, C, D, FS, AnyTest, StateBlend, Z, false>(varyings, t, fb, shader, state)
 }
 
-/// The span loop for one depth-test type: each span's start values from the
-/// barycentrics, then [`depth_span`] (or the plain loop without a depth
-/// buffer), with the shader's clamp-free form where the span's varyings
-/// stay within its bounds.
+/// The span loop for one depth-test type. With `FLOOR_FORM` (the usual
+/// opaque states), a triangle wide enough for the shader's floor form
+/// ([`FragmentShader::FLOOR_BITS`]) runs the loop that tries it, out of
+/// line; every other triangle the loop without it. The other states keep
+/// one loop: each form is another copy of the span loop in flash.
 #[inline(always)]
-fn fill_spans<const N: usize, V, C, D, FS, T, B, Z>(
+fn fill_spans<const N: usize, V, C, D, FS, T, B, Z, const FLOOR_FORM: bool>(
     varyings: &V,
     t: &TriangleSetup<N>,
     fb: &mut Framebuffer<'_, C, D>,
     shader: &FS,
     state: &RasterState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
+{
+    // `None` at compile time for every shader and mode without the form.
+    match FS::FLOOR_BITS.filter(|_| FLOOR_FORM).and_then(|bits| varyings.floor_steps(bits)) {
+        Some(f) if t.bbox().width() as usize >= FLOOR_SPAN_MIN => {
+            fill_spans_floor::<N, V, C, D, FS, T, B, Z>(varyings, t, fb, shader, state, f)
+        }
+        _ => span_loop::<N, V, C, D, FS, T, B, Z, false>(varyings, t, fb, shader, state, None),
+    }
+}
+
+/// [`span_loop`] with the floor form, out of line: the two loops then
+/// keep their registers apart.
+#[inline(never)]
+fn fill_spans_floor<const N: usize, V, C, D, FS, T, B, Z>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+    floor_steps: FloorSteps,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
+{
+    span_loop::<N, V, C, D, FS, T, B, Z, true>(varyings, t, fb, shader, state, Some(floor_steps))
+}
+
+/// Each span's start values from the barycentrics, then [`floor_span`]
+/// where `floor_steps` allows and the span's floors fit, else
+/// [`depth_span`] (or the plain loop without a depth buffer), with the
+/// shader's clamp-free form where the span's varyings stay within its
+/// bounds. `FLOOR` tells the two callers' instances apart, so each inlines
+/// its own span closure.
+#[inline(always)]
+fn span_loop<const N: usize, V, C, D, FS, T, B, Z, const FLOOR: bool>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    fb: &mut Framebuffer<'_, C, D>,
+    shader: &FS,
+    state: &RasterState,
+    floor_steps: Option<FloorSteps>,
 ) -> u32
 where
     V: Varyings<N>,
@@ -382,7 +514,10 @@ where
     let dz = Z::dx(&depth_plane);
     // `None` for most shaders, known at compile time: their loops hold
     // only `shade`.
-    let bounds = if CLAMP_FREE_SPANS { shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b)) } else { None };
+    // Not beside the floor form: its triangles are wide, with few spans
+    // left for the clamp-free loop, which would be a third loop in flash.
+    let bounds =
+        if CLAMP_FREE_SPANS && !FLOOR { shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b)) } else { None };
     let mut written = 0u32;
     Spans::within(t, &clip).for_each_span(|span| {
         let (a, len) = ((span.x0 - ox) as usize, (span.x1 - span.x0) as usize);
@@ -393,8 +528,17 @@ where
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
         match depth.as_mut().and_then(|d| d.run_mut(span.y, a, len)) {
             Some(drow) => {
-                written += match &bounds {
-                    Some(b) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
+                let floors = match &floor_steps {
+                    Some(f) if FLOOR && crow.len() >= FLOOR_SPAN_MIN => {
+                        varyings.floor_accumulators(&acc, crow.len() as u32, f).map(|a| (a, f.dx))
+                    }
+                    _ => None,
+                };
+                written += match (floors, &bounds) {
+                    (Some((a, dx)), _) => {
+                        floor_span::<N, C, D, FS, T, B, Z>(shader, crow, drow, z, dz, a, dx, ds, blend)
+                    }
+                    (None, Some(b)) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
                         depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)
                     }
                     _ => depth_span::<_, _, _, _, _, T, B, Z, Shade>(&cx, crow, drow, z, dz, acc, ds),

@@ -89,6 +89,25 @@ impl<C: FromUnitRgb, const N: usize> FragmentShader<N> for VertexColor<C> {
         let ch = |i: usize| f.varyings.get(i).copied().unwrap_or(Fx::ZERO);
         Some(C::from_prepared_rgb_in_range([ch(0), ch(1), ch(2)]))
     }
+
+    /// For formats with integer channels and at least three varyings:
+    /// `b_i = floor(log2(max_i + 1))`, so a floor below `2^b_i` is at most
+    /// `max_i` and [`shade`](FragmentShader::shade) does not clamp it.
+    const FLOOR_BITS: Option<[u32; 3]> = match C::PREPARED_MAX {
+        Some([r, g, b]) if N >= 3 => Some([floor_log2_succ(r), floor_log2_succ(g), floor_log2_succ(b)]),
+        _ => None,
+    };
+
+    #[inline(always)]
+    fn shade_floors(&self, floors: [u32; 3]) -> Option<C> {
+        Some(C::from_floors(floors))
+    }
+}
+
+/// `floor(log2(v + 1))`: the bits of every value up to `v` that a full
+/// field of bits can hold.
+const fn floor_log2_succ(v: u16) -> u32 {
+    (v as u32 + 1).ilog2()
 }
 
 /// Gouraud colour with alpha: varyings 0..4 are red, green, blue and alpha
