@@ -92,6 +92,11 @@ trait WalkInt:
     fn floor_div(n: i64, den: i64) -> (Self, Self);
     /// The value as an `i32` (a column offset inside the box).
     fn to_i32(self) -> i32;
+    /// `A x + B y + C + bias`, which the caller has proven in range.
+    #[inline(always)]
+    fn edge_at(e: &EdgeFunction, x: i64, y: i64) -> i64 {
+        e.a * x + e.b * y + e.c + e.bias
+    }
 }
 
 impl WalkInt for i64 {
@@ -130,6 +135,17 @@ impl WalkInt for i32 {
     fn to_i32(self) -> i32 {
         self
     }
+    /// In wrapping `i32` arithmetic: every operation is exact modulo 2^32,
+    /// and the value (a walk's start, below 2^30 in magnitude; see
+    /// [`WALK32_EXTENT`]) fits, so the low words give it exactly, with one
+    /// 32-bit multiply a product where the `i64` form took three on a
+    /// 32-bit core.
+    #[inline(always)]
+    fn edge_at(e: &EdgeFunction, x: i64, y: i64) -> i64 {
+        let w = |v: i64| v as i32;
+        w(e.a).wrapping_mul(w(x)).wrapping_add(w(e.b).wrapping_mul(w(y))).wrapping_add(w(e.c)).wrapping_add(w(e.bias))
+            as i64
+    }
 }
 
 impl<T: WalkInt> EdgeWalk<T> {
@@ -139,7 +155,7 @@ impl<T: WalkInt> EdgeWalk<T> {
     #[inline]
     fn new(e: &EdgeFunction, j: i32, x0: i32) -> Self {
         let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
-        let k = e.a * (SUBPIXEL_HALF as i64 + ((x0 as i64) << SUBPIXEL_BITS)) + e.b * y + e.c + e.bias;
+        let k = T::edge_at(e, SUBPIXEL_HALF as i64 + ((x0 as i64) << SUBPIXEL_BITS), y);
         let den = e.a.abs() << SUBPIXEL_BITS;
         let (q, r) = T::floor_div(k, den);
         let (dq, dr) = T::floor_div(e.b << SUBPIXEL_BITS, den);
