@@ -422,3 +422,33 @@ fn floor_form_of_gouraud_shading_equals_the_general_form() {
     floor_form_equals_the_general_form::<Rgb888>();
     floor_form_equals_the_general_form::<Rgba8888>();
 }
+
+/// A shader declaring floor widths beyond 16 bits (or whose sum with the
+/// accumulators' fraction overflows) is drawn by the general form, without
+/// a panic.
+struct OutOfRangeFloors;
+
+impl FragmentShader<3> for OutOfRangeFloors {
+    type Color = u8;
+    fn shade(&self, _: &Fragment<'_, 3>) -> Option<u8> {
+        Some(1)
+    }
+    const FLOOR_BITS: Option<[u32; 3]> = Some([u32::MAX, 0, 17]);
+    fn shade_floors(&self, _: [u32; 3]) -> Option<u8> {
+        Some(2)
+    }
+}
+
+#[test]
+fn out_of_range_floor_bits_take_the_general_form() {
+    let (w, h) = (64u32, 48u32);
+    let (mut px, mut z) = (vec![0u8; (w * h) as usize], vec![u16::MAX; (w * h) as usize]);
+    let mut fb =
+        Framebuffer::new(ColorBuffer::new(&mut px, w, h).unwrap(), DepthBuffer::new(&mut z, w, h).unwrap()).unwrap();
+    let v = |x: i32, y: i32| WindowVertex::new(x * 256, y * 256, Depth(1 << 30), [Fx::from_bits(1 << 16); 3]);
+    let state = RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE).with_interpolation(Interpolation::Linear);
+    let written = raster::draw_triangle(&mut fb, [v(0, 0), v(0, 48), v(64, 0)], &OutOfRangeFloors, &state);
+    assert!(written > 1000);
+    assert!(px.iter().all(|&c| c != 2));
+    assert_eq!(px.iter().filter(|&&c| c == 1).count(), written as usize);
+}

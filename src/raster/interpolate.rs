@@ -613,7 +613,7 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         }
         let (mut shift, mut limit) = ([0; 3], [0; 3]);
         for i in 0..3 {
-            shift[i] = 16u32.checked_sub(bits[i] + self.out)?;
+            shift[i] = 16u32.checked_sub(bits[i].checked_add(self.out)?)?;
             limit[i] = (u32::MAX >> shift[i]).min(i32::MAX as u32);
         }
         let dx = core::array::from_fn(|i| (self.dx[i] as u32).wrapping_shl(shift[i]));
