@@ -255,12 +255,29 @@ impl Spans {
 
     /// Calls `f` for every span, top to bottom (the iterator's spans).
     #[inline(always)]
-    pub fn for_each_span(mut self, mut f: impl FnMut(Span)) {
+    pub fn for_each_span(self, f: impl FnMut(Span)) {
+        self.for_each_span_walked(false, f);
+    }
+
+    /// [`for_each_span`](Self::for_each_span), with the `i32` walk's row
+    /// step inlined into the loop when `inline` (a constant of the caller:
+    /// for span loops with little work per span, where the call is a large
+    /// part of it).
+    #[inline(always)]
+    pub(crate) fn for_each_span_walked(mut self, inline: bool, mut f: impl FnMut(Span)) {
         // One call site of `f`: the span loop it holds is compiled once.
         // Stepped in place: `for span in self` moved the walk into the
         // loop's iterator, a `memcpy` call per triangle on x86-64.
-        for span in self.by_ref() {
-            f(span);
+        loop {
+            let span = match &mut self.kind {
+                Traversal::Walk32(w) if inline => w.next_inline(),
+                Traversal::Walk32(w) => w.next(),
+                Traversal::Walk(w) => w.next(),
+            };
+            match span {
+                Some(span) => f(span),
+                None => break,
+            }
         }
     }
 }
@@ -332,6 +349,12 @@ impl<T: WalkInt> EdgeSpans<T> {
     // setup into every call (measured: 3.5% of the host gouraud frame).
     #[inline(never)]
     fn next(&mut self) -> Option<Span> {
+        self.next_inline()
+    }
+
+    /// [`next`](Self::next), inline.
+    #[inline(always)]
+    fn next_inline(&mut self) -> Option<Span> {
         while self.j < self.end {
             if self.j == self.split {
                 self.switch_to_lower();

@@ -519,7 +519,11 @@ where
     let bounds =
         if CLAMP_FREE_SPANS && !FLOOR { shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b)) } else { None };
     let mut written = 0u32;
-    Spans::within(t, &clip).for_each_span(|span| {
+    // Without varyings (flat colour) a span costs little beyond its walk:
+    // the walk's step inline (measured: M4 many-small -2.9 % without its
+    // generator; inlined into every loop it cost 6 KB of flash and the
+    // textured scenes 1 %).
+    Spans::within(t, &clip).for_each_span_walked(N == 0, |span| {
         let (a, len) = ((span.x0 - ox) as usize, (span.x1 - span.x0) as usize);
         let Some(crow) = color.run_mut(span.y, a, len) else { return };
         let l = bary.offset(span.x0, span.y);
