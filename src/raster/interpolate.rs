@@ -682,11 +682,17 @@ impl<const N: usize> PerspectiveVaryings<N> {
     /// The reciprocal of `q` (0.30) for accumulators `acc`.
     #[inline(always)]
     fn reciprocal(acc: &[i64; 3]) -> Reciprocal {
-        let q = (acc[2] >> BARY_BITS).max(1) as u64;
-        // Inside the triangle q < 2^31 (see `inv_w_normalised`).
-        let r = match u32::try_from(q) {
-            Ok(q) => Reciprocal::of_u32(q),
-            Err(_) => Reciprocal::of(q),
+        // `max(q, 1)`, by the high word first: inside the triangle q < 2^31
+        // (see `inv_w_normalised`), so one test of the high word takes the
+        // 32-bit path, where a maximum of the i64 and its conversion took
+        // about fifteen conditional instructions a pixel on the M4.
+        let q = acc[2] >> BARY_BITS;
+        let r = if (q as u64) >> 32 == 0 {
+            Reciprocal::of_u32((q as u32).max(1))
+        } else if q < 0 {
+            Reciprocal::of_u32(1)
+        } else {
+            Reciprocal::of(q as u64)
         };
         r.unwrap_or(Reciprocal::ONE)
     }
@@ -1021,6 +1027,27 @@ mod tests {
             });
             TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip).map(|t| (t, ratio))
         })
+    }
+
+    #[test]
+    fn perspective_reciprocal_is_that_of_max_q_1() {
+        // The reciprocal of max(q, 1), q = acc >> 30, by the general `of`:
+        // around every branch of the high-word-first form.
+        let edges = [i64::MIN, -(1 << 40), -1, 0, 1, 2, 3, (1 << 31) - 1, 1 << 31, (1 << 32) - 1, 1 << 32, 1 << 40];
+        let mut s = 0x9e37_79b9u32;
+        let random = (0..20_000).map(|_| {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            (s as i64) << (s % 24)
+        });
+        for q in edges.into_iter().chain(random) {
+            for low in [0, 1, (1 << 30) - 1] {
+                let acc = q.wrapping_shl(BARY_BITS).wrapping_add(low);
+                let expected = Reciprocal::of((acc >> BARY_BITS).max(1) as u64).unwrap();
+                assert_eq!(PerspectiveVaryings::<0>::reciprocal(&[0, 0, acc]), expected, "{acc}");
+            }
+        }
     }
 
     #[test]
