@@ -117,6 +117,22 @@ fn low_word_of_shift(x: i64, s: u32) -> i32 {
     ((x as u64) >> (s & 31)) as u32 as i32
 }
 
+/// The reciprocal of `max(q, 1)` by `q`'s high word first, for 32-bit
+/// targets: one test of it takes the 32-bit path, where a maximum of the
+/// `i64` and its conversion took about fifteen conditional instructions a
+/// pixel on the M4. The same value as `Reciprocal::of(max(q, 1))` (tested).
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+fn reciprocal_high_word_first(q: i64) -> Option<Reciprocal> {
+    if (q as u64) >> 32 == 0 {
+        Reciprocal::of_u32((q as u32).max(1))
+    } else if q < 0 {
+        Reciprocal::of_u32(1)
+    } else {
+        Reciprocal::of(q as u64)
+    }
+}
+
 fn to_fx(v: i64) -> Fx {
     Fx::from_bits(crate::math::fixed_point::saturate_i32(shift_round(v, BARY_BITS)))
 }
@@ -682,18 +698,21 @@ impl<const N: usize> PerspectiveVaryings<N> {
     /// The reciprocal of `q` (0.30) for accumulators `acc`.
     #[inline(always)]
     fn reciprocal(acc: &[i64; 3]) -> Reciprocal {
-        // `max(q, 1)`, by the high word first: inside the triangle q < 2^31
-        // (see `inv_w_normalised`), so one test of the high word takes the
-        // 32-bit path, where a maximum of the i64 and its conversion took
-        // about fifteen conditional instructions a pixel on the M4.
+        // `max(q, 1)`; inside the triangle q < 2^31 (see `inv_w_normalised`).
         let q = acc[2] >> BARY_BITS;
-        let r = if (q as u64) >> 32 == 0 {
-            Reciprocal::of_u32((q as u32).max(1))
-        } else if q < 0 {
-            Reciprocal::of_u32(1)
-        } else {
-            Reciprocal::of(q as u64)
+        // On 64-bit targets as one maximum and a conversion: the 32-bit
+        // targets' form measured 32 % slower on the host's Rgba8888
+        // textured-nearest sphere (with fewer instructions).
+        #[cfg(target_pointer_width = "64")]
+        let r = {
+            let q = q.max(1) as u64;
+            match u32::try_from(q) {
+                Ok(q) => Reciprocal::of_u32(q),
+                Err(_) => Reciprocal::of(q),
+            }
         };
+        #[cfg(not(target_pointer_width = "64"))]
+        let r = reciprocal_high_word_first(q);
         r.unwrap_or(Reciprocal::ONE)
     }
 
@@ -1031,8 +1050,9 @@ mod tests {
 
     #[test]
     fn perspective_reciprocal_is_that_of_max_q_1() {
-        // The reciprocal of max(q, 1), q = acc >> 30, by the general `of`:
-        // around every branch of the high-word-first form.
+        // The reciprocal of max(q, 1), q = acc >> 30, by the general `of`,
+        // in this target's form and the 32-bit targets' high-word-first one
+        // (around each of its branches).
         let edges = [i64::MIN, -(1 << 40), -1, 0, 1, 2, 3, (1 << 31) - 1, 1 << 31, (1 << 32) - 1, 1 << 32, 1 << 40];
         let mut s = 0x9e37_79b9u32;
         let random = (0..20_000).map(|_| {
@@ -1046,6 +1066,7 @@ mod tests {
                 let acc = q.wrapping_shl(BARY_BITS).wrapping_add(low);
                 let expected = Reciprocal::of((acc >> BARY_BITS).max(1) as u64).unwrap();
                 assert_eq!(PerspectiveVaryings::<0>::reciprocal(&[0, 0, acc]), expected, "{acc}");
+                assert_eq!(reciprocal_high_word_first(acc >> BARY_BITS), Some(expected), "{acc}");
             }
         }
     }
