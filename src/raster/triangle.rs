@@ -1,5 +1,16 @@
 //! Filling a set-up triangle: spans, early depth test, fragment shader,
 //! colour and depth writes.
+//!
+//! A span's pixels take one of three forms of the same loop, all writing
+//! the same bytes (tests/raster_rules.rs): the general one
+//! ([`FragmentShader::shade`] of every fragment); the clamp-free one, for
+//! spans whose screen-linear varyings stay within the shader's
+//! [`clamp_free_bounds`](FragmentShader::clamp_free_bounds) (on every
+//! target but ARMv7-M and later, where `usat` clamps a channel in one
+//! instruction); and the floor form, for shaders with
+//! [`FLOOR_BITS`](FragmentShader::FLOOR_BITS) on spans of wide triangles
+//! whose floors stay in range, which steps each channel's floor in the
+//! top bits of a `u32`.
 
 use core::marker::PhantomData;
 
