@@ -124,7 +124,13 @@ pub fn model() -> Mat4 {
 /// position scale.
 #[must_use]
 pub fn model_scaled() -> Mat4 {
-    model() * Mat4::from_scale_pow2(POSITION_SHIFT)
+    with_position_scale(model())
+}
+
+/// `model` with the `2^-POSITION_SHIFT` scale that undoes the stored
+/// position scale, applied first.
+fn with_position_scale(model: Mat4) -> Mat4 {
+    model * Mat4::from_scale_pow2(POSITION_SHIFT)
 }
 
 /// `projection * view` for a `width x height` target: view is
@@ -179,7 +185,7 @@ impl LitSphere {
     pub fn with_model(model: Mat4, view_projection: Mat4) -> Self {
         let light = Vec3::from_f32(-1.0, 1.0, 1.0).normalize_or_zero();
         let light_in_model = model.transpose().transform_vector(light);
-        let mvp = view_projection * (model * Mat4::from_scale_pow2(POSITION_SHIFT));
+        let mvp = view_projection * with_position_scale(model);
         Self { mvp: PreparedMat4::new(mvp), light_in_model }
     }
 
