@@ -5,7 +5,9 @@
 //! rows).
 //!
 //! The sphere scenes use `fixel::scenes::sphere` (integer geometry built at
-//! compile time, `LitSphere` vertex shader). The fill quad and the
+//! compile time; the gouraud-mesh scene's `GouraudSphere` vertex shader
+//! writes the colour alone, the textured scenes' `TexturedSphere` the
+//! texture coordinates and intensity). The fill quad and the
 //! many-small triangles are written here for now, from the f32 scene
 //! definitions converted to fixel's clip space at the API edge (once, not
 //! per frame); the textured scenes sample the checker with fixel's own
@@ -18,6 +20,7 @@ use std::cell::RefCell;
 use fixel::color::{FromUnitRgb, Merge};
 use fixel::math::Fx64;
 use fixel::prelude::*;
+use fixel::scenes::bench::GouraudSphere;
 use fixel::scenes::sphere::{self, LitSphere, TexturedSphere};
 use fixel::target::DepthFormat;
 
@@ -71,7 +74,7 @@ impl Mesh {
 
 enum Draw<C: 'static> {
     Fill(Pipeline<PassThrough, VertexColor<C>>, [ClipVertex<3>; 4]),
-    Gouraud(Pipeline<LitSphere, VertexColor<C>>, Mesh),
+    Gouraud(Pipeline<GouraudSphere, VertexColor<C>>, Mesh),
     Textured(Box<Pipeline<TexturedSphere, TextureShader<'static, Typed<Rgba8888>>>>),
     ManySmall(Pipeline<PassThrough, SolidColor<C>>, Vec<ClipVertex<0>>),
 }
@@ -85,7 +88,6 @@ pub struct Fixel<C: 'static, D> {
     clear: C,
     draw: Draw<C>,
     cache3: Cache<3>,
-    cache6: Cache<6>,
     /// The last draw's counters.
     pub stats: DrawStats,
 }
@@ -169,7 +171,7 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
                 fill_quad(),
             ),
             Scene::GouraudMesh => Draw::Gouraud(
-                Pipeline::new(lit, VertexColor::new()).with_state(gouraud_state(sphere_state())),
+                Pipeline::new(GouraudSphere(lit), VertexColor::new()).with_state(gouraud_state(sphere_state())),
                 Mesh::Standard,
             ),
             Scene::TexturedNearest => Draw::Textured(Box::new(
@@ -192,8 +194,8 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
     /// The gouraud-mesh scene with a sphere of `n` x `n` quads (`n = 32` is
     /// the standard scene, rebuilt from f32 here).
     pub fn tessellated(n: usize, w: u32, h: u32) -> Self {
-        let pipeline =
-            Pipeline::new(LitSphere::new(w, h), VertexColor::new()).with_state(gouraud_state(sphere_state()));
+        let pipeline = Pipeline::new(GouraudSphere(LitSphere::new(w, h)), VertexColor::new())
+            .with_state(gouraud_state(sphere_state()));
         Self::with_draw(Draw::Gouraud(pipeline, sphere_mesh(n)), w, h)
     }
 
@@ -208,7 +210,6 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
             clear,
             draw,
             cache3: Cache::new(),
-            cache6: Cache::new(),
             stats: DrawStats::default(),
         }
     }
@@ -217,13 +218,13 @@ impl<C: Pixel, D: DepthFormat> Fixel<C, D> {
     fn draw_once(&mut self) -> DrawStats {
         let mut fb = framebuffer(&mut self.color, &mut self.depth, self.w, self.h);
         let list = Topology::TriangleList;
-        let (c3, c6) = (&mut self.cache3, &mut self.cache6);
+        let c3 = &mut self.cache3;
         let (verts, idx) = (&sphere::VERTICES[..], sphere::index_list());
         let r = match &self.draw {
             Draw::Fill(p, quad) => p.draw_indexed_cached(&mut fb, quad, &scenes::QUAD_INDICES, list, c3),
             Draw::Gouraud(p, mesh) => {
                 let (v, i) = mesh.data();
-                p.draw_indexed_cached(&mut fb, v, i, list, c6)
+                p.draw_indexed_cached(&mut fb, v, i, list, c3)
             }
             Draw::Textured(p) => p.draw_indexed_cached(&mut fb, verts, idx, list, c3),
             Draw::ManySmall(p, tris) => p.draw(&mut fb, tris, list),
