@@ -129,8 +129,10 @@ impl VertexShader<3> for GouraudSphere {
     type Input = MeshVertex;
 
     fn shade(&self, v: &MeshVertex) -> ClipVertex<3> {
-        let c = self.0.shade(v);
-        ClipVertex::new(c.position, [c.varyings[0], c.varyings[1], c.varyings[2]])
+        // Only what the colour needs: the 6-varying shade and a copy of
+        // its first three was a call and two products more per vertex.
+        let i = self.0.intensity(v.normal);
+        ClipVertex::new(self.0.clip_position(v.position), sphere::LitSphere::color(i))
     }
 }
 

@@ -9,7 +9,7 @@
 
 use crate::geometry::MeshVertex;
 use crate::math::trig::sin_cos_of_wide;
-use crate::math::{fx, Angle, Fx, Fx64, Mat4, PreparedMat4, Vec2, Vec3, Vec4};
+use crate::math::{fx, Angle, DVec4, Fx, Fx64, Mat4, PreparedMat4, Vec2, Vec3, Vec4};
 use crate::vertex::{ClipVertex, VertexShader};
 
 /// Stacks (rings of quads from pole to pole).
@@ -196,6 +196,21 @@ impl LitSphere {
         let d = normal.dot(self.light_in_model).max(Fx::ZERO);
         fx(0.15) + crate::math::fixed_point::mul(fx(0.85), d)
     }
+
+    /// The clip position of the stored (scaled) model position `p`.
+    #[inline]
+    #[must_use]
+    pub fn clip_position(&self, p: Vec3) -> DVec4 {
+        self.mvp.mul_vec4(Vec4::new(p.x, p.y, p.z, Fx::ONE))
+    }
+
+    /// The Gouraud colour `(1, 0.75, 0.3) I` of intensity `i`.
+    #[inline]
+    #[must_use]
+    pub fn color(i: Fx) -> [Fx; 3] {
+        let m = crate::math::fixed_point::mul;
+        [i, m(fx(0.75), i), m(fx(0.3), i)]
+    }
 }
 
 impl VertexShader<6> for LitSphere {
@@ -203,11 +218,8 @@ impl VertexShader<6> for LitSphere {
 
     fn shade(&self, v: &MeshVertex) -> ClipVertex<6> {
         let i = self.intensity(v.normal);
-        let m = crate::math::fixed_point::mul;
-        ClipVertex::new(
-            self.mvp.mul_vec4(Vec4::new(v.position.x, v.position.y, v.position.z, Fx::ONE)),
-            [i, m(fx(0.75), i), m(fx(0.3), i), v.uv.x, v.uv.y, i],
-        )
+        let [r, g, b] = Self::color(i);
+        ClipVertex::new(self.clip_position(v.position), [r, g, b, v.uv.x, v.uv.y, i])
     }
 }
 
@@ -232,10 +244,7 @@ impl VertexShader<3> for TexturedSphere {
 
     fn shade(&self, v: &MeshVertex) -> ClipVertex<3> {
         let i = self.0.intensity(v.normal);
-        ClipVertex::new(
-            self.0.mvp.mul_vec4(Vec4::new(v.position.x, v.position.y, v.position.z, Fx::ONE)),
-            [v.uv.x, v.uv.y, i],
-        )
+        ClipVertex::new(self.0.clip_position(v.position), [v.uv.x, v.uv.y, i])
     }
 }
 
