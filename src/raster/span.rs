@@ -262,7 +262,10 @@ impl Spans {
     /// [`for_each_span`](Self::for_each_span), with the `i32` walk's row
     /// step inlined into the loop when `inline` (a constant of the caller:
     /// for span loops with little work per span, where the call is a large
-    /// part of it).
+    /// part of it) and on every 64-bit target. There the call cost about 5 %
+    /// of the sphere's frame time and the flash does not matter; on the
+    /// Cortex-M4 inlining it into every loop cost 6 KB of flash and the
+    /// textured scenes 1 %.
     #[inline(always)]
     pub(crate) fn for_each_span_walked(mut self, inline: bool, mut f: impl FnMut(Span)) {
         // One call site of `f`: the span loop it holds is compiled once.
@@ -270,7 +273,7 @@ impl Spans {
         // loop's iterator, a `memcpy` call per triangle on x86-64.
         loop {
             let span = match &mut self.kind {
-                Traversal::Walk32(w) if inline => w.next_inline(),
+                Traversal::Walk32(w) if inline || cfg!(target_pointer_width = "64") => w.next_inline(),
                 Traversal::Walk32(w) => w.next(),
                 Traversal::Walk(w) => w.next(),
             };
