@@ -262,24 +262,54 @@ impl Spans {
     /// [`for_each_span`](Self::for_each_span), with the `i32` walk's row
     /// step inlined into the loop when `inline` (a constant of the caller:
     /// for span loops with little work per span, where the call is a large
-    /// part of it) and on every 64-bit target. There the call cost about 5 %
-    /// of the sphere's frame time and the flash does not matter; on the
-    /// Cortex-M4 inlining it into every loop cost 6 KB of flash and the
-    /// textured scenes 1 %.
+    /// part of it) and on every 64-bit target.
+    ///
+    /// On 64-bit targets the walk is also moved into a local of its own
+    /// whose address never escapes (its switch to the lower edge returns
+    /// the new walk by value), so its fields stay in registers: host,
+    /// alternating profile loops, many-small -10 to -14 % and the sphere
+    /// -8 % in time, with 5 % more instructions. On the Cortex-M4 the same
+    /// form cost +9 % (the sphere) and +14 % (many-small), and inlining the
+    /// step into every loop 6 KB of flash and 1 % on the textured scenes,
+    /// so 32-bit targets step the walk in place.
     #[inline(always)]
-    pub(crate) fn for_each_span_walked(mut self, inline: bool, mut f: impl FnMut(Span)) {
-        // One call site of `f`: the span loop it holds is compiled once.
-        // Stepped in place: `for span in self` moved the walk into the
-        // loop's iterator, a `memcpy` call per triangle on x86-64.
-        loop {
-            let span = match &mut self.kind {
-                Traversal::Walk32(w) if inline || cfg!(target_pointer_width = "64") => w.next_inline(),
-                Traversal::Walk32(w) => w.next(),
-                Traversal::Walk(w) => w.next(),
+    pub(crate) fn for_each_span_walked(self, inline: bool, mut f: impl FnMut(Span)) {
+        #[cfg(target_pointer_width = "64")]
+        let _ = inline;
+        #[cfg(target_pointer_width = "64")]
+        {
+            let (mut w32, mut w64) = match self.kind {
+                Traversal::Walk32(w) => (Some(w), None),
+                Traversal::Walk(w) => (None, Some(w)),
             };
-            match span {
-                Some(span) => f(span),
-                None => break,
+            // One call site of `f`: the span loop it holds is compiled once.
+            loop {
+                let span = match (&mut w32, &mut w64) {
+                    (Some(w), _) => w.next_inline(),
+                    (None, Some(w)) => w.next(),
+                    (None, None) => None,
+                };
+                match span {
+                    Some(span) => f(span),
+                    None => break,
+                }
+            }
+        }
+        #[cfg(not(target_pointer_width = "64"))]
+        {
+            let mut this = self;
+            // Stepped in place: `for span in self` moved the walk into the
+            // loop's iterator, a `memcpy` call per triangle.
+            loop {
+                let span = match &mut this.kind {
+                    Traversal::Walk32(w) if inline => w.next_inline(),
+                    Traversal::Walk32(w) => w.next(),
+                    Traversal::Walk(w) => w.next(),
+                };
+                match span {
+                    Some(span) => f(span),
+                    None => break,
+                }
             }
         }
     }
@@ -360,6 +390,12 @@ impl<T: WalkInt> EdgeSpans<T> {
     fn next_inline(&mut self) -> Option<Span> {
         while self.j < self.end {
             if self.j == self.split {
+                // By value on 64-bit targets (see `for_each_span_walked`).
+                #[cfg(target_pointer_width = "64")]
+                {
+                    self.short = EdgeWalk::lower_at(self.lower, self.j, self.x0);
+                }
+                #[cfg(not(target_pointer_width = "64"))]
                 self.switch_to_lower();
             }
             let j = self.j;
@@ -377,12 +413,28 @@ impl<T: WalkInt> EdgeSpans<T> {
         }
         None
     }
+}
 
-    /// Continues the short side along the lower edge from row `j`.
+impl<T: WalkInt> EdgeSpans<T> {
+    /// Continues the short side along the lower edge from row `j`, in
+    /// place (32-bit targets).
     #[cold]
     #[inline(never)]
+    #[cfg(not(target_pointer_width = "64"))]
     fn switch_to_lower(&mut self) {
         self.short = EdgeWalk::new(&self.lower, self.j, self.x0);
+    }
+}
+
+impl<T: WalkInt> EdgeWalk<T> {
+    /// The short side's walk along the lower edge from row `j`, by value
+    /// (64-bit targets): taking no reference to the walk lets its fields
+    /// stay in registers. Out of line: it runs once per triangle.
+    #[cold]
+    #[inline(never)]
+    #[cfg(target_pointer_width = "64")]
+    fn lower_at(lower: EdgeFunction, j: i32, x0: i32) -> Self {
+        Self::new(&lower, j, x0)
     }
 }
 
