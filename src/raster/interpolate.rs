@@ -506,15 +506,19 @@ impl<const N: usize> LinearVaryings<N> {
 
     /// [`Varyings::start`] for varyings beyond the documented range, each
     /// accumulator clamped to `i32`: the out-of-line branch of 64-bit
-    /// targets (see `start`).
+    /// targets (see `start`). Returned narrow, and widened by the caller:
+    /// up to four `i32`s come back in registers, where the `i64`s came
+    /// back through the caller's accumulators in memory, which the span
+    /// loop then reloaded with a store-forwarding stall (11 % of the host
+    /// sphere's floor-form spans in `perf`).
     #[cfg(target_pointer_width = "64")]
     #[cold]
     #[inline(never)]
-    fn start_saturating(&self, l: impl PlanePoint) -> [LinearAcc; N] {
+    fn start_saturating(&self, l: impl PlanePoint) -> [i32; N] {
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
             let v = l.eval(p).wrapping_add(self.bias) >> self.down;
-            *a = self.widen(crate::math::fixed_point::saturate_i32(v));
+            *a = crate::math::fixed_point::saturate_i32(v);
         }
         acc
     }
@@ -535,7 +539,7 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         // branch cost the M4's fill loop a register (+4 %).
         #[cfg(target_pointer_width = "64")]
         if N > 0 && self.saturate {
-            return self.start_saturating(l);
+            return self.start_saturating(l).map(|a| self.widen(a));
         }
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
