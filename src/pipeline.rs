@@ -197,6 +197,19 @@ trait WindowVertices<const N: usize> {
     /// Vertex `k` (0, 1 or 2), projected.
     fn vertex(&mut self, k: usize, stats: &mut DrawStats) -> WindowVertex<N>;
 
+    /// `f` of the three vertices, projected, by reference: from a cache
+    /// they are not copied (a copy stored and reloaded in other widths
+    /// stalled the host's store forwarding).
+    #[inline(always)]
+    fn with_triangle<R>(
+        &mut self,
+        stats: &mut DrawStats,
+        f: impl FnOnce([&WindowVertex<N>; 3], &mut DrawStats) -> R,
+    ) -> R {
+        let v = [self.vertex(0, stats), self.vertex(1, stats), self.vertex(2, stats)];
+        f(v.each_ref(), stats)
+    }
+
     /// The three vertices' window positions, when they can be read without
     /// copying the vertices (from a cache, projecting on first use);
     /// `None` otherwise.
@@ -230,6 +243,19 @@ impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> W
     #[inline(always)]
     fn vertex(&mut self, k: usize, _: &mut DrawStats) -> WindowVertex<N> {
         *VertexCache::window_of(self.slots, self.windows, self.ks[k % 3], |c| (self.project)(c))
+    }
+
+    #[inline(always)]
+    fn with_triangle<R>(
+        &mut self,
+        stats: &mut DrawStats,
+        f: impl FnOnce([&WindowVertex<N>; 3], &mut DrawStats) -> R,
+    ) -> R {
+        let Self { slots, windows, ks, project } = self;
+        for &k in ks.iter() {
+            VertexCache::window_of(slots, windows, k, |c| project(c));
+        }
+        f([&windows[ks[0]], &windows[ks[1]], &windows[ks[2]]], stats)
     }
 
     #[inline(always)]
@@ -656,12 +682,13 @@ impl<VS, FS> Pipeline<VS, FS> {
                 };
                 area2 = passed.area2();
             }
-            let wv = [window.vertex(0, stats), window.vertex(1, stats), window.vertex(2, stats)];
-            // The provoking vertex's prepared varyings: projection passes
-            // varyings through unchanged, so they are `prepare` of its
-            // clip varyings, already computed.
-            let flat = wv[provoking].varyings;
-            self.setup(wv, flat, area2, clip, stage, stats, emit);
+            window.with_triangle(stats, |wv, stats| {
+                // The provoking vertex's prepared varyings: projection
+                // passes varyings through unchanged, so they are `prepare`
+                // of its clip varyings, already computed.
+                let flat = wv[provoking].varyings;
+                self.setup(wv, flat, area2, clip, stage, stats, emit);
+            });
             return;
         }
         let flat = self.fragment.prepare(cv[provoking].varyings);
@@ -676,7 +703,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let mut prev = self.window_vertex(vp, &pv[1]);
         for v in &pv[2..] {
             let next = self.window_vertex(vp, v);
-            self.setup([first, prev, next], flat, 0, clip, stage, stats, emit);
+            self.setup([&first, &prev, &next], flat, 0, clip, stage, stats, emit);
             prev = next;
         }
     }
@@ -694,7 +721,7 @@ impl<VS, FS> Pipeline<VS, FS> {
     #[allow(clippy::too_many_arguments)]
     fn setup<const N: usize, St: SetupStage<N>>(
         &self,
-        mut wv: [WindowVertex<N>; 3],
+        wv: [&WindowVertex<N>; 3],
         flat: [Fx; N],
         area2: i64,
         clip: &PixelRect,
@@ -703,8 +730,17 @@ impl<VS, FS> Pipeline<VS, FS> {
         emit: &mut impl FnMut(&St::Output),
     ) {
         stats.triangles_set_up += 1;
-        // The offset moves depths only: the rejections of the positions stand.
-        self.state.polygon_offset.offset_triangle(&mut wv);
+        // The offset moves depths only: the rejections of the positions
+        // stand. Only with an offset are the vertices copied.
+        let offset;
+        let wv = if self.state.polygon_offset.is_none() {
+            wv
+        } else {
+            let mut v = wv.map(|p| *p);
+            self.state.polygon_offset.offset_triangle(&mut v);
+            offset = v;
+            offset.each_ref()
+        };
         let set_up = if area2 != 0 {
             // Passed already (`area2` is that test's): only the facing again.
             stage.run_passed(wv, flat, Passed::of(area2, self.state.front_face), clip)

@@ -255,20 +255,20 @@ pub(crate) trait SetupStage<const N: usize>: Copy {
     #[inline(always)]
     fn run(
         self,
-        v: [WindowVertex<N>; 3],
+        v: [&WindowVertex<N>; 3],
         flat: [Fx; N],
         cull: CullMode,
         front_face: FrontFace,
         clip: &PixelRect,
     ) -> Option<Self::Output> {
-        let passed = rejections_at(positions(&v), cull, front_face)?;
+        let passed = rejections_at(positions(v), cull, front_face)?;
         self.run_passed(v, flat, passed, clip)
     }
     /// [`run`](Self::run) for a triangle whose rejections gave `passed`
     /// ([`rejections_at`] of its positions).
     fn run_passed(
         self,
-        v: [WindowVertex<N>; 3],
+        v: [&WindowVertex<N>; 3],
         flat: [Fx; N],
         passed: Passed,
         clip: &PixelRect,
@@ -300,7 +300,7 @@ impl Passed {
 
 /// The window positions of `v`.
 #[inline(always)]
-fn positions<const N: usize>(v: &[WindowVertex<N>; 3]) -> [(i32, i32); 3] {
+fn positions<const N: usize>(v: [&WindowVertex<N>; 3]) -> [(i32, i32); 3] {
     [(v[0].x, v[0].y), (v[1].x, v[1].y), (v[2].x, v[2].y)]
 }
 
@@ -312,8 +312,8 @@ pub(crate) struct FullSetup(pub SampleExtent);
 impl<const N: usize> SetupStage<N> for FullSetup {
     type Output = TriangleSetup<N>;
     #[inline(always)]
-    fn run_passed(self, v: [WindowVertex<N>; 3], flat: [Fx; N], p: Passed, clip: &PixelRect) -> Option<Self::Output> {
-        TriangleSetup::accepted(&v, flat, p.area2, p.front_facing, clip, self.0)
+    fn run_passed(self, v: [&WindowVertex<N>; 3], flat: [Fx; N], p: Passed, clip: &PixelRect) -> Option<Self::Output> {
+        TriangleSetup::accepted(v, flat, p.area2, p.front_facing, clip, self.0)
     }
 }
 
@@ -325,8 +325,8 @@ pub(crate) struct OrientOnly(pub SampleExtent);
 impl<const N: usize> SetupStage<N> for OrientOnly {
     type Output = OrientedTriangle<N>;
     #[inline(always)]
-    fn run_passed(self, v: [WindowVertex<N>; 3], flat: [Fx; N], p: Passed, clip: &PixelRect) -> Option<Self::Output> {
-        TriangleSetup::oriented_passed(v, flat, p, clip, self.0)
+    fn run_passed(self, v: [&WindowVertex<N>; 3], flat: [Fx; N], p: Passed, clip: &PixelRect) -> Option<Self::Output> {
+        TriangleSetup::oriented_passed(v.map(|p| *p), flat, p, clip, self.0)
     }
 }
 
@@ -389,8 +389,8 @@ impl<const N: usize> TriangleSetup<N> {
     ) -> Option<Self> {
         // The rejections first, inline in the caller: a culled triangle
         // (half of a closed mesh) costs no call and no copy of its vertices.
-        let Passed { area2, front_facing } = rejections_at(positions(&v), cull, front_face)?;
-        Self::accepted(&v, flat, area2, front_facing, clip, extent)
+        let Passed { area2, front_facing } = rejections_at(positions(v.each_ref()), cull, front_face)?;
+        Self::accepted(v.each_ref(), flat, area2, front_facing, clip, extent)
     }
 
     /// The triangle [`with_extent`](Self::with_extent) would set up, up to
@@ -406,7 +406,7 @@ impl<const N: usize> TriangleSetup<N> {
         clip: &PixelRect,
         extent: SampleExtent,
     ) -> Option<OrientedTriangle<N>> {
-        let passed = rejections_at(positions(&v), cull, front_face)?;
+        let passed = rejections_at(positions(v.each_ref()), cull, front_face)?;
         Self::oriented_passed(v, flat, passed, clip, extent)
     }
 
@@ -421,7 +421,7 @@ impl<const N: usize> TriangleSetup<N> {
         extent: SampleExtent,
     ) -> Option<OrientedTriangle<N>> {
         let Passed { area2, front_facing } = passed;
-        let OrientedParts { order, bbox, .. } = Self::oriented_parts(&v, area2, clip, extent)?;
+        let OrientedParts { order, bbox, .. } = Self::oriented_parts(v.each_ref(), area2, clip, extent)?;
         // Chosen as whole arrays: `v` is a value here, and copied by index
         // (`ordered`) it went through a `memcpy` call per triangle (the M4's
         // display-list recording pass +6 %).
@@ -434,7 +434,7 @@ impl<const N: usize> TriangleSetup<N> {
     /// the non-zero signed area of `v`, every vertex within range.
     #[inline(never)]
     pub(crate) fn accepted(
-        v: &[WindowVertex<N>; 3],
+        v: [&WindowVertex<N>; 3],
         flat: [Fx; N],
         area2: i64,
         front_facing: bool,
@@ -477,7 +477,7 @@ impl<const N: usize> TriangleSetup<N> {
     /// empty.
     #[inline(always)]
     fn oriented_parts(
-        v: &[WindowVertex<N>; 3],
+        v: [&WindowVertex<N>; 3],
         area2: i64,
         clip: &PixelRect,
         extent: SampleExtent,
@@ -517,9 +517,9 @@ impl<const N: usize> TriangleSetup<N> {
 
     /// `v` in `order`, depths clamped ([`clamp_depth`]).
     #[inline(always)]
-    fn ordered(v: &[WindowVertex<N>; 3], order: [usize; 3]) -> [WindowVertex<N>; 3] {
+    fn ordered(v: [&WindowVertex<N>; 3], order: [usize; 3]) -> [WindowVertex<N>; 3] {
         order.map(|k| {
-            let mut p = v[k];
+            let mut p = *v[k];
             clamp_depth(&mut p);
             p
         })
@@ -728,7 +728,7 @@ mod tests {
                         let d = |k: usize| (v[k].x as i64 - v[0].x as i64, v[k].y as i64 - v[0].y as i64);
                         d(1).0 * d(2).1 - d(2).0 * d(1).1
                     };
-                    let r = rejections_at(positions(&v), CullMode::None, FrontFace::Ccw);
+                    let r = rejections_at(positions(v.each_ref()), CullMode::None, FrontFace::Ccw);
                     let expected = (inside && area(&v) != 0)
                         .then(|| Passed { area2: area(&v), front_facing: FrontFace::Ccw.is_front(area(&v)) });
                     assert_eq!(r, expected, "vertex {k} axis {axis} at {c}");
