@@ -20,7 +20,7 @@ use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
 use crate::setup::triangle::{rejections_at, FullSetup, Passed, SetupStage};
 use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
-use crate::target::{DepthFormat, Framebuffer, PixelRect};
+use crate::target::{DepthFormat, Framebuffer, PixelRect, PolygonOffset};
 use crate::vertex::{ClipVertex, VertexShader};
 use crate::{Error, MAX_TARGET_SIZE};
 
@@ -268,6 +268,17 @@ impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> W
         // Not `ks.map`: its closure stayed out of line.
         Some([at(ks[0]), at(ks[1]), at(ks[2])])
     }
+}
+
+/// A copy of `wv` with its depths moved by `offset`, out of line: one
+/// copy per setup instance inlined the offset's slope computation into
+/// each (Cortex-M4 banded image: +7 KB of flash).
+#[cold]
+#[inline(never)]
+fn offset_copy<const N: usize>(offset: &PolygonOffset, wv: [&WindowVertex<N>; 3]) -> [WindowVertex<N>; 3] {
+    let mut v = wv.map(|p| *p);
+    offset.offset_triangle(&mut v);
+    v
 }
 
 /// A configured pipeline: vertex shader, fragment shader and fixed-function
@@ -736,9 +747,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         let wv = if self.state.polygon_offset.is_none() {
             wv
         } else {
-            let mut v = wv.map(|p| *p);
-            self.state.polygon_offset.offset_triangle(&mut v);
-            offset = v;
+            offset = offset_copy(&self.state.polygon_offset, wv);
             offset.each_ref()
         };
         let set_up = if area2 != 0 {
