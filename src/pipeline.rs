@@ -194,21 +194,14 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
 
 /// Where [`Pipeline::assemble`] gets a triangle's vertices after the divide.
 trait WindowVertices<const N: usize> {
-    /// Vertex `k` (0, 1 or 2), projected.
-    fn vertex(&mut self, k: usize, stats: &mut DrawStats) -> WindowVertex<N>;
-
     /// `f` of the three vertices, projected, by reference: from a cache
     /// they are not copied (a copy stored and reloaded in other widths
     /// stalled the host's store forwarding).
-    #[inline(always)]
     fn with_triangle<R>(
         &mut self,
         stats: &mut DrawStats,
         f: impl FnOnce([&WindowVertex<N>; 3], &mut DrawStats) -> R,
-    ) -> R {
-        let v = [self.vertex(0, stats), self.vertex(1, stats), self.vertex(2, stats)];
-        f(v.each_ref(), stats)
-    }
+    ) -> R;
 
     /// The three vertices' window positions, when they can be read without
     /// copying the vertices (from a cache, projecting on first use);
@@ -223,8 +216,13 @@ struct Projected<F>(F);
 
 impl<const N: usize, F: FnMut(usize, &mut DrawStats) -> WindowVertex<N>> WindowVertices<N> for Projected<F> {
     #[inline(always)]
-    fn vertex(&mut self, k: usize, stats: &mut DrawStats) -> WindowVertex<N> {
-        (self.0)(k, stats)
+    fn with_triangle<R>(
+        &mut self,
+        stats: &mut DrawStats,
+        f: impl FnOnce([&WindowVertex<N>; 3], &mut DrawStats) -> R,
+    ) -> R {
+        let v = [(self.0)(0, stats), (self.0)(1, stats), (self.0)(2, stats)];
+        f(v.each_ref(), stats)
     }
 }
 
@@ -240,11 +238,6 @@ struct CachedWindows<'c, const N: usize, const S: usize, P> {
 impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> WindowVertices<N>
     for CachedWindows<'_, N, S, P>
 {
-    #[inline(always)]
-    fn vertex(&mut self, k: usize, _: &mut DrawStats) -> WindowVertex<N> {
-        *VertexCache::window_of(self.slots, self.windows, self.ks[k % 3], |c| (self.project)(c))
-    }
-
     #[inline(always)]
     fn with_triangle<R>(
         &mut self,
