@@ -113,6 +113,8 @@ pub mod scenes;
 pub mod setup;
 pub mod shaders;
 pub mod target;
+#[cfg(test)]
+mod test_rng;
 pub mod texture;
 pub mod vertex;
 

@@ -244,13 +244,7 @@ impl FragmentShader<2> for ClampedBand<'_> {
 #[test]
 fn clamp_free_spans_equal_the_clamped_shader() {
     let (w, h) = (96u32, 80u32);
-    let mut s = 0x5eed_1234u32;
-    let mut rnd = |n: u32| {
-        s ^= s << 13;
-        s ^= s >> 17;
-        s ^= s << 5;
-        s % n
-    };
+    let mut rnd = common::xorshift(0x5eed_1234u32);
     // Triangles whose varying 0 runs from well below the band to well
     // above it, so spans lie inside, outside and across it.
     let tris: Vec<[WindowVertex<2>; 3]> = (0..400)
@@ -294,6 +288,17 @@ fn clamp_free_spans_equal_the_clamped_shader() {
             }
         }
     }
+}
+
+/// The two usual opaque states (the span loops' fast paths), a test
+/// without writes and additive blending (the general loop).
+fn depth_and_blend_states() -> [RasterState; 4] {
+    [
+        RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE),
+        RasterState::new().with_depth(DepthState::new(DepthFunc::Less, true)),
+        RasterState::new().with_depth(DepthState::new(DepthFunc::Greater, false)),
+        RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE).with_blend(BlendMode::Additive),
+    ]
 }
 
 /// [`VertexColor`] with only its general form: `shade` and `prepare`, no
@@ -343,13 +348,7 @@ where
     C: FromUnitRgb + PartialEq + core::fmt::Debug + Default + Merge<C>,
 {
     let (w, h) = (120u32, 90u32);
-    let mut s = 0x0f10_0a5eu32;
-    let mut rnd = |n: u32| {
-        s ^= s << 13;
-        s ^= s >> 17;
-        s ^= s << 5;
-        s % n
-    };
+    let mut rnd = common::xorshift(0x0f10_0a5eu32);
     let max = C::PREPARED_MAX.unwrap();
     let tris: Vec<[WindowVertex<4>; 3]> = (0..500)
         .map(|_| {
@@ -370,14 +369,8 @@ where
             })
         })
         .collect();
-    let states = [
-        RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE),
-        RasterState::new().with_depth(DepthState::new(DepthFunc::Less, true)),
-        RasterState::new().with_depth(DepthState::new(DepthFunc::Greater, false)),
-        RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE).with_blend(BlendMode::Additive),
-    ];
     for interpolation in [Interpolation::Linear, Interpolation::Flat, Interpolation::Perspective] {
-        for state in states {
+        for state in depth_and_blend_states() {
             let state = state.with_interpolation(interpolation);
             let floors = std::cell::Cell::new(0);
             let render = |floor_form: bool| {
@@ -451,4 +444,56 @@ fn out_of_range_floor_bits_take_the_general_form() {
     assert!(written > 1000);
     assert!(px.iter().all(|&c| c != 2));
     assert_eq!(px.iter().filter(|&&c| c == 1).count(), written as usize);
+}
+
+/// A triangle's sub-pixel vertices, its one depth and its colour.
+type FlatTriangle = ([(i32, i32); 3], Depth, Rgb565);
+
+/// A flat triangle at one depth without varyings (which skips its
+/// barycentrics) writes exactly the pixels, depths and counts of the same
+/// triangle carrying one constant varying (which does not), in the usual
+/// and the general depth and blend states and with a colour write mask
+/// (the fragment-operations loop): small, large and off-screen triangles,
+/// overlapping, at depths including both ends.
+#[test]
+fn constant_depth_triangles_without_varyings_draw_as_with_barycentrics() {
+    let (w, h) = (96u32, 72u32);
+    let mut rnd = common::xorshift(0x7e57_c0deu32);
+    let tris: Vec<FlatTriangle> = (0..800)
+        .map(|_| {
+            let r = [1, 3, 10, 40, 200][rnd(5) as usize] * 256;
+            let (cx, cy) = (rnd((w + 40) * 256) as i32 - 20 * 256, rnd((h + 40) * 256) as i32 - 20 * 256);
+            let p = core::array::from_fn(|_| (cx + rnd(2 * r) as i32 - r as i32, cy + rnd(2 * r) as i32 - r as i32));
+            let z = Depth([0, u32::MAX, rnd(u32::MAX)][rnd(3) as usize]);
+            (p, z, Rgb565::new(rnd(32) as u8, rnd(64) as u8, rnd(32) as u8))
+        })
+        .collect();
+    let masked = RasterState::new()
+        .with_depth(DepthState::LESS_EQUAL_WRITE)
+        .with_color_mask(fixel::color::ColorMask::new(true, false, true, true));
+    for state in depth_and_blend_states().into_iter().chain([masked]) {
+        let render = |one_varying: bool| {
+            let (mut px, mut z) = (vec![Rgb565::BLACK; (w * h) as usize], vec![u32::MAX / 2; (w * h) as usize]);
+            let mut fb =
+                Framebuffer::new(ColorBuffer::new(&mut px, w, h).unwrap(), DepthBuffer::new(&mut z, w, h).unwrap())
+                    .unwrap();
+            let written: u32 = tris
+                .iter()
+                .map(|&(p, depth, c)| {
+                    let shader = SolidColor(c);
+                    if one_varying {
+                        let v = p.map(|(x, y)| WindowVertex::new(x, y, depth, [Fx::ONE]));
+                        raster::draw_triangle(&mut fb, v, &shader, &state)
+                    } else {
+                        let v = p.map(|(x, y)| WindowVertex::new(x, y, depth, []));
+                        raster::draw_triangle(&mut fb, v, &shader, &state)
+                    }
+                })
+                .sum();
+            (px, z, written)
+        };
+        let (skipped, general) = (render(false), render(true));
+        assert!(general.2 > 5000, "{state:?}: {}", general.2);
+        assert_eq!(skipped, general, "{state:?}");
+    }
 }

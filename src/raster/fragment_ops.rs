@@ -145,7 +145,7 @@ where
     Z: DepthAcc,
 {
     let depth_plane = DepthPlane::new(t);
-    let bary = t.barycentrics();
+    let bary = t.plane_barycentrics();
     let derivatives = WithBarycentrics { bary, varyings };
     let clip = super::clip_rect(fb, state);
     let ox = fb.color.rect().x0();

@@ -173,12 +173,17 @@ impl PlanePoint for PixelOffset {
 }
 
 /// Window depth across the triangle (screen-linear).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct DepthPlane(LinearPlane);
 
 impl DepthPlane {
     pub fn new<const N: usize>(t: &TriangleSetup<N>) -> Self {
-        Self(t.plane(t.vertices().map(|p| p.depth.0 as i64)))
+        let z = t.vertices().map(|p| p.depth.0 as i64);
+        if t.has_constant_depth() {
+            // `plane` of three equal values, without its products.
+            return Self(LinearPlane::constant(z[0]));
+        }
+        Self(t.plane(z))
     }
 }
 
@@ -1026,15 +1031,7 @@ mod tests {
     use crate::raster::Spans;
     use crate::setup::{CullMode, FrontFace, WindowVertex};
     use crate::target::PixelRect;
-
-    fn xorshift(mut s: u32) -> impl FnMut(u32) -> u32 {
-        move |n| {
-            s ^= s << 13;
-            s ^= s >> 17;
-            s ^= s << 5;
-            s % n
-        }
-    }
+    use crate::test_rng::xorshift;
 
     /// Random perspective triangles with two varyings, `w` in 0.125..40.
     fn triangles(seed: u32, count: usize) -> impl Iterator<Item = (TriangleSetup<2>, i64)> {

@@ -272,7 +272,7 @@ where
     let dz = <i64 as DepthAcc>::dx(&depth_plane);
     let depth = |acc: i64| acc.depth();
     let Some(exact) = t.subpixel_barycentrics() else { return 0 };
-    let bary = t.barycentrics();
+    let bary = t.plane_barycentrics();
     let step = bary.step_x();
     let derivatives = WithBarycentrics { bary, varyings };
     let front_facing = t.front_facing();

@@ -509,7 +509,7 @@ where
     Z: DepthAcc,
 {
     let depth_plane = DepthPlane::new(t);
-    let bary = t.barycentrics();
+    let bary = t.plane_barycentrics();
     let derivatives = WithBarycentrics { bary, varyings };
     // Inside the colour buffer (the clip rectangle's definition) and the
     // depth buffer (equal rectangles, but checked here once): every span

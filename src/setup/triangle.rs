@@ -1,6 +1,7 @@
 //! [`TriangleSetup`]: everything the rasterizer needs for one triangle,
 //! computed once — orientation, culling, edge functions, the pixel bounding
-//! box and the barycentric gradients that drive attribute interpolation.
+//! box and the barycentric gradients that drive attribute interpolation
+//! (left out when no plane needs them: no varyings and one depth).
 
 use super::{CullMode, EdgeFunction, FrontFace, WindowVertex};
 use crate::math::fixed_point::{MAX_WINDOW_COORD, SUBPIXEL_BITS, SUBPIXEL_HALF, SUBPIXEL_ONE};
@@ -72,6 +73,36 @@ impl Barycentrics {
     fn step_bits(&self) -> u32 {
         let m = self.dx1.unsigned_abs() | self.dx2.unsigned_abs() | self.dy1.unsigned_abs() | self.dy2.unsigned_abs();
         64 - m.leading_zeros()
+    }
+
+    /// The barycentrics of a triangle with edge functions `edges` (edge `k`
+    /// opposite vertex `k`) and positive doubled area `area2`, from origin
+    /// pixel `(i0, j0)`; `None` only for a zero area.
+    #[inline(always)]
+    fn of(edges: &[EdgeFunction; 3], area2: i64, (i0, j0): (i32, i32)) -> Option<Self> {
+        let recip_area = Reciprocal::of(area2 as u64)?;
+        // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
+        // neighbouring centres can both be inside, so saturation is harmless.
+        let step = |c: i64| recip_area.mul_floor(c << SUBPIXEL_BITS, BARY_BITS);
+        // The origin: the unclipped box's top-left pixel centre.
+        let (ox, oy) = ((i0 << SUBPIXEL_BITS) + SUBPIXEL_HALF, (j0 << SUBPIXEL_BITS) + SUBPIXEL_HALF);
+        let exact = |e: &EdgeFunction| recip_area.mul_floor(e.eval(ox as i64, oy as i64), BARY_BITS);
+        Some(Self {
+            origin: (i0, j0),
+            at_origin: (exact(&edges[1]), exact(&edges[2])),
+            dx1: step(edges[1].a),
+            dx2: step(edges[2].a),
+            dy1: step(edges[1].b),
+            dy2: step(edges[2].b),
+        })
+    }
+
+    /// Zero at every pixel, from origin pixel `origin`: what a triangle
+    /// whose planes are all constant evaluates them with (each plane is
+    /// then its vertex 0 value, which is every vertex's).
+    #[inline(always)]
+    fn constant_at(origin: (i32, i32)) -> Self {
+        Self { origin, at_origin: (0, 0), dx1: 0, dx2: 0, dy1: 0, dy2: 0 }
     }
 
     /// Pixel `(i, j)` relative to the origin pixel, where every
@@ -447,20 +478,14 @@ impl<const N: usize> TriangleSetup<N> {
         // Every vertex within +-2^22 (the rejections).
         let edge = EdgeFunction::new_in_range;
         let edges = [edge(pos(1), pos(2)), edge(pos(2), pos(0)), edge(pos(0), pos(1))];
-        let recip_area = Reciprocal::of(area2 as u64)?;
-        // d(lambda)/dx per pixel = 256 A / area2; beyond +-1 per pixel no two
-        // neighbouring centres can both be inside, so saturation is harmless.
-        let step = |c: i64| recip_area.mul_floor(c << SUBPIXEL_BITS, BARY_BITS);
-        // The origin: the unclipped box's top-left pixel centre.
-        let (ox, oy) = ((i0 << SUBPIXEL_BITS) + SUBPIXEL_HALF, (j0 << SUBPIXEL_BITS) + SUBPIXEL_HALF);
-        let exact = |e: &EdgeFunction| recip_area.mul_floor(e.eval(ox as i64, oy as i64), BARY_BITS);
-        let bary = Barycentrics {
-            origin: (i0, j0),
-            at_origin: (exact(&edges[1]), exact(&edges[2])),
-            dx1: step(edges[1].a),
-            dx2: step(edges[2].a),
-            dy1: step(edges[1].b),
-            dy2: step(edges[2].b),
+        // Flat shapes at one depth (2D overlays, the many-small scene) need
+        // no barycentrics: one reciprocal and six wide products fewer (see
+        // `has_constant_depth`, whose depths are these, clamped).
+        let z = |k: usize| v[k].depth.0.clamp(DEPTH_MARGIN, u32::MAX - DEPTH_MARGIN);
+        let bary = if N == 0 && z(0) == z(1) && z(1) == z(2) {
+            Barycentrics::constant_at((i0, j0))
+        } else {
+            Barycentrics::of(&edges, area2, (i0, j0))?
         };
         // At most 64: a byte, in the padding beside the flags.
         let step_bits = bary.step_bits() as u8;
@@ -578,10 +603,37 @@ impl<const N: usize> TriangleSetup<N> {
         self.front_facing
     }
 
-    /// The barycentric coordinates as functions of the pixel.
+    /// The barycentric coordinates as functions of the pixel (computed on
+    /// each call for a triangle without varyings at one depth, whose setup
+    /// leaves them out).
     #[must_use]
-    pub fn barycentrics(&self) -> &Barycentrics {
+    pub fn barycentrics(&self) -> Barycentrics {
+        if self.has_constant_depth() {
+            // The area is positive, so its reciprocal exists.
+            return Barycentrics::of(&self.edges, self.area2, self.bary.origin).unwrap_or(self.bary);
+        }
+        self.bary
+    }
+
+    /// The barycentrics the triangle's planes are evaluated with:
+    /// [`barycentrics`](Self::barycentrics), or for a triangle whose only
+    /// plane is constant (no varyings, one depth) the origin with zero
+    /// steps, which give that plane its value at every pixel.
+    #[inline(always)]
+    pub(crate) fn plane_barycentrics(&self) -> &Barycentrics {
         &self.bary
+    }
+
+    /// Whether the triangle has no varyings and one depth at its three
+    /// vertices (after the clamp to the depth margins). Its only plane, the
+    /// depth, is then constant, so setup leaves the barycentrics out: the
+    /// stored ones are the origin with zero steps, which evaluate any
+    /// constant plane exactly, and [`barycentrics`](Self::barycentrics)
+    /// computes the real ones when asked.
+    #[inline(always)]
+    pub(crate) fn has_constant_depth(&self) -> bool {
+        let z = |k: usize| self.vertices[k].depth;
+        N == 0 && z(0) == z(1) && z(1) == z(2)
     }
 
     /// The varyings used for flat shading.
@@ -602,9 +654,21 @@ impl<const N: usize> TriangleSetup<N> {
     /// The plane through per-vertex values `a` (raw integers, |a| < 2^32).
     #[inline]
     pub(crate) fn plane(&self, a: [i64; 3]) -> LinearPlane {
+        if self.has_constant_depth() && (a[1] != a[0] || a[2] != a[0]) {
+            // Not the triangle's own (constant) plane: with its barycentrics proper.
+            let bary = self.barycentrics();
+            return self.plane_with(&bary, bary.step_bits(), a);
+        }
+        self.plane_with(&self.bary, self.step_bits as u32, a)
+    }
+
+    /// [`plane`](Self::plane) with barycentrics `bary`, whose steps have
+    /// bit length `step_bits`.
+    #[inline(always)]
+    fn plane_with(&self, bary: &Barycentrics, step_bits: u32, a: [i64; 3]) -> LinearPlane {
         let (d1, d2) = (a[1].wrapping_sub(a[0]), a[2].wrapping_sub(a[0]));
-        let (s1, s2) = self.bary.step_x();
-        let (t1, t2) = self.bary.step_y();
+        let (s1, s2) = bary.step_x();
+        let (t1, t2) = bary.step_y();
         let wrapping_step = (
             s1.wrapping_mul(d1).wrapping_add(s2.wrapping_mul(d2)),
             t1.wrapping_mul(d1).wrapping_add(t2.wrapping_mul(d2)),
@@ -619,7 +683,7 @@ impl<const N: usize> TriangleSetup<N> {
         let bits = |v: u64| 64 - v.leading_zeros();
         let (a1, a2) = (d1.unsigned_abs(), d2.unsigned_abs());
         let d_bits = if cfg!(target_pointer_width = "64") { bits(a1 | a2) } else { bits(a1).max(bits(a2)) };
-        let (dx, dy) = if self.step_bits as u32 + d_bits <= 62 {
+        let (dx, dy) = if step_bits + d_bits <= 62 {
             wrapping_step
         } else {
             (
@@ -628,7 +692,7 @@ impl<const N: usize> TriangleSetup<N> {
             )
         };
         let mut p = LinearPlane { base: a[0].wrapping_shl(BARY_BITS), d1, d2, at_origin: 0, wrapping_step, dx, dy };
-        p.at_origin = p.at(self.bary.at_origin);
+        p.at_origin = p.at(bary.at_origin);
         p
     }
 
@@ -681,7 +745,9 @@ pub(crate) fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: Fron
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::raster::interpolate::DepthPlane;
     use crate::target::Depth;
+    use crate::test_rng::xorshift;
 
     fn wv(x: i32, y: i32) -> WindowVertex<0> {
         WindowVertex::new(x, y, Depth::NEAR, [])
@@ -689,6 +755,40 @@ mod tests {
 
     fn clip() -> PixelRect {
         PixelRect::new(0, 0, 64, 64).unwrap()
+    }
+
+    /// A triangle without varyings at one depth skips its barycentrics;
+    /// set up with one (constant) varying it does not. The two give the same
+    /// barycentrics, depth plane and plane of any values, for triangles of
+    /// every size, on and off the clip rectangle.
+    #[test]
+    fn constant_depth_triangles_without_varyings_plane_as_with_barycentrics() {
+        let clip = PixelRect::new(-40, -30, 360, 270).unwrap();
+        let mut rnd = xorshift(0x51ed_270bu32);
+        let mut checked = 0;
+        for _ in 0..3000 {
+            let r = [2, 9, 60, 400, 3000][rnd(5) as usize] * 256;
+            let (cx, cy) = (rnd(400 * 256) as i32 - 40 * 256, rnd(300 * 256) as i32 - 30 * 256);
+            let z = Depth([0, u32::MAX, rnd(u32::MAX)][rnd(3) as usize]);
+            // One depth, or three that the clamp to the margins makes one.
+            let zs = if rnd(4) == 0 { [0, 1, 2].map(|k| Depth(rnd(DEPTH_MARGIN) + k)) } else { [z; 3] };
+            let p: [(i32, i32); 3] =
+                core::array::from_fn(|_| (cx + rnd(2 * r) as i32 - r as i32, cy + rnd(2 * r) as i32 - r as i32));
+            let v0: [WindowVertex<0>; 3] = core::array::from_fn(|k| WindowVertex::new(p[k].0, p[k].1, zs[k], []));
+            let v1 = core::array::from_fn(|k| WindowVertex::new(p[k].0, p[k].1, zs[k], [Fx::ONE]));
+            let Some(t0) = TriangleSetup::new(v0, [], CullMode::None, FrontFace::Ccw, &clip) else { continue };
+            let t1 = TriangleSetup::new(v1, [Fx::ONE], CullMode::None, FrontFace::Ccw, &clip).unwrap();
+            assert!(t0.has_constant_depth() && !t1.has_constant_depth());
+            assert_eq!(t0.barycentrics(), t1.barycentrics(), "{p:?}");
+            assert_eq!(DepthPlane::new(&t0), DepthPlane::new(&t1), "{p:?}");
+            let a = [0; 3].map(|_| rnd(u32::MAX) as i64 - (1 << 31));
+            let z = t0.vertices()[0].depth.0 as i64;
+            for values in [a, [a[0]; 3], [z; 3], [a[0], a[0], a[2]]] {
+                assert_eq!(t0.plane(values), t1.plane(values), "{p:?} {values:?}");
+            }
+            checked += 1;
+        }
+        assert!(checked > 2000, "{checked}");
     }
 
     #[test]
@@ -874,13 +974,7 @@ mod tests {
     #[test]
     fn planes_at_pixel_offsets_equal_planes_at_barycentrics() {
         let clip = PixelRect::new(-64, -64, 400, 300).unwrap();
-        let mut st = 0x2468_ace1u32;
-        let mut rnd = move |n: u32| {
-            st ^= st << 13;
-            st ^= st >> 17;
-            st ^= st << 5;
-            st % n
-        };
+        let mut rnd = xorshift(0x2468_ace1u32);
         let mut checked = 0;
         for _ in 0..400 {
             let scale = 1 << rnd(12);

@@ -98,3 +98,14 @@ pub fn cases(default: u32) -> proptest::test_runner::Config {
     let cases = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default);
     proptest::test_runner::Config { cases, ..Default::default() }
 }
+
+/// A xorshift32 generator (`x ^= x << 13; x ^= x >> 17; x ^= x << 5`) from
+/// `seed` (non-zero), returning each value modulo the `n` it is called with.
+pub fn xorshift(mut seed: u32) -> impl FnMut(u32) -> u32 {
+    move |n| {
+        seed ^= seed << 13;
+        seed ^= seed >> 17;
+        seed ^= seed << 5;
+        seed % n
+    }
+}
