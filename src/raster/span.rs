@@ -273,43 +273,84 @@ impl Spans {
     /// step into every loop 6 KB of flash and 1 % on the textured scenes,
     /// so 32-bit targets step the walk in place.
     #[inline(always)]
-    pub(crate) fn for_each_span_walked(self, inline: bool, mut f: impl FnMut(Span)) {
-        #[cfg(target_pointer_width = "64")]
-        let _ = inline;
+    pub(crate) fn for_each_span_walked(self, inline: bool, f: impl FnMut(Span)) {
         #[cfg(target_pointer_width = "64")]
         {
-            let (mut w32, mut w64) = match self.kind {
+            let _ = inline;
+            let walks = match self.kind {
                 Traversal::Walk32(w) => (Some(w), None),
                 Traversal::Walk(w) => (None, Some(w)),
             };
-            // One call site of `f`: the span loop it holds is compiled once.
-            loop {
-                let span = match (&mut w32, &mut w64) {
-                    (Some(w), _) => w.next_inline(),
-                    (None, Some(w)) => w.next(),
-                    (None, None) => None,
-                };
-                match span {
-                    Some(span) => f(span),
-                    None => break,
-                }
-            }
+            Self::walk_locals(walks, f);
         }
         #[cfg(not(target_pointer_width = "64"))]
+        self.walk_in_place(inline, f);
+    }
+
+    /// [`within`](Self::within)`(t, clip)` walked by
+    /// [`for_each_span_walked`](Self::for_each_span_walked)`(inline, f)`. On
+    /// 64-bit targets the walk goes from its constructor straight into the
+    /// loop's locals, without the move out of a `Spans` (host callgrind:
+    /// many-small -1.8 % instructions, the sphere -0.6 %; time within the
+    /// noise). Inlining the constructor too saved the remaining `memcpy`
+    /// (many-small -6.4 %) but cost the sphere +1 %, with no time gained.
+    #[inline(always)]
+    pub(crate) fn walk_within<const N: usize>(
+        t: &TriangleSetup<N>,
+        clip: &PixelRect,
+        inline: bool,
+        f: impl FnMut(Span),
+    ) {
+        #[cfg(target_pointer_width = "64")]
         {
-            let mut this = self;
-            // Stepped in place: `for span in self` moved the walk into the
-            // loop's iterator, a `memcpy` call per triangle.
-            loop {
-                let span = match &mut this.kind {
-                    Traversal::Walk32(w) if inline => w.next_inline(),
-                    Traversal::Walk32(w) => w.next(),
-                    Traversal::Walk(w) => w.next(),
-                };
-                match span {
-                    Some(span) => f(span),
-                    None => break,
-                }
+            let _ = inline;
+            let b = t.bbox().intersect(clip);
+            let walks = if t.vertex_extent() <= WALK32_EXTENT as u32 {
+                (Some(EdgeSpans::new(t, &b)), None)
+            } else {
+                (None, Some(EdgeSpans::new(t, &b)))
+            };
+            Self::walk_locals(walks, f);
+        }
+        #[cfg(not(target_pointer_width = "64"))]
+        Self::within(t, clip).walk_in_place(inline, f);
+    }
+
+    /// The 64-bit targets' walk: the walk in a local of its own (see
+    /// [`for_each_span_walked`](Self::for_each_span_walked)).
+    #[cfg(target_pointer_width = "64")]
+    #[inline(always)]
+    fn walk_locals((mut w32, mut w64): (Option<EdgeSpans<i32>>, Option<EdgeSpans<i64>>), mut f: impl FnMut(Span)) {
+        // One call site of `f`: the span loop it holds is compiled once.
+        loop {
+            let span = match (&mut w32, &mut w64) {
+                (Some(w), _) => w.next_inline(),
+                (None, Some(w)) => w.next(),
+                (None, None) => None,
+            };
+            match span {
+                Some(span) => f(span),
+                None => break,
+            }
+        }
+    }
+
+    /// The 32-bit targets' walk, stepped in place.
+    #[cfg(not(target_pointer_width = "64"))]
+    #[inline(always)]
+    fn walk_in_place(self, inline: bool, mut f: impl FnMut(Span)) {
+        let mut this = self;
+        // Stepped in place: `for span in self` moved the walk into the
+        // loop's iterator, a `memcpy` call per triangle.
+        loop {
+            let span = match &mut this.kind {
+                Traversal::Walk32(w) if inline => w.next_inline(),
+                Traversal::Walk32(w) => w.next(),
+                Traversal::Walk(w) => w.next(),
+            };
+            match span {
+                Some(span) => f(span),
+                None => break,
             }
         }
     }

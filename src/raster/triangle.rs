@@ -534,7 +534,7 @@ where
     // the walk's step inline (measured: M4 many-small -2.9 % without its
     // generator; inlined into every loop it cost 6 KB of flash and the
     // textured scenes 1 %).
-    Spans::within(t, &clip).for_each_span_walked(N == 0, |span| {
+    Spans::walk_within(t, &clip, N == 0, |span| {
         let (a, len) = ((span.x0 - ox) as usize, (span.x1 - span.x0) as usize);
         let Some(crow) = color.run_mut(span.y, a, len) else { return };
         let l = bary.offset(span.x0, span.y);
