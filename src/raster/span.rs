@@ -231,12 +231,18 @@ impl Spans {
     #[must_use]
     pub fn within<const N: usize>(t: &TriangleSetup<N>, clip: &PixelRect) -> Self {
         let b = t.bbox().intersect(clip);
-        let kind = if t.vertex_extent() <= WALK32_EXTENT as u32 {
+        let kind = if Self::walks_in_i32(t) {
             Traversal::Walk32(EdgeSpans::new(t, &b))
         } else {
             Traversal::Walk(EdgeSpans::new(t, &b))
         };
         Self { kind }
+    }
+
+    /// Whether `t` is walked in `i32`: within [`WALK32_EXTENT`] pixels.
+    #[inline(always)]
+    fn walks_in_i32<const N: usize>(t: &TriangleSetup<N>) -> bool {
+        t.vertex_extent() <= WALK32_EXTENT as u32
     }
 
     /// [`within`](Self::within) always by the edge walk (to test the two
@@ -305,7 +311,7 @@ impl Spans {
         {
             let _ = inline;
             let b = t.bbox().intersect(clip);
-            let walks = if t.vertex_extent() <= WALK32_EXTENT as u32 {
+            let walks = if Self::walks_in_i32(t) {
                 (Some(EdgeSpans::new(t, &b)), None)
             } else {
                 (None, Some(EdgeSpans::new(t, &b)))
