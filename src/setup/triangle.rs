@@ -260,7 +260,13 @@ pub(crate) struct OrientedTriangle<const N: usize> {
 /// raster::interpolate).
 #[inline(always)]
 fn clamp_depth<const N: usize>(p: &mut WindowVertex<N>) {
-    p.depth.0 = p.depth.0.clamp(DEPTH_MARGIN, u32::MAX - DEPTH_MARGIN);
+    p.depth.0 = clamped_depth(p.depth.0);
+}
+
+/// Depth `z` clamped to the margins (see [`clamp_depth`]).
+#[inline(always)]
+fn clamped_depth(z: u32) -> u32 {
+    z.clamp(DEPTH_MARGIN, u32::MAX - DEPTH_MARGIN)
 }
 
 /// What setup knows of a triangle after orienting it: the order of its
@@ -481,7 +487,7 @@ impl<const N: usize> TriangleSetup<N> {
         // Flat shapes at one depth (2D overlays, the many-small scene) need
         // no barycentrics: one reciprocal and six wide products fewer (see
         // `has_constant_depth`, whose depths are these, clamped).
-        let z = |k: usize| v[k].depth.0.clamp(DEPTH_MARGIN, u32::MAX - DEPTH_MARGIN);
+        let z = |k: usize| clamped_depth(v[k].depth.0);
         let bary = if N == 0 && z(0) == z(1) && z(1) == z(2) {
             Barycentrics::constant_at((i0, j0))
         } else {
