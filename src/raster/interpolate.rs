@@ -196,6 +196,10 @@ pub(crate) trait DepthAcc: Copy {
     fn dx(p: &DepthPlane) -> Self;
     /// One pixel to the right.
     fn step(&mut self, dx: Self);
+    /// One pixel to the left: undoes [`step`](Self::step) exactly.
+    fn step_back(&mut self, dx: Self);
+    /// `k` pixels to the right: `k` [`step`](Self::step)s, exactly.
+    fn step_by(self, dx: Self, k: u32) -> Self;
     /// The depth it holds.
     fn depth(self) -> Depth;
 }
@@ -214,6 +218,14 @@ impl DepthAcc for i64 {
     #[inline(always)]
     fn step(&mut self, dx: Self) {
         *self = self.wrapping_add(dx);
+    }
+    #[inline(always)]
+    fn step_back(&mut self, dx: Self) {
+        *self = self.wrapping_sub(dx);
+    }
+    #[inline(always)]
+    fn step_by(self, dx: Self, k: u32) -> Self {
+        self.wrapping_add(dx.wrapping_mul(k as i64))
     }
     #[inline(always)]
     fn depth(self) -> Depth {
@@ -240,6 +252,14 @@ impl DepthAcc for u32 {
     #[inline(always)]
     fn step(&mut self, dx: Self) {
         *self = self.wrapping_add(dx);
+    }
+    #[inline(always)]
+    fn step_back(&mut self, dx: Self) {
+        *self = self.wrapping_sub(dx);
+    }
+    #[inline(always)]
+    fn step_by(self, dx: Self, k: u32) -> Self {
+        self.wrapping_add(dx.wrapping_mul(k))
     }
     #[inline(always)]
     fn depth(self) -> Depth {

@@ -246,13 +246,17 @@ where
 /// floors in the top bits of a `u32` each ([`Varyings::floor_accumulators`]),
 /// so a pixel is the depth test, one shift per channel and the shader's
 /// packing. The same pixels as [`depth_span`] (tests/raster_rules.rs).
+/// Returns how many of the `min(crow.len(), drow.len())` pixels it did
+/// not write: the caller, which knows the length, subtracts (returning
+/// the written count kept the length live through the loop, and on the M4
+/// that register cost a spill per pixel).
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
 fn floor_span<const N: usize, C, D, FS, T, B, Z>(
     shader: &FS,
     crow: &mut [C],
     drow: &mut [D],
-    mut z: Z,
+    z: Z,
     dz: Z,
     mut acc: [u32; 3],
     dx: [u32; 3],
@@ -273,7 +277,17 @@ where
     let n = crow.len().min(drow.len());
     let (crow, drow) = (&mut crow[..n], &mut drow[..n]);
     let skipped = core::cell::Cell::new(0u32);
-    for k in 0..n {
+    // Right to left, from the last pixel's values (`k` steps of wrapping
+    // adds are one wrapping product, and a step back undoes one exactly):
+    // the same pixels, and the loop counts its index down to zero, so both
+    // rows share it and its test is the decrement's flags (measured: the
+    // M4's loop 21 -> 18 instructions a pixel, the M0's fill -15 %).
+    let last = n.saturating_sub(1) as u32;
+    let mut z = z.step_by(dz, last);
+    for (a, d) in acc.iter_mut().zip(dx) {
+        *a = a.wrapping_add(d.wrapping_mul(last));
+    }
+    for k in (0..n).rev() {
         let (c, d) = (&mut crow[k], &mut drow[k]);
         let zs = D::from_depth(z.depth());
         // Early depth test: shaded only where it passes.
@@ -291,18 +305,19 @@ where
             }
             _ => count_skipped(&skipped),
         }
-        z.step(dz);
+        z.step_back(dz);
         for (a, d) in acc.iter_mut().zip(dx) {
-            *a = a.wrapping_add(d);
+            *a = a.wrapping_sub(d);
         }
     }
-    n as u32 - skipped.get()
+    skipped.get()
 }
 
 /// The shortest span [`floor_span`] takes, and the narrowest triangle
 /// that tries it: its check and call cost about 100 instructions per span
-/// on the M4, which it saves back at about 7 per pixel (taken for every
-/// span, it cost the M4's Gouraud sphere, 3 pixels per span, +5 %).
+/// on the M4, which it saves back at about 10 per pixel (taken for every
+/// span, it cost the M4's Gouraud sphere, 3 pixels per span, +5 %; from 8
+/// or 12 pixels, +0.8 % and +0.2 %).
 const FLOOR_SPAN_MIN: usize = 16;
 
 /// One more pixel that [`floor_span`] did not write, out of line. The
@@ -551,7 +566,8 @@ where
                 };
                 written += match (floors, &bounds) {
                     (Some((a, dx)), _) => {
-                        floor_span::<N, C, D, FS, T, B, Z>(shader, crow, drow, z, dz, a, dx, ds, blend)
+                        let n = crow.len().min(drow.len()) as u32;
+                        n - floor_span::<N, C, D, FS, T, B, Z>(shader, crow, drow, z, dz, a, dx, ds, blend)
                     }
                     (None, Some(b)) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
                         depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)
