@@ -252,7 +252,7 @@ where
 /// that register cost a spill per pixel).
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn floor_span<const N: usize, C, D, FS, T, B, Z>(
+fn floor_span<const N: usize, C, D, FS, T, B, Z, const RIGHT_TO_LEFT: bool>(
     shader: &FS,
     crow: &mut [C],
     drow: &mut [D],
@@ -277,17 +277,16 @@ where
     let n = crow.len().min(drow.len());
     let (crow, drow) = (&mut crow[..n], &mut drow[..n]);
     let skipped = core::cell::Cell::new(0u32);
-    // Right to left, from the last pixel's values (`k` steps of wrapping
-    // adds are one wrapping product, and a step back undoes one exactly):
-    // the same pixels, and the loop counts its index down to zero, so both
-    // rows share it and its test is the decrement's flags (measured: the
-    // M4's loop 21 -> 18 instructions a pixel, the M0's fill -15 %).
-    let last = n.saturating_sub(1) as u32;
+    // `RIGHT_TO_LEFT` (32-bit targets, see `FLOOR_RIGHT_TO_LEFT`): from
+    // the last pixel's values (`k` steps of wrapping adds are one wrapping
+    // product, and a step back undoes one exactly), the same pixels.
+    let last = if RIGHT_TO_LEFT { n.saturating_sub(1) as u32 } else { 0 };
     let mut z = z.step_by(dz, last);
     for (a, d) in acc.iter_mut().zip(dx) {
         *a = a.wrapping_add(d.wrapping_mul(last));
     }
-    for k in (0..n).rev() {
+    for i in 0..n {
+        let k = if RIGHT_TO_LEFT { n - 1 - i } else { i };
         let (c, d) = (&mut crow[k], &mut drow[k]);
         let zs = D::from_depth(z.depth());
         // Early depth test: shaded only where it passes.
@@ -305,9 +304,16 @@ where
             }
             _ => count_skipped(&skipped),
         }
-        z.step_back(dz);
-        for (a, d) in acc.iter_mut().zip(dx) {
-            *a = a.wrapping_sub(d);
+        if RIGHT_TO_LEFT {
+            z.step_back(dz);
+            for (a, d) in acc.iter_mut().zip(dx) {
+                *a = a.wrapping_sub(d);
+            }
+        } else {
+            z.step(dz);
+            for (a, d) in acc.iter_mut().zip(dx) {
+                *a = a.wrapping_add(d);
+            }
         }
     }
     skipped.get()
@@ -319,6 +325,14 @@ where
 /// span, it cost the M4's Gouraud sphere, 3 pixels per span, +5 %; from 8
 /// or 12 pixels, +0.8 % and +0.2 %).
 const FLOOR_SPAN_MIN: usize = 16;
+
+/// Whether [`floor_span`] walks its pixels right to left: on 32-bit
+/// targets, where the loop then counts its index down to zero, so both
+/// rows share it and its test is the decrement's flags (measured: the
+/// M4's loop 21 -> 18 instructions a pixel, the M0's fill -15 %); on
+/// x86-64 that order made fill and the sphere 2-3 % slower. Both orders
+/// write the same pixels (`floor_span_orders_agree`).
+const FLOOR_RIGHT_TO_LEFT: bool = cfg!(not(target_pointer_width = "64"));
 
 /// One more pixel that [`floor_span`] did not write, out of line. The
 /// count kept in a register cost the M4's loop a spill on every pixel
@@ -567,7 +581,9 @@ where
                 written += match (floors, &bounds) {
                     (Some((a, dx)), _) => {
                         let n = crow.len().min(drow.len()) as u32;
-                        n - floor_span::<N, C, D, FS, T, B, Z>(shader, crow, drow, z, dz, a, dx, ds, blend)
+                        n - floor_span::<N, C, D, FS, T, B, Z, FLOOR_RIGHT_TO_LEFT>(
+                            shader, crow, drow, z, dz, a, dx, ds, blend,
+                        )
                     }
                     (None, Some(b)) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
                         depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)
@@ -596,4 +612,64 @@ where
         }
     });
     written
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::color::Rgb565;
+    use crate::shaders::VertexColor;
+
+    /// [`floor_span`] left to right and right to left: the same colours,
+    /// depths and skipped count, for random spans (lengths 0 to 200, both
+    /// depth tests, both depth accumulators) over random depth rows, so
+    /// that about half the pixels fail the test.
+    #[test]
+    fn floor_span_orders_agree() {
+        let mut rnd = crate::test_rng::xorshift(0x5EED_F100);
+        let shader = VertexColor::<Rgb565>::new();
+        let rand_u32 = |rnd: &mut dyn FnMut(u32) -> u32| rnd(1 << 16) << 16 | rnd(1 << 16);
+        let (mut total, mut skipped) = (0, 0);
+        for case in 0..400 {
+            let n = rnd(200) as usize;
+            let mut drow = [0u16; 200];
+            drow.iter_mut().for_each(|d| *d = rnd(1 << 16) as u16);
+            let crow = [Rgb565::new(1, 2, 3); 200];
+            let acc = [rand_u32(&mut rnd), rand_u32(&mut rnd), rand_u32(&mut rnd)];
+            let dx = [rand_u32(&mut rnd), rand_u32(&mut rnd), rand_u32(&mut rnd)];
+            let (z, dz) = (rand_u32(&mut rnd), rand_u32(&mut rnd) >> rnd(24));
+            let (z64, dz64) = ((z as i64) << 30, (dz as i64) << 30);
+            let (ds, blend) = (DepthState::LESS_EQUAL_WRITE, BlendMode::Replace);
+            let run = |right_to_left: bool| {
+                let (mut c, mut d, mut c2, mut d2) = (crow, drow, crow, drow);
+                let (c_, d_, c2_, d2_) = (&mut c[..n], &mut d[..n], &mut c2[..n], &mut d2[..n]);
+                let skipped = if right_to_left {
+                    [
+                        floor_span::<3, _, _, _, LessEqualWrite, ReplaceOnly, u32, true>(
+                            &shader, c_, d_, z, dz, acc, dx, ds, blend,
+                        ),
+                        floor_span::<3, _, _, _, LessWrite, ReplaceOnly, i64, true>(
+                            &shader, c2_, d2_, z64, dz64, acc, dx, ds, blend,
+                        ),
+                    ]
+                } else {
+                    [
+                        floor_span::<3, _, _, _, LessEqualWrite, ReplaceOnly, u32, false>(
+                            &shader, c_, d_, z, dz, acc, dx, ds, blend,
+                        ),
+                        floor_span::<3, _, _, _, LessWrite, ReplaceOnly, i64, false>(
+                            &shader, c2_, d2_, z64, dz64, acc, dx, ds, blend,
+                        ),
+                    ]
+                };
+                (c, d, c2, d2, skipped)
+            };
+            let (ltr, rtl) = (run(false), run(true));
+            assert_eq!(ltr, rtl, "case {case}");
+            total += n as u32;
+            skipped += ltr.4[0];
+        }
+        // Both outcomes of the depth test occur, often.
+        assert!(skipped > total / 4 && skipped < 3 * total / 4, "{skipped} of {total}");
+    }
 }
