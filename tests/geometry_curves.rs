@@ -74,6 +74,14 @@ fn sampled_polyline_runs_from_end_to_end() {
     let q = Quadratic::through(c[0], c[1], c[2]);
     assert_eq!(sample(&q, 2, &mut pts), Ok(3));
     assert_eq!(&pts[..3], &c[..3]);
+    // More segments than any slice holds: the error, no overflow.
+    let err = fixel::Error::ScratchTooSmall { needed: usize::MAX, available: 17 };
+    assert_eq!(sample(&b, usize::MAX, &mut pts), Err(err));
+    // Parameters of huge segment counts (64-bit targets) are still k / n.
+    let big = 1usize << (usize::BITS - 2);
+    assert_eq!(fixel::geometry::curves::step_param(big / 2, big), Fx::from_num(0.5));
+    assert_eq!(fixel::geometry::curves::step_param(big / 4 * 3, big), Fx::from_num(0.75));
+    assert_eq!(fixel::geometry::curves::step_param(big - 1, big), Fx::ONE);
 }
 
 #[test]

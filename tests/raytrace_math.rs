@@ -192,3 +192,44 @@ fn no_self_shadowing_acne() {
     }
     assert!(raw > 0, "the unoffset points should shadow themselves sometimes");
 }
+
+/// Inputs far outside the scene extent (or out of a function's range)
+/// give an error or an answer, never an overflow: a huge normal is not a
+/// unit vector, a ray from the corner of the 16.16 range misses a unit
+/// sphere and cylinder at the origin, large jitter grids and an `Fx::MIN`
+/// direction still sample.
+#[test]
+fn out_of_range_inputs_do_not_overflow() {
+    let huge = Vec3::new(Fx::MIN, Fx::MIN, Fx::ZERO);
+    assert_eq!(range::check_unit(huge), Err(fixel::Error::OutOfRange));
+    assert!(Plane::new(Vec3::ZERO, huge).is_err());
+    assert_eq!(range::check_unit(Vec3::new(Fx::MAX, Fx::MAX, Fx::MAX)), Err(fixel::Error::OutOfRange));
+    assert_eq!(range::check_unit(Vec3::X), Ok(()));
+
+    let sphere = Sphere::new(Vec3::ZERO, fx(1.0)).unwrap();
+    let far = Ray::new(huge, Vec3::X).unwrap();
+    assert_eq!(sphere.roots(&far), None);
+    assert_eq!(sphere.intersect(&far, Fx::ZERO, Fx::MAX), None);
+    let cylinder = Cylinder::new(Vec3::ZERO, Vec3::Y, fx(1.0)).unwrap();
+    let far = Ray::new(Vec3::new(Fx::MIN, Fx::ZERO, Fx::MIN), Vec3::X).unwrap();
+    assert_eq!(cylinder.intersect(&far, Fx::ZERO, Fx::MAX), None);
+    // Towards the shapes from far away (saturated differences): some
+    // answer, no panic.
+    for origin in [Vec3::new(Fx::MIN, Fx::ZERO, Fx::ZERO), Vec3::new(Fx::MAX, Fx::MAX, Fx::MIN)] {
+        for dir in [Vec3::X, -Vec3::X, Vec3::Y, Vec3::Z] {
+            let ray = Ray::from_unit(origin, dir);
+            let _ = (sphere.roots(&ray), sphere.intersect(&ray, Fx::ZERO, Fx::MAX));
+            let _ = cylinder.intersect(&ray, Fx::ZERO, Fx::MAX);
+        }
+    }
+
+    let mut rng = Rng::new(1);
+    for (k, n) in [(39_999, 40_000), (0x8000_0000, u32::MAX), (u32::MAX, 3), (5, 0)] {
+        let (s, t) = sampling::jittered(k, k, n, &mut rng);
+        assert!((Fx::ZERO..Fx::ONE).contains(&s) && (Fx::ZERO..Fx::ONE).contains(&t), "{k} {n}: {s} {t}");
+    }
+    let edge = Vec3::new(Fx::MIN, Fx::ZERO, Fx::ZERO);
+    let p = sampling::perpendicular(edge);
+    assert_eq!(p.dot_wide(Vec3::X), 0, "{p:?}");
+    let _ = (sampling::perturb(edge, fx(0.1), &mut rng), sampling::cosine_hemisphere(edge, &mut rng));
+}

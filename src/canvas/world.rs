@@ -102,7 +102,9 @@ impl<'s, 'a, T: Copy> WorldCanvas<'s, 'a, T> {
     #[must_use]
     pub fn to_pixel(&self, p: Vec2) -> (i32, i32) {
         let v = self.map.apply(p);
-        let r = |f: Fx| (f.to_bits() + (1 << 15)) >> 16;
+        // In i64: a point mapped to the top of the 16.16 range rounds up
+        // without overflow.
+        let r = |f: Fx| ((f.to_bits() as i64 + (1 << 15)) >> 16) as i32;
         (r(v.x), r(v.y))
     }
 
@@ -157,5 +159,16 @@ mod tests {
         assert_eq!(c.to_pixel(v(70, 50)), (40, 0));
         assert_eq!(c.draw_line(v(0, 30), v(100, 30), 1), 41); // clipped horizontal line
         assert_eq!(c.draw_line(v(0, 0), v(10, 100), 1), 0);
+    }
+
+    /// A point far outside a small window maps to the top of the 16.16
+    /// range (saturated), whose rounding does not overflow.
+    #[test]
+    fn far_points_map_without_overflow() {
+        let mut d = [0u8; 16];
+        let mut s = Surface::new(&mut d, 4, 4).unwrap();
+        let c = WorldCanvas::new(&mut s, Window::new(fx_int(0), fx_int(0), fx_int(1), fx_int(1))).unwrap();
+        assert_eq!(c.to_pixel(v(30_000, 0)), (1 << 15, 3));
+        assert_eq!(c.to_pixel(v(-30_000, 30_000)), (-(1 << 15), -(1 << 15)));
     }
 }

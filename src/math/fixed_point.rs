@@ -122,6 +122,16 @@ pub(crate) const fn within_magnitude(v: i64, a: i64) -> bool {
     v.wrapping_add(a) as u64 <= (a as u64).wrapping_shl(1)
 }
 
+/// `min(a, b)` in a `const fn`.
+#[inline(always)]
+const fn min_u32(a: u32, b: u32) -> u32 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
 /// `v / 2^shift` rounded to nearest, ties towards +infinity.
 #[inline]
 #[must_use]
@@ -129,13 +139,15 @@ pub const fn round_shift(v: i64, shift: u32) -> i64 {
     if shift == 0 {
         return v;
     }
-    // floor((t + 1) / 2) for t = v >> (shift - 1), without overflow.
-    let t = v >> (shift - 1);
+    // floor((t + 1) / 2) for t = v >> (shift - 1), without overflow; from
+    // shift 64 on every quotient rounds to 0, as t in {-1, 0} gives.
+    let t = v >> min_u32(shift - 1, 63);
     (t >> 1) + (t & 1)
 }
 
-/// `v / 2^s` rounded to nearest, ties to even, for `1 <= s <= 62` (the
-/// `i64` form of [`round_shift_half_even_i128`]). With `q = floor(v / 2^s)`
+/// `v / 2^s` rounded to nearest, ties to even, for any `s` (the `i64` form
+/// of [`round_shift_half_even_i128`], straight-line for `1 <= s <= 62`,
+/// the others through it). With `q = floor(v / 2^s)`
 /// and `r = v mod 2^s` the result is `q + 1` exactly when the sum
 /// `r + 2^(s-1) - 1 + (q mod 2)` reaches `2^s` (`r > 2^(s-1)`, or
 /// `r = 2^(s-1)` with `q` odd); that sum is below `2^(s+1)`, so its `>> s`
@@ -143,6 +155,9 @@ pub const fn round_shift(v: i64, shift: u32) -> i64 {
 #[inline]
 #[must_use]
 pub const fn round_shift_half_even(v: i64, s: u32) -> i64 {
+    if s == 0 || s > 62 {
+        return round_shift_half_even_i128(v as i128, s) as i64;
+    }
     let q = v >> s;
     let r = v & ((1i64 << s) - 1);
     q + ((r + (1i64 << (s - 1)) - 1 + (q & 1)) >> s)
@@ -155,7 +170,8 @@ pub const fn round_shift_i128(v: i128, shift: u32) -> i128 {
     if shift == 0 {
         return v;
     }
-    let t = v >> (shift - 1);
+    // As in `round_shift`: from shift 128 on the quotient rounds to 0.
+    let t = v >> min_u32(shift - 1, 127);
     (t >> 1) + (t & 1)
 }
 
@@ -165,6 +181,10 @@ pub const fn round_shift_i128(v: i128, shift: u32) -> i128 {
 pub const fn round_shift_half_even_i128(v: i128, shift: u32) -> i128 {
     if shift == 0 {
         return v;
+    }
+    if shift >= 128 {
+        // |v| / 2^shift <= 1/2, a tie only for i128::MIN / 2^128: rounds to 0.
+        return 0;
     }
     let q = v >> shift;
     let rem = v - (q << shift);
@@ -328,6 +348,38 @@ mod tests {
                 assert_eq!(round_shift_half_even(v, s) as i128, round_shift_half_even_i128(v as i128, s), "{v} {s}");
             }
         }
+    }
+
+    /// Every shift is defined: past the width each quotient rounds to 0
+    /// (the f64-free reference: the i128 form for the i64 functions, and
+    /// `|v| / 2^s <= 1/2` beyond), and shift 0 is the value itself.
+    #[test]
+    fn rounding_shifts_take_any_shift() {
+        for v in [0, 1, -1, 3, -3, i64::MAX, i64::MIN, 1 << 62, -(1 << 62), (1 << 62) + 1] {
+            for s in 0..200u32 {
+                let wide = v as i128;
+                let want_even = if s < 128 { round_shift_half_even_i128(wide, s) } else { 0 };
+                assert_eq!(round_shift_half_even(v, s) as i128, want_even, "{v} {s}");
+                assert_eq!(round_shift(v, s) as i128, round_shift_i128(wide, s), "{v} {s}");
+                if s >= 64 {
+                    assert_eq!(round_shift(v, s), 0, "{v} {s}");
+                    assert_eq!(round_shift_half_even(v, s), 0, "{v} {s}");
+                }
+            }
+            assert_eq!(round_shift_half_even(v, 0), v);
+        }
+        for v in [i128::MIN, i128::MAX, 1, -1] {
+            for s in 128..200 {
+                assert_eq!(round_shift_i128(v, s), 0, "{v} {s}");
+                assert_eq!(round_shift_half_even_i128(v, s), 0, "{v} {s}");
+            }
+        }
+        // s = 63: v / 2^63 in [-1, 1), ties (+-1/2) to even.
+        assert_eq!(round_shift_half_even(i64::MIN, 63), -1);
+        assert_eq!(round_shift_half_even(-(1 << 62), 63), 0);
+        assert_eq!(round_shift_half_even(1 << 62, 63), 0);
+        assert_eq!(round_shift_half_even((1 << 62) + 1, 63), 1);
+        assert_eq!(round_shift_half_even(i64::MAX, 63), 1);
     }
 
     #[test]

@@ -62,30 +62,33 @@ impl Cylinder {
     #[must_use]
     pub fn intersect(&self, ray: &Ray, t_min: Fx, t_max: Fx) -> Option<Crossing> {
         let w = ray.origin - self.p1;
-        let m = |a: i64, b: i64| ((a as i128 * b as i128) >> 32) as i64;
+        // In i128 (32.32): exact within the scene extent, where every term
+        // is below 2^58; for an origin far outside it (saturated wide
+        // values) the products are checked and an overflow is a miss.
+        let m = |a: i64, b: i64| (a as i128 * b as i128) >> 32;
         let da = ray.dir.dot_wide(self.axis);
         let wa = w.dot_wide(self.axis);
-        let r = self.radius.to_bits() as i64;
-        let a = (ray.dir.length_squared_wide() as i64) - m(da, da);
-        let b = w.dot_wide(ray.dir) - m(wa, da);
-        let c = (w.length_squared_wide() as i64) - m(wa, wa) - r * r;
+        let r = self.radius.to_bits() as i128;
+        let a = ray.dir.length_squared_wide() as i128 - m(da, da);
+        let b = w.dot_wide(ray.dir) as i128 - m(wa, da);
+        let c = w.length_squared_wide() as i128 - m(wa, wa) - r * r;
         if a <= 0 {
             return None; // parallel to the axis: never crosses the side
         }
-        let disc = (b as i128) * (b as i128) - (a as i128) * (c as i128);
+        let disc = b.checked_mul(b)?.checked_sub(a.checked_mul(c)?)?;
         if disc < 0 {
             return None;
         }
         let s = isqrt_u128(disc as u128) as i128;
-        let len = (self.length.to_bits() as i64) << 16;
+        let len = (self.length.to_bits() as i128) << 16;
         let try_root = |num: i128| -> Option<Fx> {
-            let t = ratio(num, a as i128)?;
-            let along = wa + ((t.to_bits() as i128 * da as i128) >> 16) as i64;
+            let t = ratio(num, a)?;
+            let along = wa as i128 + ((t.to_bits() as i128 * da as i128) >> 16);
             (t > t_min && t < t_max && (0..=len).contains(&along)).then_some(t)
         };
-        let (t, front) = match try_root(-(b as i128) - s) {
+        let (t, front) = match try_root(-b - s) {
             Some(t) => (t, true),
-            None => (try_root(-(b as i128) + s)?, false),
+            None => (try_root(-b + s)?, false),
         };
         let p = ray.at(t) - self.p1;
         let along = narrow_wide(p.dot_wide(self.axis));

@@ -52,8 +52,9 @@ pub fn check_radius(r: Fx) -> Result<(), Error> {
 /// `Ok` when `v` has unit length within 2^-8, [`Error::OutOfRange`] otherwise
 /// (directions and normals must be normalised by the caller).
 pub fn check_unit(v: Vec3) -> Result<(), Error> {
-    let len2 = v.length_squared_wide() as i64; // 32.32
-    if (len2 - (1i64 << 32)).abs() <= 1 << 25 {
+    // 32.32, exact (saturated only far beyond unit length).
+    let len2 = v.length_squared_wide();
+    if len2.abs_diff(1 << 32) <= 1 << 25 {
         Ok(())
     } else {
         Err(Error::OutOfRange)

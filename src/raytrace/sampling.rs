@@ -10,16 +10,18 @@ use crate::math::{Fx, Vec3};
 /// centre of cell `(i, j)` moved by a random offset within the cell, as
 /// `(s, t)` in `[0, 1)`. Stratified, so `n^2` samples cover the square
 /// evenly while every position is random.
+/// `i` and `j` are taken modulo `n`; any `n` (0 reads as 1).
 pub fn jittered(i: u32, j: u32, n: u32, rng: &mut Rng) -> (Fx, Fx) {
-    let n = n.max(1) as i32;
-    let cell = |k: u32, r: Fx| Fx::from_bits(((k as i32 % n) * 65536 + r.to_bits()) / n);
+    let n = n.max(1) as i64;
+    // (k mod n + r) / n < 1 for r in [0, 1): the quotient fits 16.16.
+    let cell = |k: u32, r: Fx| Fx::from_bits(((k as i64 % n * 65536 + r.to_bits() as i64) / n) as i32);
     (cell(i, rng.unit()), cell(j, rng.unit()))
 }
 
 /// A unit vector perpendicular to the unit vector `n`.
 #[must_use]
 pub fn perpendicular(n: Vec3) -> Vec3 {
-    let helper = if n.x.abs() < Fx::from_bits(0xc000) { Vec3::X } else { Vec3::Y };
+    let helper = if n.x.to_bits().unsigned_abs() < 0xc000 { Vec3::X } else { Vec3::Y };
     normalize(n.cross(helper)).unwrap_or(Vec3::Z)
 }
 

@@ -32,19 +32,25 @@ impl Sphere {
     /// `mu = -d . dp -+ sqrt((d . dp)^2 - |dp|^2 + r^2)` (lecture 11). The
     /// discriminant is formed exactly in 64 fractional bits and its root
     /// truncated, so each root is within 2^-32 of the value for the rounded
-    /// inputs. `None` when the ray's line misses the sphere.
+    /// inputs. `None` when the ray's line misses the sphere. For an origin
+    /// outside the scene extent (see [`range`](super::range)) the wide
+    /// values saturate: the roots are then some pair, never a panic.
     #[must_use]
     pub fn roots(&self, ray: &Ray) -> Option<(i64, i64)> {
         let dp = ray.origin - self.centre;
         let b = ray.dir.dot_wide(dp); // d . dp, 32.32
-        let r = self.radius.to_bits() as i64;
-        let c = dp.length_squared_wide() as i64 - r * r; // |dp|^2 - r^2, 32.32
-        let disc = (b as i128) * (b as i128) - ((c as i128) << 32); // 64 fractional bits
+        let r = self.radius.to_bits() as i128;
+        // |dp|^2 - r^2, 32.32: below 2^64 in magnitude, so the discriminant
+        // (64 fractional bits, b^2 below 2^126) cannot overflow i128.
+        let c = dp.length_squared_wide() as i128 - r * r;
+        let disc = (b as i128) * (b as i128) - (c << 32);
         if disc < 0 {
             return None;
         }
-        let s = isqrt_u128(disc as u128) as i64; // 32 fractional bits
-        Some((-b - s, -b + s))
+        // 32 fractional bits; beyond i64 only for origins far outside the extent.
+        let s = i64::try_from(isqrt_u128(disc as u128)).unwrap_or(i64::MAX);
+        let mb = b.saturating_neg();
+        Some((mb.saturating_sub(s), mb.saturating_add(s)))
     }
 
     /// The nearest crossing with `t_min < mu < t_max`: the entry point `mu_1`

@@ -14,7 +14,13 @@ pub fn step_param(k: usize, n: usize) -> Fx {
     if n == 0 || k >= n {
         return Fx::ONE;
     }
-    Fx::from_bits((((k as u64) << 17) / n as u64).div_ceil(2) as i32)
+    // k < n, so the quotient is below 2^17; u128 only where k << 17 could
+    // leave u64 (64-bit targets).
+    let q = match u64::try_from(k) {
+        Ok(k) if k < 1 << 47 => (k << 17) / n as u64,
+        _ => ((k as u128) << 17).checked_div(n as u128).unwrap_or(0) as u64,
+    };
+    Fx::from_bits(q.div_ceil(2) as i32)
 }
 
 /// Writes `P(k / segments)` for `k = 0 ..= segments` into `out` and returns
@@ -24,8 +30,9 @@ pub fn sample(curve: &impl Curve, segments: usize, out: &mut [Vec3]) -> Result<u
     if segments == 0 {
         return Err(Error::InvalidDimensions);
     }
-    let n = segments + 1;
-    let Some(out) = out.get_mut(..n) else {
+    // `segments + 1` points (for `usize::MAX` segments no slice holds them).
+    let n = segments.saturating_add(1);
+    let Some(out) = out.get_mut(..n).filter(|_| segments < usize::MAX) else {
         return Err(Error::ScratchTooSmall { needed: n, available: out.len() });
     };
     for (k, p) in out.iter_mut().enumerate() {
