@@ -47,12 +47,14 @@ impl<T: Copy> Surface<'_, T> {
     }
 
     fn draw_pixels(&mut self, pixels: LinePixels, value: T) -> u32 {
-        // Walk only the part of the line that can be inside: lines are
-        // bounded by the coordinate range of LinePixels (i32), so skipping
-        // invisible pixels is cheap compared with drawing them.
+        // Walk only the part of the line whose major coordinate lies on the
+        // surface (at most its width or height in pixels, for any
+        // endpoints), testing the minor coordinate per pixel.
         let r = self.rect();
+        let (lo, hi) =
+            if pixels.is_x_major() { (r.x0(), r.x1().saturating_sub(1)) } else { (r.y0(), r.y1().saturating_sub(1)) };
         let mut n = 0;
-        for (x, y) in pixels {
+        for (x, y) in pixels.within_major(lo, hi) {
             if r.contains(x, y) && self.set(x, y, value) {
                 n += 1;
             }
@@ -63,7 +65,35 @@ impl<T: Copy> Surface<'_, T> {
 
 #[cfg(test)]
 mod tests {
+    use crate::raster::LinePixels;
     use crate::target::Surface;
+
+    /// Lines from far off the surface write exactly the pixels of the full
+    /// walk that fall on it, and one across the whole `i32` range returns
+    /// at once.
+    #[test]
+    fn far_lines_write_the_pixels_of_the_full_walk() {
+        let mut rnd = crate::test_rng::xorshift(0xCA_5E);
+        for _ in 0..2000 {
+            let r = |rnd: &mut dyn FnMut(u32) -> u32| rnd(4001) as i32 - 2000;
+            let (x0, y0, x1, y1) = (r(&mut rnd), r(&mut rnd) / 40, r(&mut rnd), r(&mut rnd) / 40);
+            let (mut d, mut want) = ([0u8; 30 * 20], [0u8; 30 * 20]);
+            let mut s = Surface::new(&mut d, 30, 20).unwrap();
+            let n = s.draw_line(x0, y0, x1, y1, 1);
+            let mut m = 0;
+            for (x, y) in LinePixels::new(x0, y0, x1, y1) {
+                if (0..30).contains(&x) && (0..20).contains(&y) {
+                    want[(y * 30 + x) as usize] = 1;
+                    m += 1;
+                }
+            }
+            assert_eq!((n, d), (m, want), "{x0} {y0} {x1} {y1}");
+        }
+        let mut d = [0u8; 8 * 5];
+        let mut s = Surface::new(&mut d, 8, 5).unwrap();
+        assert_eq!(s.draw_line(i32::MIN, 2, i32::MAX, 2, 1), 8);
+        assert_eq!(s.draw_line(3, i32::MIN, 3, i32::MAX, 1), 5);
+    }
 
     #[test]
     fn lines_and_polylines_on_a_surface() {

@@ -65,6 +65,70 @@ impl LinePixels {
     pub fn is_empty(&self) -> bool {
         self.remaining == 0
     }
+
+    /// Whether x is the major axis (`|dx| >= |dy|`), the coordinate that
+    /// moves on every pixel.
+    #[must_use]
+    pub fn is_x_major(&self) -> bool {
+        self.dx >= -self.dy
+    }
+
+    /// The pixels left whose major coordinate (x when `|dx| >= |dy|`, else
+    /// y) lies within `lo..=hi`: the same pixels in the same order, from the
+    /// first such pixel to the last, found in constant time. Every pixel
+    /// inside a rectangle whose major range is `lo..=hi` is among them, so
+    /// a line across the whole `i32` range walks at most `hi - lo + 1`
+    /// pixels, not `2^32`.
+    #[must_use]
+    pub fn within_major(mut self, lo: i32, hi: i32) -> Self {
+        let x_major = self.is_x_major();
+        let (at, step) = if x_major { (self.x, self.sx) } else { (self.y, self.sy) };
+        // The major coordinate moves by `step` every pixel: pixel k (from
+        // this one) has it at `at + step k`.
+        let (first, last) = if step > 0 {
+            (lo as i64 - at as i64, hi as i64 - at as i64)
+        } else {
+            (at as i64 - hi as i64, at as i64 - lo as i64)
+        };
+        let first = first.max(0);
+        let last = last.min(self.remaining as i64 - 1);
+        if first > last {
+            self.remaining = 0;
+            return self;
+        }
+        self.advance(first as u64);
+        self.remaining = (last - first + 1) as u32;
+        self
+    }
+
+    /// Advances `k` pixels at once (`k` below the pixels left). With
+    /// `a = |d major|`, `b = |d minor|` and `E` the error term, the minor
+    /// coordinate steps at pixel `i` exactly when
+    /// `2 b i >= 2 E' + (2 m_i - 1) a` (`m_i` steps so far, `E'` the error
+    /// in the major form: `E` when x is major, `-E` when y is), so
+    /// `m_k = floor((2 b k + c) / (2 a))` with `c = 3a - 2b - 2E'`, which
+    /// lies in `[0, 2a)` for every error a walk reaches (tested against
+    /// stepping).
+    fn advance(&mut self, k: u64) {
+        if k == 0 {
+            return;
+        }
+        let x_major = self.is_x_major();
+        let (a, b) = if x_major { (self.dx, -self.dy) } else { (-self.dy, self.dx) };
+        let e = if x_major { self.err } else { -self.err };
+        let (a, b, e, k) = (a as i128, b as i128, e as i128, k as i128);
+        // a >= 1 here: a line of one pixel has nothing to skip.
+        let m = (2 * b * k + 3 * a - 2 * b - 2 * e).div_euclid(2 * a);
+        // E' after k pixels: k minor-axis decrements of b, m increments of a.
+        let e = e - k * b + m * a;
+        let (kk, mm) = (k as i64, m as i64);
+        let (major, minor) = if x_major { (&mut self.x, &mut self.y) } else { (&mut self.y, &mut self.x) };
+        let (smaj, smin) = if x_major { (self.sx, self.sy) } else { (self.sy, self.sx) };
+        *major = (*major as i64 + smaj as i64 * kk) as i32;
+        *minor = (*minor as i64 + smin as i64 * mm) as i32;
+        self.err = if x_major { e as i64 } else { -e as i64 };
+        self.remaining -= k as u32;
+    }
 }
 
 impl Iterator for LinePixels {
@@ -165,6 +229,52 @@ mod tests {
                 assert!((w[0].0 - w[1].0).abs() <= 1 && (w[0].1 - w[1].1).abs() <= 1);
             }
         }
+    }
+
+    /// `within_major` keeps exactly the pixels whose major coordinate is
+    /// in range, in order, from any point of a walk: every octant, lines
+    /// with and without their last pixel, started after `j` steps.
+    #[test]
+    fn within_major_skips_exactly() {
+        let mut rnd = crate::test_rng::xorshift(0x11E5_0001);
+        for case in 0..20_000 {
+            let r = |rnd: &mut dyn FnMut(u32) -> u32, m: u32| rnd(2 * m + 1) as i32 - m as i32;
+            let m = [3, 40, 1000][case % 3];
+            let (x0, y0, x1, y1) = (r(&mut rnd, m), r(&mut rnd, m), r(&mut rnd, m), r(&mut rnd, m));
+            let mut line = LinePixels::new(x0, y0, x1, y1);
+            if rnd(2) == 0 {
+                line = line.without_last();
+            }
+            for _ in 0..rnd(line.len() + 1) {
+                line.next();
+            }
+            let (lo, hi) = (r(&mut rnd, m), r(&mut rnd, m));
+            let x_major = (x1 - x0).abs() >= (y1 - y0).abs();
+            let major = |p: &(i32, i32)| if x_major { p.0 } else { p.1 };
+            let want: Vec<_> = line.filter(|p| (lo..=hi).contains(&major(p))).collect();
+            let got: Vec<_> = line.within_major(lo, hi).collect();
+            assert_eq!(got, want, "{x0} {y0} {x1} {y1} [{lo}, {hi}]");
+        }
+    }
+
+    /// Across the whole `i32` range: the pixels near the origin, found
+    /// without walking the rest (the test would take seconds otherwise).
+    #[test]
+    fn within_major_of_huge_lines() {
+        for (x0, y0, x1, y1) in
+            [(i32::MIN, -3, i32::MAX, 5), (5, i32::MAX, -7, i32::MIN + 1), (i32::MAX, i32::MAX, i32::MIN, i32::MIN)]
+        {
+            let line = LinePixels::new(x0, y0, x1, y1);
+            let near: Vec<_> = line.within_major(-2, 2).collect();
+            assert_eq!(near.len(), 5, "{near:?}");
+            for w in near.windows(2) {
+                assert!((w[0].0 - w[1].0).abs() <= 1 && (w[0].1 - w[1].1).abs() <= 1, "{near:?}");
+            }
+        }
+        // A diagonal through the origin passes through it.
+        let d: Vec<_> =
+            LinePixels::new(-1_000_000_000, -1_000_000_000, 1_000_000_000, 1_000_000_000).within_major(0, 0).collect();
+        assert_eq!(d, [(0, 0)]);
     }
 
     #[test]
