@@ -246,10 +246,12 @@ where
 /// floors in the top bits of a `u32` each ([`Varyings::floor_accumulators`]),
 /// so a pixel is the depth test, one shift per channel and the shader's
 /// packing. The same pixels as [`depth_span`] (tests/raster_rules.rs).
-/// Returns how many of the `min(crow.len(), drow.len())` pixels it did
-/// not write: the caller, which knows the length, subtracts (returning
-/// the written count kept the length live through the loop, and on the M4
-/// that register cost a spill per pixel).
+/// Returns how many of the `min(crow.len(), drow.len())` pixels it wrote,
+/// or with `RIGHT_TO_LEFT` how many it did not: there the caller, which
+/// knows the length, subtracts (the written count kept the length live
+/// through the loop, and on the M4 that register cost a spill per pixel,
+/// 487,004 -> 505,772 instructions for the whole-frame fill; on x86-64 the
+/// subtraction outside cost the sphere 0.4 % more instructions).
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
 fn floor_span<const N: usize, C, D, FS, T, B, Z, const RIGHT_TO_LEFT: bool>(
@@ -316,7 +318,11 @@ where
             }
         }
     }
-    skipped.get()
+    if RIGHT_TO_LEFT {
+        skipped.get()
+    } else {
+        n as u32 - skipped.get()
+    }
 }
 
 /// The shortest span [`floor_span`] takes, and the narrowest triangle
@@ -580,10 +586,16 @@ where
                 };
                 written += match (floors, &bounds) {
                     (Some((a, dx)), _) => {
-                        let n = crow.len().min(drow.len()) as u32;
-                        n - floor_span::<N, C, D, FS, T, B, Z, FLOOR_RIGHT_TO_LEFT>(
+                        // Both rows hold the span's `len` pixels.
+                        let count = floor_span::<N, C, D, FS, T, B, Z, FLOOR_RIGHT_TO_LEFT>(
                             shader, crow, drow, z, dz, a, dx, ds, blend,
-                        )
+                        );
+                        // Both rows hold the span's `len` pixels.
+                        if FLOOR_RIGHT_TO_LEFT {
+                            len as u32 - count
+                        } else {
+                            count
+                        }
                     }
                     (None, Some(b)) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
                         depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)
@@ -621,7 +633,7 @@ mod tests {
     use crate::shaders::VertexColor;
 
     /// [`floor_span`] left to right and right to left: the same colours,
-    /// depths and skipped count, for random spans (lengths 0 to 200, both
+    /// depths and written count, for random spans (lengths 0 to 200, both
     /// depth tests, both depth accumulators) over random depth rows, so
     /// that about half the pixels fail the test.
     #[test]
@@ -643,7 +655,8 @@ mod tests {
             let run = |right_to_left: bool| {
                 let (mut c, mut d, mut c2, mut d2) = (crow, drow, crow, drow);
                 let (c_, d_, c2_, d2_) = (&mut c[..n], &mut d[..n], &mut c2[..n], &mut d2[..n]);
-                let skipped = if right_to_left {
+                // Written counts (the right-to-left form returns the skipped).
+                let written = if right_to_left {
                     [
                         floor_span::<3, _, _, _, LessEqualWrite, ReplaceOnly, u32, true>(
                             &shader, c_, d_, z, dz, acc, dx, ds, blend,
@@ -652,6 +665,7 @@ mod tests {
                             &shader, c2_, d2_, z64, dz64, acc, dx, ds, blend,
                         ),
                     ]
+                    .map(|skipped| n as u32 - skipped)
                 } else {
                     [
                         floor_span::<3, _, _, _, LessEqualWrite, ReplaceOnly, u32, false>(
@@ -662,12 +676,12 @@ mod tests {
                         ),
                     ]
                 };
-                (c, d, c2, d2, skipped)
+                (c, d, c2, d2, written)
             };
             let (ltr, rtl) = (run(false), run(true));
             assert_eq!(ltr, rtl, "case {case}");
             total += n as u32;
-            skipped += ltr.4[0];
+            skipped += n as u32 - ltr.4[0];
         }
         // Both outcomes of the depth test occur, often.
         assert!(skipped > total / 4 && skipped < 3 * total / 4, "{skipped} of {total}");
