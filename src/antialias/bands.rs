@@ -51,7 +51,7 @@ impl AaBandRenderer {
     #[must_use]
     pub const fn sample_elements(&self, width: u32) -> usize {
         let rows = self.band_height.saturating_add(2 * self.aa.margin()) as usize;
-        (self.aa.samples() * width as usize).saturating_mul(rows)
+        self.aa.samples().saturating_mul(width as usize).saturating_mul(rows)
     }
 
     /// Renders one frame of the list's frame rectangle.
@@ -94,7 +94,10 @@ impl AaBandRenderer {
         stats.listed = listed;
         let m = self.aa.margin() as i32;
         for band in bands {
-            let rows = PixelRect::new(band.x0(), band.y0() - m, band.x1(), band.y1() + m)?.intersect(&frame);
+            // The band and its margin rows, within the frame (formed there, so
+            // a band of a full-height frame does not exceed the size limit).
+            let (y0, y1) = ((band.y0() - m).max(frame.y0()), (band.y1() + m).min(frame.y1()));
+            let rows = PixelRect::new(band.x0(), y0, band.x1(), y1)?;
             let mut target = AaFramebuffer::new(&mut *samples, &mut *depth, rows, self.aa)?.with_frame(frame);
             target.clear(clear);
             if listed {

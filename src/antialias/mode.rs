@@ -103,7 +103,10 @@ impl AntiAliasing {
     #[must_use]
     pub const fn sample_bytes(&self, width: u32, rows: u32, color_bytes: usize, depth_bytes: usize) -> usize {
         let rows = rows.saturating_add(2 * self.margin()) as usize;
-        (self.samples() * width as usize).saturating_mul(rows).saturating_mul(color_bytes.saturating_add(depth_bytes))
+        self.samples()
+            .saturating_mul(width as usize)
+            .saturating_mul(rows)
+            .saturating_mul(color_bytes.saturating_add(depth_bytes))
     }
 }
 

@@ -28,10 +28,14 @@ impl SupersampleGrid {
     }
 
     /// Offset of sample `s`: column `a = s mod k`, row `b = s / k` of the
-    /// grid, at `((2a + 1) 128 / k - 128, (2b + 1) 128 / k - 128)`.
+    /// grid, at `((2a + 1) 128 / k - 128, (2b + 1) 128 / k - 128)`; the
+    /// centre for `s >= k^2` (no such sample).
     #[must_use]
     pub const fn offset(self, s: usize) -> (i32, i32) {
         let k = self.factor() as i32;
+        if s >= (k * k) as usize {
+            return (0, 0);
+        }
         let (a, b) = ((s as i32) % k, (s as i32) / k);
         ((2 * a + 1) * 128 / k - 128, (2 * b + 1) * 128 / k - 128)
     }

@@ -60,7 +60,7 @@ pub fn project_light(view_projection: &Mat4, light: Vec3, viewport: PixelRect) -
     if c.w <= Fx64::ZERO {
         return None;
     }
-    let inside = |v: Fx64| v.abs() <= c.w;
+    let inside = |v: Fx64| v.to_bits().unsigned_abs() <= c.w.to_bits() as u64;
     if !(inside(c.x) && inside(c.y) && inside(c.z)) {
         return None;
     }

@@ -55,8 +55,13 @@ pub struct Ring {
 impl Procedural for Ring {
     fn color(&self, p: Vec3) -> Rgba8888 {
         let (x, y) = centred(p);
-        let d = (radius(x, y) - self.radius).abs();
-        let a = crate::math::fixed_point::checked_div(d, self.width).map_or(Fx::ZERO, |t| Fx::ONE - t.min(Fx::ONE));
+        let d = radius(x, y).saturating_sub(self.radius).saturating_abs();
+        // A width of zero or below draws nothing.
+        let a = if self.width > Fx::ZERO {
+            crate::math::fixed_point::checked_div(d, self.width).map_or(Fx::ZERO, |t| Fx::ONE - t.min(Fx::ONE))
+        } else {
+            Fx::ZERO
+        };
         white(a)
     }
 }
@@ -77,7 +82,7 @@ impl Procedural for Hexagon {
         let (x, y) = centred(p);
         // Hexagon "radius" (apothem units): max(|y|, |x| sin 60 + |y| cos 60).
         const SIN60: Fx = Fx::from_bits(56756);
-        let (ax, ay) = (x.abs(), y.abs());
+        let (ax, ay) = (x.saturating_abs(), y.saturating_abs());
         let d = ay.max(mul(ax, SIN60).saturating_add(ay >> 1));
         let inside = crate::math::fixed_point::checked_div(Fx::ONE.saturating_sub(d), self.edge)
             .map_or(if d < Fx::ONE { Fx::ONE } else { Fx::ZERO }, |t| t.clamp(Fx::ZERO, Fx::ONE));

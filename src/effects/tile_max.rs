@@ -15,7 +15,7 @@ pub const TILE: u32 = 8;
 /// Tiles of a `width x height` frame: `ceil(width / 8) ceil(height / 8)`.
 #[must_use]
 pub const fn tile_count(width: u32, height: u32) -> usize {
-    (width.div_ceil(TILE) * height.div_ceil(TILE)) as usize
+    (width.div_ceil(TILE) as usize).saturating_mul(height.div_ceil(TILE) as usize)
 }
 
 /// Per-tile maxima of a frame rectangle, in caller memory.

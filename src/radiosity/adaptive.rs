@@ -24,7 +24,11 @@ pub fn mark_discontinuities(
         }
     }
     let (nu, nv) = (surface.nu as usize, surface.nv as usize);
-    let differs = |a: RgbFx, b: RgbFx| [a.r - b.r, a.g - b.g, a.b - b.b].iter().any(|d| d.saturating_abs() > threshold);
+    let differs = |a: RgbFx, b: RgbFx| {
+        [a.r.saturating_sub(b.r), a.g.saturating_sub(b.g), a.b.saturating_sub(b.b)]
+            .iter()
+            .any(|d| d.saturating_abs() > threshold)
+    };
     marks.fill(false);
     for j in 0..nv {
         for i in 0..nu {
@@ -48,17 +52,22 @@ pub fn mark_discontinuities(
 /// quarter elements (the same reflectance and emission, a quarter of the
 /// area), written to `out`; returns the count. A new solve on the refined
 /// patches then resolves the discontinuity. [`Error::ScratchTooSmall`] when
-/// `out` is too short, [`Error::BufferSize`] for a wrong `marks` length.
+/// `out` is too short, [`Error::BufferSize`] for a wrong `marks` length,
+/// [`Error::InvalidDimensions`] for a grid of more than 32,767 patches a
+/// side (its quarters are no `Surface`).
 pub fn subdivide_marked(surface: &Surface, marks: &[bool], out: &mut [Patch]) -> Result<usize, Error> {
     if marks.len() != surface.patch_count() {
         return Err(Error::BufferSize { expected: surface.patch_count(), actual: marks.len() });
+    }
+    if surface.nu > i16::MAX as u16 || surface.nv > i16::MAX as u16 {
+        return Err(Error::InvalidDimensions);
     }
     let needed = surface.patch_count() + 3 * marks.iter().filter(|&&m| m).count();
     if out.len() < needed {
         return Err(Error::ScratchTooSmall { needed, available: out.len() });
     }
     // The same surface at twice the resolution gives the quarters exactly.
-    let fine = Surface { nu: surface.nu.saturating_mul(2), nv: surface.nv.saturating_mul(2), ..*surface };
+    let fine = Surface { nu: 2 * surface.nu, nv: 2 * surface.nv, ..*surface };
     let mut k = 0;
     for j in 0..surface.nv {
         for i in 0..surface.nu {

@@ -21,11 +21,11 @@ use crate::Error;
 /// as black.
 #[must_use]
 pub fn corner_radiosity(surface: &Surface, b_s: &[RgbFx], a: u16, b: u16) -> RgbFx {
-    let (nu, nv) = (surface.nu as i32, surface.nv as i32);
+    let (nu, nv) = (surface.nu as i64, surface.nv as i64);
     let mut sum = [0i64; 3];
     let mut n = 0i64;
     for (i, j) in
-        [(a as i32 - 1, b as i32 - 1), (a as i32, b as i32 - 1), (a as i32 - 1, b as i32), (a as i32, b as i32)]
+        [(a as i64 - 1, b as i64 - 1), (a as i64, b as i64 - 1), (a as i64 - 1, b as i64), (a as i64, b as i64)]
     {
         if i < 0 || j < 0 || i >= nu || j >= nv {
             continue;

@@ -40,8 +40,10 @@ impl Surface {
         let [c0, c1, c2, c3] = self.corners;
         let w = [(nu - a) * (nv - b), a * (nv - b), a * b, (nu - a) * b];
         let d = nu * nv;
+        // In i128: each weight is below 2^32 and a coordinate below 2^31.
         let comp = |f: fn(&Vec3) -> Fx| {
-            let n: i64 = [c0, c1, c2, c3].iter().zip(w).map(|(c, k)| f(c).to_bits() as i64 * k).sum();
+            let n: i128 = [c0, c1, c2, c3].iter().zip(w).map(|(c, k)| f(c).to_bits() as i128 * k as i128).sum();
+            let d = d as i128;
             Fx::from_bits(((2 * n + d).div_euclid(2 * d)) as i32)
         };
         Vec3::new(comp(|v| v.x), comp(|v| v.y), comp(|v| v.z))
@@ -50,7 +52,9 @@ impl Surface {
     /// Patch `(i, j)` of the grid (`i` along `c0 -> c1`).
     #[must_use]
     pub fn patch(&self, i: u16, j: u16) -> Patch {
-        let p = [self.vertex(i, j), self.vertex(i + 1, j), self.vertex(i + 1, j + 1), self.vertex(i, j + 1)];
+        // `vertex` clamps to the grid, so the last patch's far corners saturate.
+        let (i1, j1) = (i.saturating_add(1), j.saturating_add(1));
+        let p = [self.vertex(i, j), self.vertex(i1, j), self.vertex(i1, j1), self.vertex(i, j1)];
         Patch::new(p, self.reflectance, self.emission)
     }
 }

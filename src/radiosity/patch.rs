@@ -36,7 +36,7 @@ impl Patch {
         let [a, b, c, d] = corners;
         let t1 = cross_wide(b - a, c - a);
         let t2 = cross_wide(c - a, d - a);
-        let sum = [t1[0] + t2[0], t1[1] + t2[1], t1[2] + t2[2]];
+        let sum = [t1[0].saturating_add(t2[0]), t1[1].saturating_add(t2[1]), t1[2].saturating_add(t2[2])];
         let normal = normalize_wide(&sum).unwrap_or(Vec3::Y);
         // |sum| / 2 in 32.32, via the unit normal: n . sum.
         let dot = normal.x.to_bits() as i128 * sum[0] as i128

@@ -84,6 +84,13 @@ impl Layout {
         (c[2] as usize * self.dims[1] as usize + c[1] as usize) * self.dims[0] as usize + c[0] as usize
     }
 
+    /// How many cells [`for_each_cell`](Self::for_each_cell) visits for `b`:
+    /// the product of its index ranges, without visiting them.
+    fn cell_count(&self, b: &Aabb) -> usize {
+        let len = |(lo, hi): (u32, u32)| if hi < lo { 0 } else { (hi - lo) as usize + 1 };
+        self.range(b).into_iter().fold(1usize, |n, r| n.saturating_mul(len(r)))
+    }
+
     fn for_each_cell(&self, b: &Aabb, mut f: impl FnMut(usize)) {
         let [(x0, x1), (y0, y1), (z0, z1)] = self.range(b);
         for z in z0..=z1 {
@@ -116,12 +123,12 @@ impl<'a, G: Geometry + ?Sized> UniformGrid<'a, G> {
     #[must_use]
     pub fn required(geometry: &G, dims: [u32; 3]) -> (usize, usize) {
         let l = Layout::new(geometry, dims);
-        let mut refs = 0;
+        // Counted per item as the product of its cell ranges: visiting the
+        // cells took seconds for an item spanning a 1024^3 grid.
+        let mut refs = 0usize;
         for i in 0..geometry.len() {
-            match geometry.bounds(i) {
-                Some(b) => l.for_each_cell(&b, |_| refs += 1),
-                None => refs += 1,
-            }
+            let n = geometry.bounds(i).map_or(1, |b| l.cell_count(&b));
+            refs = refs.saturating_add(n);
         }
         (l.cells() + 1, refs)
     }

@@ -43,7 +43,8 @@ impl<I: Intersector, const L: usize> Tracer<'_, I, L> {
             return s.color;
         }
         // Pick branch b with probability w_b / total.
-        let pick = (rng.next_u32() as i64 * total) >> 32;
+        // total < 3 2^31: the product needs 66 bits.
+        let pick = ((rng.next_u32() as i128 * total as i128) >> 32) as i64;
         let b = if pick < w[0] {
             0
         } else if pick < w[0] + w[1] {

@@ -33,7 +33,7 @@ pub const MAX_DISTANCE: Fx = fx_int(4 * SCENE_EXTENT);
 /// [`Error::OutOfRange`] otherwise.
 pub fn check_point(v: Vec3) -> Result<(), Error> {
     let lim = fx_int(SCENE_EXTENT);
-    if v.to_array().iter().all(|c| c.abs() <= lim) {
+    if v.to_array().iter().all(|c| c.to_bits().unsigned_abs() <= lim.to_bits() as u32) {
         Ok(())
     } else {
         Err(Error::OutOfRange)

@@ -12,7 +12,7 @@ use crate::Error;
 /// at past positions with varying transparency"). `n = 0` gives 1.
 #[must_use]
 pub fn trail_alpha(k: u32, n: u32) -> Fx {
-    if n == 0 || k + 1 >= n {
+    if n == 0 || k >= n - 1 {
         return Fx::ONE;
     }
     Fx::from_bits((((k as u64 + 1) << 16) / n as u64) as i32)

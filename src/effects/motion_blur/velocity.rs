@@ -37,10 +37,12 @@ impl Velocity {
     /// Fractional bits of the components (4: 1/16 pixel).
     pub const FRAC_BITS: u32 = 4;
 
-    /// The squared length in (1/16 pixel)^2.
+    /// The squared length in (1/16 pixel)^2 (at most 2^31, for
+    /// `(i16::MIN, i16::MIN)`).
     #[must_use]
     pub const fn length_squared(self) -> u32 {
-        (self.x as i32 * self.x as i32 + self.y as i32 * self.y as i32) as u32
+        let (x, y) = (self.x.unsigned_abs() as u32, self.y.unsigned_abs() as u32);
+        x * x + y * y
     }
 }
 

@@ -69,8 +69,8 @@ fn neighbourhood<T: Copy, const K: usize>(
     let r = src.rect();
     core::array::from_fn(|j| {
         core::array::from_fn(|i| {
-            let qx = (x + i as i32 - 1).clamp(r.x0(), r.x1() - 1);
-            let qy = (y + j as i32 - 1).clamp(r.y0(), r.y1() - 1);
+            let qx = x.saturating_add(i as i32 - 1).clamp(r.x0(), r.x1() - 1);
+            let qy = y.saturating_add(j as i32 - 1).clamp(r.y0(), r.y1() - 1);
             src.get(qx, qy).map_or([0; K], value)
         })
     })
