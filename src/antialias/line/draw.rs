@@ -40,6 +40,22 @@ impl StyledLine {
             LineStyle::Wide(w) => Self::Wide(WideLine::new(a.0, a.1, b.0, b.1, w)),
         }
     }
+
+    /// The same pixels, of which those that can lie in `rect` are left: an
+    /// aliased line keeps the pixels whose major coordinate is in the
+    /// rectangle's range ([`LinePixels::within_major`](raster::LinePixels::within_major)),
+    /// so endpoints at the ends of `i32` cost no walk; the others are
+    /// already clamped to +-16384 pixels and are left as they are.
+    #[must_use]
+    pub fn within(self, rect: &PixelRect) -> Self {
+        match self {
+            Self::Aliased(l) => {
+                let (lo, hi) = if l.is_x_major() { (rect.x0(), rect.x1()) } else { (rect.y0(), rect.y1()) };
+                Self::Aliased(l.within_major(lo, hi.saturating_sub(1)))
+            }
+            other => other,
+        }
+    }
 }
 
 impl Iterator for StyledLine {
@@ -81,7 +97,7 @@ pub fn draw_line<C: Copy + Merge<Rgba8888>>(
     color: Rgba8888,
 ) -> u32 {
     let mut n = 0;
-    for p in StyledLine::new(a, b, style) {
+    for p in StyledLine::new(a, b, style).within(&buf.rect()) {
         if let Some(dst) = buf.get_mut(p.x, p.y) {
             C::merge(dst, covered(color, p.coverage), BlendMode::Over);
             n += 1;
@@ -223,4 +239,37 @@ where
         written += 1;
     }
     written
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::color::Gray8;
+
+    /// An aliased line drawn into a small buffer writes the pixels of its
+    /// full walk that fall on it, from any endpoints, including ones at the
+    /// ends of `i32` (which would otherwise walk 2^24 pixels).
+    #[test]
+    fn aliased_lines_write_the_pixels_of_the_full_walk() {
+        let mut rnd = crate::test_rng::xorshift(0x0A11_A5ED);
+        for _ in 0..1000 {
+            let r = |rnd: &mut dyn FnMut(u32) -> u32| (rnd(1 << 20) as i32 - (1 << 19)) * 8;
+            let (a, b) = ((r(&mut rnd), r(&mut rnd) / 64), (r(&mut rnd), r(&mut rnd) / 64));
+            let (mut px, mut want) = ([Gray8::new(0); 24 * 16], [Gray8::new(0); 24 * 16]);
+            let mut buf = ColorBuffer::new(&mut px, 24, 16).unwrap();
+            let n = draw_line(&mut buf, a, b, LineStyle::Aliased, Rgba8888::WHITE);
+            let mut m = 0;
+            for p in StyledLine::new(a, b, LineStyle::Aliased) {
+                if (0..24).contains(&p.x) && (0..16).contains(&p.y) {
+                    want[(p.y * 24 + p.x) as usize] = Gray8::new(255);
+                    m += 1;
+                }
+            }
+            assert_eq!((n, px), (m, want), "{a:?} {b:?}");
+        }
+        let mut px = [Gray8::new(0); 4];
+        let mut buf = ColorBuffer::new(&mut px, 2, 2).unwrap();
+        let n = draw_line(&mut buf, (i32::MIN, 0), (i32::MAX, 256), LineStyle::Aliased, Rgba8888::WHITE);
+        assert_eq!(n, 2);
+    }
 }
