@@ -586,7 +586,6 @@ where
                 };
                 written += match (floors, &bounds) {
                     (Some((a, dx)), _) => {
-                        // Both rows hold the span's `len` pixels.
                         let count = floor_span::<N, C, D, FS, T, B, Z, FLOOR_RIGHT_TO_LEFT>(
                             shader, crow, drow, z, dz, a, dx, ds, blend,
                         );
