@@ -51,10 +51,8 @@ impl<T: Copy> Surface<'_, T> {
         // surface (at most its width or height in pixels, for any
         // endpoints), testing the minor coordinate per pixel.
         let r = self.rect();
-        let (lo, hi) =
-            if pixels.is_x_major() { (r.x0(), r.x1().saturating_sub(1)) } else { (r.y0(), r.y1().saturating_sub(1)) };
         let mut n = 0;
-        for (x, y) in pixels.within_major(lo, hi) {
+        for (x, y) in pixels.within(&r) {
             if r.contains(x, y) && self.set(x, y, value) {
                 n += 1;
             }

@@ -25,9 +25,7 @@ pub fn mark_discontinuities(
     }
     let (nu, nv) = (surface.nu as usize, surface.nv as usize);
     let differs = |a: RgbFx, b: RgbFx| {
-        [a.r.saturating_sub(b.r), a.g.saturating_sub(b.g), a.b.saturating_sub(b.b)]
-            .iter()
-            .any(|d| d.saturating_abs() > threshold)
+        a.zip(b, |p, q| p.saturating_sub(q).saturating_abs()).to_array().iter().any(|d| *d > threshold)
     };
     marks.fill(false);
     for j in 0..nv {

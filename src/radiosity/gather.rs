@@ -85,8 +85,7 @@ pub fn gauss_seidel(
 pub fn max_change(a: &[RgbFx], b: &[RgbFx]) -> Fx {
     a.iter()
         .zip(b)
-        .flat_map(|(x, y)| [x.r.saturating_sub(y.r), x.g.saturating_sub(y.g), x.b.saturating_sub(y.b)])
-        .map(|d| d.saturating_abs())
+        .flat_map(|(x, y)| x.zip(*y, |p, q| p.saturating_sub(q).saturating_abs()).to_array())
         .max()
         .unwrap_or(Fx::ZERO)
 }

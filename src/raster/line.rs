@@ -101,6 +101,14 @@ impl LinePixels {
         self
     }
 
+    /// [`within_major`](Self::within_major) of `rect`'s columns (x major)
+    /// or rows: the pixels left that can lie in `rect`.
+    #[must_use]
+    pub fn within(self, rect: &PixelRect) -> Self {
+        let (lo, end) = if self.is_x_major() { (rect.x0(), rect.x1()) } else { (rect.y0(), rect.y1()) };
+        self.within_major(lo, end.saturating_sub(1))
+    }
+
     /// Advances `k` pixels at once (`k` below the pixels left). With
     /// `a = |d major|`, `b = |d minor|` and `E` the error term, the minor
     /// coordinate steps at pixel `i` exactly when

@@ -43,16 +43,13 @@ impl StyledLine {
 
     /// The same pixels, of which those that can lie in `rect` are left: an
     /// aliased line keeps the pixels whose major coordinate is in the
-    /// rectangle's range ([`LinePixels::within_major`](raster::LinePixels::within_major)),
+    /// rectangle's range ([`LinePixels::within`](raster::LinePixels::within)),
     /// so endpoints at the ends of `i32` cost no walk; the others are
     /// already clamped to +-16384 pixels and are left as they are.
     #[must_use]
     pub fn within(self, rect: &PixelRect) -> Self {
         match self {
-            Self::Aliased(l) => {
-                let (lo, hi) = if l.is_x_major() { (rect.x0(), rect.x1()) } else { (rect.y0(), rect.y1()) };
-                Self::Aliased(l.within_major(lo, hi.saturating_sub(1)))
-            }
+            Self::Aliased(l) => Self::Aliased(l.within(rect)),
             other => other,
         }
     }

@@ -18,7 +18,7 @@ pub fn step_param(k: usize, n: usize) -> Fx {
     // leave u64 (64-bit targets).
     let q = match u64::try_from(k) {
         Ok(k) if k < 1 << 47 => (k << 17) / n as u64,
-        _ => ((k as u128) << 17).checked_div(n as u128).unwrap_or(0) as u64,
+        _ => (((k as u128) << 17) / n as u128) as u64,
     };
     Fx::from_bits(q.div_ceil(2) as i32)
 }
@@ -30,9 +30,10 @@ pub fn sample(curve: &impl Curve, segments: usize, out: &mut [Vec3]) -> Result<u
     if segments == 0 {
         return Err(Error::InvalidDimensions);
     }
-    // `segments + 1` points (for `usize::MAX` segments no slice holds them).
+    // `segments + 1` points; for `usize::MAX` segments no slice holds them,
+    // and the saturated count is still more than `out` holds.
     let n = segments.saturating_add(1);
-    let Some(out) = out.get_mut(..n).filter(|_| segments < usize::MAX) else {
+    let Some(out) = out.get_mut(..n) else {
         return Err(Error::ScratchTooSmall { needed: n, available: out.len() });
     };
     for (k, p) in out.iter_mut().enumerate() {
