@@ -706,6 +706,33 @@ pub(crate) struct PerspectiveVaryings<const N: usize> {
     a0: [i64; N],
     d1: [i64; N],
     d2: [i64; N],
+    /// The operands of [`value_narrow`](Self::value_narrow) (32-bit
+    /// targets, and the tests that compare it with the general form).
+    #[cfg(any(test, not(target_pointer_width = "64")))]
+    narrow: NarrowOperands<N>,
+}
+
+/// A triangle's vertex values as [`PerspectiveVaryings::value_narrow`]
+/// reads them.
+#[derive(Clone, Copy, Debug)]
+#[cfg(any(test, not(target_pointer_width = "64")))]
+struct NarrowOperands<const N: usize> {
+    /// Every `d1`, `d2` is below 2^29 in magnitude: the triangle's pixels
+    /// may take the narrow form.
+    fits: bool,
+    /// `d1`, `d2` and `a_0` as `i32`s (the differences' low words: exact
+    /// when `fits`).
+    d1: [i32; N],
+    d2: [i32; N],
+    a0: [i32; N],
+}
+
+/// `a b`, exact: one `smull` (or `smlal` into a sum) on ARMv7-M when both
+/// operands are computed as 32-bit values where the product is.
+#[inline(always)]
+#[cfg(any(test, not(target_pointer_width = "64")))]
+fn wide_product(a: i32, b: i32) -> i64 {
+    a as i64 * b as i64
 }
 
 impl<const N: usize> PerspectiveVaryings<N> {
@@ -721,7 +748,24 @@ impl<const N: usize> PerspectiveVaryings<N> {
             d1[i] = raw(1) - raw(0);
             d2[i] = raw(2) - raw(0);
         }
-        Self { planes, a0, d1, d2 }
+        #[cfg(any(test, not(target_pointer_width = "64")))]
+        let narrow = {
+            let small = |d: &[i64; N]| d.iter().all(|&d| d.unsigned_abs() < 1 << 29);
+            NarrowOperands {
+                fits: small(&d1) && small(&d2),
+                d1: d1.map(|d| d as i32),
+                d2: d2.map(|d| d as i32),
+                a0: core::array::from_fn(|i| v[0].varyings[i].to_bits()),
+            }
+        };
+        Self {
+            planes,
+            a0,
+            d1,
+            d2,
+            #[cfg(any(test, not(target_pointer_width = "64")))]
+            narrow,
+        }
     }
 
     /// The reciprocal of `q` (0.30) for accumulators `acc`.
@@ -745,21 +789,76 @@ impl<const N: usize> PerspectiveVaryings<N> {
         r.unwrap_or(Reciprocal::ONE)
     }
 
-    /// `(lambda'_1, lambda'_2)` in 0.30 from the accumulators.
+    /// `(lambda'_1, lambda'_2)` in 0.30 from the accumulators and `r`, their
+    /// [`reciprocal`](Self::reciprocal).
     #[inline(always)]
-    fn lambdas(acc: &[i64; 3]) -> (i64, i64) {
-        let r = Self::reciprocal(acc);
-        // b < 2^31 and the mantissa <= 2^32: the product fits a u64.
+    fn lambdas(acc: &[i64; 3], r: Reciprocal) -> (i64, i64) {
+        // Inside the triangle b < 2^31 and the mantissa <= 2^32: the product
+        // fits a u64 (wrapping, as in release builds, elsewhere).
         let s = r.shift() - BARY_BITS;
         let div = |b: i64| -> i64 {
             let b = (b >> BARY_BITS).max(0) as u64;
             if s >= 64 {
                 0
             } else {
-                ((b * r.mantissa()) >> s) as i64
+                (b.wrapping_mul(r.mantissa()) >> s) as i64
             }
         };
         (div(acc[0]), div(acc[1]))
+    }
+
+    /// [`value`](Varyings::value) in 32-bit operands, for 32-bit cores;
+    /// `None` where they would not give its value. `Some` for a triangle
+    /// whose `d_k` are below 2^29 in magnitude ([`NarrowOperands::fits`]:
+    /// varyings within 8192 of each other) at a pixel where both `b_k`
+    /// lie in `[0, 2^32)`, both `lambda'_k` in `[0, 2^31)` and the
+    /// reciprocal's `s = shift - 30` is at most 32: every pixel inside such
+    /// a triangle, where `b_k <= q <= 2^30` (so `s <= 32`) and `lambda'_k`
+    /// is at most about `2^30`.
+    ///
+    /// Equal to `value` wherever it is `Some`:
+    /// - `b_k` is its own maximum with 0, so `p_k = b_k m` and `lambda'_k =
+    ///   floor(p_k / 2^s)` are [`lambdas`](Self::lambdas)'s, and `lambda'_k
+    ///   < 2^31` exactly when `p_k < 2^(s + 31)`, when its high word is below
+    ///   `2^(s - 1)` (tested so: with the quotient itself tested, the
+    ///   compiler knew its high word was zero and multiplied the `i64`
+    ///   again, three multiplies a product);
+    /// - `|lambda'_k d_k| < 2^60`, so `off = lambda'_1 d_1 + lambda'_2 d_2`
+    ///   and `a_0 2^30 + 2^29 + off` are exact `i64` sums, the general
+    ///   path's wrapping ones;
+    /// - with `a_0` an integer, `floor((a_0 2^30 + 2^29 + off) / 2^30) = a_0
+    ///   + t`, `t = floor((off + 2^29) / 2^30)`, and `|t| < 2^31 - 3`: so
+    ///   the general path's `i32` saturation of the sum is the saturating
+    ///   `i32` addition `a_0 + t`.
+    ///
+    /// Measured on the Cortex-M4 textured sphere: 265 instructions a pixel
+    /// instead of 312 (each product one `smull` or `smlal` where the `i64`
+    /// form took three multiplies and the operands' high words, and one
+    /// `qadd` for the saturating sum).
+    #[inline(always)]
+    #[cfg(any(test, not(target_pointer_width = "64")))]
+    fn value_narrow(&self, acc: &[i64; 3], r: Reciprocal) -> Option<[Fx; N]> {
+        let n = &self.narrow;
+        if !n.fits {
+            return None;
+        }
+        let s = r.shift() - BARY_BITS;
+        if !(1..=32).contains(&s) {
+            return None;
+        }
+        let b = |a: i64| u32::try_from(a >> BARY_BITS).ok();
+        let (b1, b2) = (b(acc[0])?, b(acc[1])?);
+        let (p1, p2) = (b1 as u64 * r.mantissa(), b2 as u64 * r.mantissa());
+        if ((p1 >> 32) as u32 | (p2 >> 32) as u32) >> (s - 1) != 0 {
+            return None;
+        }
+        let (l1, l2) = ((p1 >> s) as u32 as i32, (p2 >> s) as u32 as i32);
+        let mut out = [Fx::ZERO; N];
+        for (i, o) in out.iter_mut().enumerate() {
+            let off = wide_product(l1, n.d1[i]) + wide_product(l2, n.d2[i]) + HALF;
+            *o = Fx::from_bits(n.a0[i].saturating_add((off >> BARY_BITS) as i32));
+        }
+        Some(out)
     }
 
     /// The varyings `a_0 + l1 (a_1 - a_0) + l2 (a_2 - a_0)` for
@@ -827,7 +926,13 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
         if N == 0 {
             return [Fx::ZERO; N];
         }
-        let (l1, l2) = Self::lambdas(acc);
+        let r = Self::reciprocal(acc);
+        // 32-bit targets: in 32-bit products where they give the same value.
+        #[cfg(not(target_pointer_width = "64"))]
+        if let Some(v) = self.value_narrow(acc, r) {
+            return v;
+        }
+        let (l1, l2) = Self::lambdas(acc, r);
         self.at_lambdas(l1, l2)
     }
 
@@ -1067,6 +1172,90 @@ mod tests {
             });
             TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip).map(|t| (t, ratio))
         })
+    }
+
+    /// `value_narrow` and the general form of `value` at `acc`: equal
+    /// wherever the narrow form answers. Returns whether it did.
+    fn narrow_agrees<const N: usize>(p: &PerspectiveVaryings<N>, acc: &[i64; 3]) -> bool {
+        let r = PerspectiveVaryings::<N>::reciprocal(acc);
+        let (l1, l2) = PerspectiveVaryings::<N>::lambdas(acc, r);
+        let general = p.at_lambdas(l1, l2);
+        let narrow = p.value_narrow(acc, r);
+        assert!(narrow.is_none() || narrow == Some(general), "{acc:?}: {narrow:?} vs {general:?}");
+        narrow.is_some()
+    }
+
+    #[test]
+    fn narrow_perspective_products_equal_the_general_form() {
+        // Every pixel of random perspective triangles (|d| < 2^24) takes
+        // the narrow form, with the general form's value.
+        let mut pixels = 0u32;
+        for (t, _) in triangles(0x4a77_0001, 300) {
+            let p = PerspectiveVaryings::new(&t);
+            assert!(p.narrow.fits);
+            let bary = t.barycentrics();
+            Spans::new(&t).for_each_span(|span| {
+                let mut acc = p.start(bary.at(span.x0, span.y));
+                for _ in span.x0..span.x1 {
+                    assert!(narrow_agrees(&p, &acc), "{acc:?}");
+                    p.step(&mut acc);
+                    pixels += 1;
+                }
+            });
+        }
+        assert!(pixels > 100_000, "{pixels}");
+        // Around every limit: differences just inside and outside 2^29,
+        // vertex values at the ends of the i32 range (so the general form
+        // saturates), b anywhere from negative to beyond 2^32, q from 1 to
+        // beyond 2^31 (s beyond 32), lambda' up to far beyond 2^31.
+        let mut rnd = xorshift(0x4a77_0002);
+        let clip = PixelRect::new(0, 0, 64, 64).unwrap();
+        let (mut some, mut none, mut not_narrow) = (0u32, 0u32, 0u32);
+        let edges = [i32::MIN, i32::MIN + 1, -(1 << 29), 0, (1 << 29) - 1, i32::MAX - 1, i32::MAX];
+        for k in 0..4000u32 {
+            let base = if k % 3 == 0 { edges[(k / 3 % 7) as usize] } else { rnd(u32::MAX) as i32 };
+            // A difference below 2^29, 2^29 - 1, 2^20 or 2^31 in magnitude.
+            let mut d = |r: u32| {
+                let m = [1 << 29, (1 << 29) - 1, 1 << 20, 1 << 31][(r % 4) as usize] as i64;
+                let v = Fx::from_bits(base.saturating_add(((rnd(u32::MAX) as i64 % m) as i32).wrapping_abs()));
+                if r & 4 == 0 {
+                    v
+                } else {
+                    Fx::from_bits(base.saturating_sub(v.to_bits().wrapping_sub(base)))
+                }
+            };
+            let b0 = Fx::from_bits(base);
+            let values = [[b0, d(k)], [d(k / 4), d(k / 8)], [d(k / 16), b0]];
+            let w: [i32; 3] = core::array::from_fn(|_| rnd(40 << 16) as i32 + 1);
+            let v: [WindowVertex<2>; 3] = core::array::from_fn(|i| {
+                let (x, y) = [(0, 0), (60 << 8, 5 << 8), (7 << 8, 50 << 8)][i];
+                WindowVertex::new(x, y, Depth(0), values[i]).with_w(Fx::from_bits(w[i]))
+            });
+            let Some(t) = TriangleSetup::new(v, [Fx::ZERO; 2], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let p = PerspectiveVaryings::new(&t);
+            not_narrow += u32::from(!p.narrow.fits);
+            for _ in 0..25 {
+                // q of 1 to 40 bits; b mostly a fraction of it, up to
+                // twice it (lambda' up to 2^31), some negative or anywhere.
+                let top = [1, 12, 20, 30, 31, 32, 40][rnd(7) as usize];
+                let q = (((rnd(u32::MAX) as u64) << 32 | rnd(u32::MAX) as u64) >> (64 - top)) as i64;
+                let mut b = || match rnd(8) {
+                    0 => -(rnd(1 << 20) as i64),
+                    1 => ((rnd(u32::MAX) as i64) << 32 | rnd(u32::MAX) as i64) >> rnd(30),
+                    k => ((q as i128 * rnd(1 << 16) as i128 * k as i128) >> 18) as i64,
+                };
+                let acc = [b(), b(), q].map(|v| v.wrapping_shl(BARY_BITS) | rnd(1 << BARY_BITS) as i64);
+                if narrow_agrees(&p, &acc) {
+                    some += 1;
+                } else {
+                    none += 1;
+                }
+            }
+        }
+        std::eprintln!("narrow: {some} some, {none} none, {not_narrow} triangles not narrow");
+        assert!(some > 10_000 && none > 10_000 && not_narrow > 500, "{some} {none} {not_narrow}");
     }
 
     #[test]
