@@ -707,15 +707,16 @@ pub(crate) struct PerspectiveVaryings<const N: usize> {
     d1: [i64; N],
     d2: [i64; N],
     /// The operands of [`value_narrow`](Self::value_narrow) (32-bit
-    /// targets, and the tests that compare it with the general form).
-    #[cfg(any(test, not(target_pointer_width = "64")))]
+    /// targets with a 32 x 32 -> 64-bit multiply, and the tests that compare
+    /// it with the general form).
+    #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
     narrow: NarrowOperands<N>,
 }
 
 /// A triangle's vertex values as [`PerspectiveVaryings::value_narrow`]
 /// reads them.
 #[derive(Clone, Copy, Debug)]
-#[cfg(any(test, not(target_pointer_width = "64")))]
+#[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
 struct NarrowOperands<const N: usize> {
     /// Every `d1`, `d2` is below 2^29 in magnitude: the triangle's pixels
     /// may take the narrow form.
@@ -725,14 +726,6 @@ struct NarrowOperands<const N: usize> {
     d1: [i32; N],
     d2: [i32; N],
     a0: [i32; N],
-}
-
-/// `a b`, exact: one `smull` (or `smlal` into a sum) on ARMv7-M when both
-/// operands are computed as 32-bit values where the product is.
-#[inline(always)]
-#[cfg(any(test, not(target_pointer_width = "64")))]
-fn wide_product(a: i32, b: i32) -> i64 {
-    a as i64 * b as i64
 }
 
 impl<const N: usize> PerspectiveVaryings<N> {
@@ -748,7 +741,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
             d1[i] = raw(1) - raw(0);
             d2[i] = raw(2) - raw(0);
         }
-        #[cfg(any(test, not(target_pointer_width = "64")))]
+        #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
         let narrow = {
             let small = |d: &[i64; N]| d.iter().all(|&d| d.unsigned_abs() < 1 << 29);
             NarrowOperands {
@@ -763,7 +756,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
             a0,
             d1,
             d2,
-            #[cfg(any(test, not(target_pointer_width = "64")))]
+            #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
             narrow,
         }
     }
@@ -807,8 +800,11 @@ impl<const N: usize> PerspectiveVaryings<N> {
         (div(acc[0]), div(acc[1]))
     }
 
-    /// [`value`](Varyings::value) in 32-bit operands, for 32-bit cores;
-    /// `None` where they would not give its value. `Some` for a triangle
+    /// [`value`](Varyings::value) in 32-bit operands, for 32-bit cores with
+    /// a 32 x 32 -> 64-bit multiply (on ARMv6-M, `fixel_no_long_multiply`,
+    /// it measured 1 % fewer instructions on the textured scenes for 9.7 KB
+    /// more flash in each image, so it is left out there); `None` where they
+    /// would not give its value. `Some` for a triangle
     /// whose `d_k` are below 2^29 in magnitude ([`NarrowOperands::fits`]:
     /// varyings within 8192 of each other) at a pixel where both `b_k`
     /// lie in `[0, 2^32)`, both `lambda'_k` in `[0, 2^31)` and the
@@ -836,8 +832,9 @@ impl<const N: usize> PerspectiveVaryings<N> {
     /// form took three multiplies and the operands' high words, and one
     /// `qadd` for the saturating sum).
     #[inline(always)]
-    #[cfg(any(test, not(target_pointer_width = "64")))]
+    #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
     fn value_narrow(&self, acc: &[i64; 3], r: Reciprocal) -> Option<[Fx; N]> {
+        use crate::math::wide_mul::widening_mul;
         let n = &self.narrow;
         if !n.fits {
             return None;
@@ -855,7 +852,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
         let (l1, l2) = ((p1 >> s) as u32 as i32, (p2 >> s) as u32 as i32);
         let mut out = [Fx::ZERO; N];
         for (i, o) in out.iter_mut().enumerate() {
-            let off = wide_product(l1, n.d1[i]) + wide_product(l2, n.d2[i]) + HALF;
+            let off = widening_mul(l1, n.d1[i]) + widening_mul(l2, n.d2[i]) + HALF;
             *o = Fx::from_bits(n.a0[i].saturating_add((off >> BARY_BITS) as i32));
         }
         Some(out)
@@ -927,8 +924,9 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
             return [Fx::ZERO; N];
         }
         let r = Self::reciprocal(acc);
-        // 32-bit targets: in 32-bit products where they give the same value.
-        #[cfg(not(target_pointer_width = "64"))]
+        // 32-bit cores with a 32 x 32 -> 64-bit multiply: in 32-bit operands
+        // where they give the same value.
+        #[cfg(all(not(target_pointer_width = "64"), not(fixel_no_long_multiply)))]
         if let Some(v) = self.value_narrow(acc, r) {
             return v;
         }
