@@ -15,7 +15,7 @@ use crate::vertex::{ClipVertex, VertexShader};
 /// Whether [`TextureShader`] runs its usual layouts through span loops of
 /// their own (`UsualLayout`): always on 64-bit targets; on 32-bit ones only
 /// with the `texture-fast-paths` feature, as the extra loops cost flash
-/// (measured in the Cortex-M4 firmware: about 72 KB more for about 4 % fewer
+/// (measured in the Cortex-M4 firmware: about 77 KB more for about 6 % fewer
 /// instructions on the textured scenes; the micro:bit's textured image no
 /// longer fits its 256 KiB).
 const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "texture-fast-paths"));
