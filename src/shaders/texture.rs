@@ -39,7 +39,14 @@ impl LitColor {
     #[inline(always)]
     #[must_use]
     pub fn at<const N: usize>(self, f: &Fragment<'_, N>) -> Rgba8888 {
-        let ch = |i: usize| channel(f, i);
+        self.of_varyings(&f.varyings)
+    }
+
+    /// The colour for a fragment's varyings `v` (missing ones read as zero).
+    #[inline(always)]
+    #[must_use]
+    pub fn of_varyings<const N: usize>(self, v: &[Fx; N]) -> Rgba8888 {
+        let ch = |i: usize| channel(v, i);
         let next = |i: usize, k: usize| i.saturating_add(k);
         match self {
             Self::White => Rgba8888::WHITE,
@@ -53,11 +60,11 @@ impl LitColor {
     }
 }
 
-/// Varying `i` of `f` as an 8-bit channel, 0..=1 to 0..=255 (missing
+/// Varying `i` of `v` as an 8-bit channel, 0..=1 to 0..=255 (missing
 /// varyings read as zero).
 #[inline(always)]
-fn channel<const N: usize>(f: &Fragment<'_, N>, i: usize) -> u8 {
-    f.varyings.get(i).map_or(0, |v| unorm8(*v))
+fn channel<const N: usize>(v: &[Fx; N], i: usize) -> u8 {
+    v.get(i).map_or(0, |v| unorm8(*v))
 }
 
 /// Samples a texture at the `u, v` in varyings `uv, uv + 1` and combines
@@ -143,12 +150,12 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
         // variants known here, so neither match is left in the pixel loop
         // (and the grey product, two channels in one multiply).
         if let (Combine::Modulate, LitColor::Intensity(i)) = (self.combine, self.lit) {
-            return Some(modulate_grey(t, channel(f, i)));
+            return Some(modulate_grey(t, channel(&f.varyings, i)));
         }
         if self.is_unlit() {
             return Some(t);
         }
-        Some(self.combined(t, f))
+        Some(self.combined(t, f.varyings))
     }
 
     /// On 64-bit targets the usual layouts, `u, v` in varyings 0, 1 with no
@@ -187,10 +194,13 @@ impl<F: TexelFormat> TextureShader<'_, F> {
     }
 
     /// `combine(texel, lit colour)` for any combination, out of line: one
-    /// copy per shader type rather than one in every span loop.
+    /// copy per shader type rather than one in every span loop. It takes
+    /// the varyings, not the fragment: a reference to the fragment made
+    /// every pixel store it for this call (measured on the Cortex-M4
+    /// textured sphere, which never makes it: 0.3 % more instructions).
     #[inline(never)]
-    fn combined<const N: usize>(&self, t: Rgba8888, f: &Fragment<'_, N>) -> Rgba8888 {
-        self.combine.apply(t, self.lit.at(f))
+    fn combined<const N: usize>(&self, t: Rgba8888, varyings: [Fx; N]) -> Rgba8888 {
+        self.combine.apply(t, self.lit.of_varyings(&varyings))
     }
 }
 
@@ -216,7 +226,7 @@ impl<F: TexelFormat, const LINEAR: bool, const LIT: bool, const N: usize> Fragme
         let (&u, &v) = (f.varyings.first()?, f.varyings.get(1)?);
         let filter = if LINEAR { Filter::Linear } else { Filter::Nearest };
         let t = sample_masked(self.shader.texture.base(), filter, u, v, self.masks);
-        Some(if LIT { modulate_grey(t, channel(f, 2)) } else { t })
+        Some(if LIT { modulate_grey(t, channel(&f.varyings, 2)) } else { t })
     }
 }
 
