@@ -15,7 +15,9 @@
 //! 256, truncated from the 16 of [`Fx`]); the four products sum to exactly
 //! 2^16 and each channel is rounded once, to nearest.
 
+use super::address::Axis;
 use crate::color::Rgba8888;
+use crate::math::wide_mul::widening_mul;
 use crate::math::Fx;
 
 /// Fractional bits of filter weights.
@@ -61,8 +63,37 @@ pub fn nearest_texel(u: Fx, size: u32) -> i32 {
 #[inline(always)]
 #[must_use]
 pub fn linear_texels(u: Fx, size: u32) -> (i32, u32) {
-    let s = u.to_bits() as i64 * size as i64 - (1 << 15);
+    linear_split(u.to_bits() as i64 * size as i64)
+}
+
+/// [`linear_texels`] of the product `s = u size` (16.16).
+#[inline(always)]
+fn linear_split(s: i64) -> (i32, u32) {
+    let s = s - (1 << 15);
     ((s >> 16) as i32, ((s >> (16 - WEIGHT_BITS)) as u32) & (WEIGHT_ONE - 1))
+}
+
+/// `u` times the size of `axis`, which is at most [`MAX_TEXTURE_SIZE`]
+/// and so fits an `i32`: an `i32` product, one `smull` on a Cortex-M4
+/// where the `u32` size's mixed-sign `i64` product is three multiplies
+/// (measured: textured-nearest -0.8 %, bilinear -0.6 %).
+///
+/// [`MAX_TEXTURE_SIZE`]: super::MAX_TEXTURE_SIZE
+#[inline(always)]
+fn scaled_on(u: Fx, axis: Axis) -> i64 {
+    widening_mul(u.to_bits(), axis.size() as i32)
+}
+
+/// [`nearest_texel`] on `axis` (the same value, in `i32` products).
+#[inline(always)]
+pub(crate) fn nearest_texel_on(u: Fx, axis: Axis) -> i32 {
+    (scaled_on(u, axis) >> 16) as i32
+}
+
+/// [`linear_texels`] on `axis` (the same value, in `i32` products).
+#[inline(always)]
+pub(crate) fn linear_texels_on(u: Fx, axis: Axis) -> (i32, u32) {
+    linear_split(scaled_on(u, axis))
 }
 
 /// The bilinear blend of `[c00, c10, c01, c11]` (`c10` is the right
@@ -98,6 +129,22 @@ pub fn lerp(c0: Rgba8888, c1: Rgba8888, t: u32) -> Rgba8888 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn texel_coordinates_on_an_axis_are_the_general_ones() {
+        // Every axis size, each with u at the ends of the Fx range, around
+        // 0 and 1, and random.
+        let mut rnd = crate::test_rng::xorshift(0xA815_0001);
+        let edges = [i32::MIN, i32::MIN + 1, -(1 << 16), -1, 0, 1, 1 << 15, (1 << 16) - 1, 1 << 16, i32::MAX];
+        for size in 1..=super::super::MAX_TEXTURE_SIZE {
+            let axis = Axis::new(size);
+            for k in 0..30 {
+                let u = Fx::from_bits(if k < edges.len() { edges[k] } else { rnd(u32::MAX) as i32 >> rnd(24) });
+                assert_eq!(nearest_texel_on(u, axis), nearest_texel(u, size), "{u} {size}");
+                assert_eq!(linear_texels_on(u, axis), linear_texels(u, size), "{u} {size}");
+            }
+        }
+    }
 
     #[test]
     fn texel_coordinates() {

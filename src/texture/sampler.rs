@@ -14,7 +14,7 @@
 //! every level index clamped to the last level of the chain.
 
 use super::address::AddressMode;
-use super::filter::{bilinear, lerp, linear_texels, nearest_texel, Filter, MipFilter, WEIGHT_BITS};
+use super::filter::{bilinear, lerp, linear_texels_on, nearest_texel_on, Filter, MipFilter, WEIGHT_BITS};
 use super::format::TexelFormat;
 use super::mipmap::MipChain;
 use super::view::Texture;
@@ -196,8 +196,8 @@ impl Sampler {
     #[inline(always)]
     fn nearest<F: TexelFormat>(&self, t: &Texture<'_, F>, u: Fx, v: Fx) -> Rgba8888 {
         let (au, av) = (t.axis_u(), t.axis_v());
-        let x = au.resolve(self.address_u, nearest_texel(u, au.size()));
-        let y = av.resolve(self.address_v, nearest_texel(v, av.size()));
+        let x = au.resolve(self.address_u, nearest_texel_on(u, au));
+        let y = av.resolve(self.address_v, nearest_texel_on(v, av));
         match (x, y) {
             (Some(x), Some(y)) => t.fetch(x, y),
             _ => self.border,
@@ -218,8 +218,8 @@ impl Sampler {
     #[must_use]
     pub fn bilinear_taps<F: TexelFormat>(&self, t: &Texture<'_, F>, u: Fx, v: Fx) -> ([Rgba8888; 4], u32, u32) {
         let (au, av) = (t.axis_u(), t.axis_v());
-        let (i0, a) = linear_texels(u, au.size());
-        let (j0, b) = linear_texels(v, av.size());
+        let (i0, a) = linear_texels_on(u, au);
+        let (j0, b) = linear_texels_on(v, av);
         let (x0, x1) = (au.resolve(self.address_u, i0), au.resolve(self.address_u, i0 + 1));
         let (y0, y1) = (av.resolve(self.address_v, j0), av.resolve(self.address_v, j0 + 1));
         let at = |x: Option<u32>, y: Option<u32>| match (x, y) {
@@ -241,12 +241,12 @@ pub(crate) fn sample_masked<F: TexelFormat>(
     v: Fx,
     (mu, mv): (u32, u32),
 ) -> Rgba8888 {
-    let (w, h) = (t.axis_u().size(), t.axis_v().size());
+    let (w, h) = (t.axis_u(), t.axis_v());
     match filter {
-        Filter::Nearest => t.fetch(nearest_texel(u, w) as u32 & mu, nearest_texel(v, h) as u32 & mv),
+        Filter::Nearest => t.fetch(nearest_texel_on(u, w) as u32 & mu, nearest_texel_on(v, h) as u32 & mv),
         Filter::Linear => {
-            let (i0, a) = linear_texels(u, w);
-            let (j0, b) = linear_texels(v, h);
+            let (i0, a) = linear_texels_on(u, w);
+            let (j0, b) = linear_texels_on(v, h);
             let (x0, x1) = (i0 as u32 & mu, (i0 as u32).wrapping_add(1) & mu);
             let (y0, y1) = (j0 as u32 & mv, (j0 as u32).wrapping_add(1) & mv);
             bilinear([t.fetch(x0, y0), t.fetch(x1, y0), t.fetch(x0, y1), t.fetch(x1, y1)], a, b)
