@@ -559,11 +559,15 @@ where
     let (ds, blend) = (state.depth, state.blend);
     let dz = Z::dx(&depth_plane);
     // `None` for most shaders, known at compile time: their loops hold
-    // only `shade`.
-    // Not beside the floor form: its triangles are wide, with few spans
-    // left for the clamp-free loop, which would be a third loop in flash.
-    let bounds =
-        if CLAMP_FREE_SPANS && !FLOOR { shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b)) } else { None };
+    // only `shade`. Beside the floor form on 64-bit targets only: there the
+    // wide triangles' short spans (most of a mesh's) take it too (measured:
+    // the host's Gouraud sphere -2 to -6 % in time, fill -1 %); on 32-bit
+    // ones it would be a third loop in flash for a few spans.
+    let bounds = if CLAMP_FREE_SPANS && (!FLOOR || cfg!(target_pointer_width = "64")) {
+        shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b))
+    } else {
+        None
+    };
     let mut written = 0u32;
     // Without varyings (flat colour) a span costs little beyond its walk:
     // the walk's step inline (measured: M4 many-small -2.9 % without its
