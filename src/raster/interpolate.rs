@@ -709,20 +709,22 @@ pub(crate) struct PerspectiveVaryings<const N: usize> {
     /// The operands of [`value_narrow`](Self::value_narrow) (32-bit
     /// targets with a 32 x 32 -> 64-bit multiply, and the tests that compare
     /// it with the general form).
-    #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
+    #[cfg(any(test, fixel_narrow_long_multiply))]
     narrow: NarrowOperands<N>,
 }
 
 /// A triangle's vertex values as [`PerspectiveVaryings::value_narrow`]
 /// reads them.
 #[derive(Clone, Copy, Debug)]
-#[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
+#[cfg(any(test, fixel_narrow_long_multiply))]
 struct NarrowOperands<const N: usize> {
     /// Every `d1`, `d2` is below 2^29 in magnitude: the triangle's pixels
     /// may take the narrow form.
     fits: bool,
     /// `d1`, `d2` and `a_0` as `i32`s (the differences' low words: exact
-    /// when `fits`).
+    /// when `fits`). Kept apart from the `i64` arrays: read from those as
+    /// `d as i32`, the compiler multiplied the `i64`s again (measured on the
+    /// Cortex-M4: textured-nearest +4 %).
     d1: [i32; N],
     d2: [i32; N],
     a0: [i32; N],
@@ -741,7 +743,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
             d1[i] = raw(1) - raw(0);
             d2[i] = raw(2) - raw(0);
         }
-        #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
+        #[cfg(any(test, fixel_narrow_long_multiply))]
         let narrow = {
             let small = |d: &[i64; N]| d.iter().all(|&d| d.unsigned_abs() < 1 << 29);
             NarrowOperands {
@@ -756,7 +758,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
             a0,
             d1,
             d2,
-            #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
+            #[cfg(any(test, fixel_narrow_long_multiply))]
             narrow,
         }
     }
@@ -832,7 +834,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
     /// form took three multiplies and the operands' high words, and one
     /// `qadd` for the saturating sum).
     #[inline(always)]
-    #[cfg(any(test, all(not(target_pointer_width = "64"), not(fixel_no_long_multiply))))]
+    #[cfg(any(test, fixel_narrow_long_multiply))]
     fn value_narrow(&self, acc: &[i64; 3], r: Reciprocal) -> Option<[Fx; N]> {
         use crate::math::wide_mul::widening_mul;
         let n = &self.narrow;
@@ -926,7 +928,7 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
         let r = Self::reciprocal(acc);
         // 32-bit cores with a 32 x 32 -> 64-bit multiply: in 32-bit operands
         // where they give the same value.
-        #[cfg(all(not(target_pointer_width = "64"), not(fixel_no_long_multiply)))]
+        #[cfg(fixel_narrow_long_multiply)]
         if let Some(v) = self.value_narrow(acc, r) {
             return v;
         }
