@@ -65,6 +65,18 @@ fn check_indices<I: Index>(indices: &[I], len: usize) -> Result<(), Error> {
     }
 }
 
+/// Whether the vertex cache hands on what it has just computed rather than
+/// reading it back: a fresh vertex's outcode and window position are
+/// passed on in registers, and the window vertex is projected straight
+/// into its slot ([`Viewport::project_into`]). On 64-bit targets, where a
+/// load of values just written by narrower stores stalls store forwarding:
+/// the three read-backs were about 4 % of the host's Gouraud sphere frame
+/// in `perf` (measured: the sphere at 320x240 -3 % in time, textured-nearest
+/// -4 %). 32-bit cores have no such stall, and there the carried values
+/// cost instructions (M4 sphere +1 %) or a second copy of the divide (2-3 KB
+/// of flash), so they read back as before.
+const HAND_ON: bool = cfg!(target_pointer_width = "64");
+
 #[derive(Clone, Copy, Debug)]
 struct Slot<const N: usize> {
     index: usize,
@@ -129,7 +141,8 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
     }
 
     /// Makes slot `k = i % S` hold vertex `i` (shading it on a miss) and
-    /// returns `k`.
+    /// returns `k` and the vertex's outcode: a vertex shaded just now hands
+    /// on the outcode it computed (see [`HAND_ON`]).
     #[inline(always)]
     fn fill<VS: VertexShader<N>>(
         &mut self,
@@ -138,16 +151,18 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         shader: &VS,
         volume: &ClipVolume,
         stats: &mut DrawStats,
-    ) -> usize {
+    ) -> (usize, u16) {
         let k = crate::math::small_rem::rem::<S>(i);
         let s = &mut self.slots[k];
         if s.index != i {
             let clip = shader.shade(input);
             stats.vertices_shaded += 1;
-            *s = Slot { index: i, clip, outcode: volume.outcode(clip.position), band: BandRows::UNCLASSIFIED };
+            let outcode = volume.outcode(clip.position);
+            *s = Slot { index: i, clip, outcode, band: BandRows::UNCLASSIFIED };
             self.windows[k].inv_w = crate::math::Reciprocal::UNSET;
+            return (k, outcode.0);
         }
-        k
+        (k, s.outcode.0)
     }
 
     fn slot<VS: VertexShader<N>>(
@@ -158,7 +173,7 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         volume: &ClipVolume,
         stats: &mut DrawStats,
     ) -> &Slot<N> {
-        let k = self.fill(i, input, shader, volume, stats);
+        let k = self.fill(i, input, shader, volume, stats).0;
         &self.slots[k]
     }
 
@@ -173,22 +188,23 @@ impl<const N: usize, const S: usize> VertexCache<N, S> {
         s.band
     }
 
-    /// The window vertex of slot `k < S`, projected by `project` on first
-    /// use. Takes the two arrays apart so the caller may keep borrowing
-    /// the clip vertices; a reference, so a caller that needs only the
-    /// position copies nothing else.
+    /// The window vertex of slot `k < S` and its position, projected into
+    /// the slot by `project` (which returns the position) on first use.
+    /// Takes the two arrays apart so the caller may keep borrowing the clip
+    /// vertices; a reference, so a caller that needs only the position
+    /// copies nothing else.
     #[inline(always)]
     fn window_of<'w>(
         slots: &[Slot<N>; S],
         windows: &'w mut [WindowVertex<N>; S],
         k: usize,
-        project: impl FnOnce(&ClipVertex<N>) -> WindowVertex<N>,
-    ) -> &'w WindowVertex<N> {
+        project: impl FnOnce(&ClipVertex<N>, &mut WindowVertex<N>) -> (i32, i32),
+    ) -> (&'w WindowVertex<N>, (i32, i32)) {
         let w = &mut windows[k];
-        if w.inv_w.is_unset() {
-            *w = project(&slots[k].clip);
-        }
-        w
+        // A vertex projected just now: its position as `project` returns
+        // it, not read back (the stores' widths are the callee's).
+        let position = if w.inv_w.is_unset() { project(&slots[k].clip, w) } else { (w.x, w.y) };
+        (w, position)
     }
 }
 
@@ -235,7 +251,7 @@ struct CachedWindows<'c, const N: usize, const S: usize, P> {
     project: P,
 }
 
-impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> WindowVertices<N>
+impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>, &mut WindowVertex<N>) -> (i32, i32)> WindowVertices<N>
     for CachedWindows<'_, N, S, P>
 {
     #[inline(always)]
@@ -246,7 +262,7 @@ impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> W
     ) -> R {
         let Self { slots, windows, ks, project } = self;
         for &k in ks.iter() {
-            VertexCache::window_of(slots, windows, k, |c| project(c));
+            VertexCache::window_of(slots, windows, k, |c, w| project(c, w));
         }
         f([&windows[ks[0]], &windows[ks[1]], &windows[ks[2]]], stats)
     }
@@ -254,10 +270,7 @@ impl<const N: usize, const S: usize, P: Fn(&ClipVertex<N>) -> WindowVertex<N>> W
     #[inline(always)]
     fn positions(&mut self) -> Option<[(i32, i32); 3]> {
         let Self { slots, windows, ks, project } = self;
-        let mut at = |k: usize| {
-            let w = VertexCache::window_of(slots, windows, k, |c| project(c));
-            (w.x, w.y)
-        };
+        let mut at = |k: usize| VertexCache::window_of(slots, windows, k, |c, w| project(c, w)).1;
         // Not `ks.map`: its closure stayed out of line.
         Some([at(ks[0]), at(ks[1]), at(ks[2])])
     }
@@ -560,8 +573,9 @@ impl<VS, FS> Pipeline<VS, FS> {
             return;
         }
         // Each vertex has a slot of its own for the whole triangle.
-        for i in idx {
-            cache.fill(i, &vertices[i], &self.vertex, &self.volume, stats);
+        let mut codes = [0; 3];
+        for (c, i) in codes.iter_mut().zip(idx) {
+            *c = cache.fill(i, &vertices[i], &self.vertex, &self.volume, stats).1;
         }
         if rows.rejects(|k| cache.band_side(ks[k], &rows)) {
             stats.rejected += 1;
@@ -569,8 +583,15 @@ impl<VS, FS> Pipeline<VS, FS> {
         }
         let VertexCache { slots, windows } = cache;
         let s = ks.map(|k| &slots[k]);
-        let codes = s.map(|s| s.outcode.0);
-        let window = CachedWindows { slots, windows, ks, project: |c: &ClipVertex<N>| self.window_vertex(vp, c) };
+        if !HAND_ON {
+            codes = s.map(|s| s.outcode.0);
+        }
+        let window = CachedWindows {
+            slots,
+            windows,
+            ks,
+            project: |c: &ClipVertex<N>, w: &mut WindowVertex<N>| self.window_vertex_into(vp, c, w),
+        };
         self.assemble(s.map(|s| &s.clip), || codes, window, vp, clip, stage, stats, emit);
     }
 
@@ -607,8 +628,8 @@ impl<VS, FS> Pipeline<VS, FS> {
             return;
         }
         let window = |k: usize, stats: &mut DrawStats| {
-            let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats);
-            *VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c| self.window_vertex(vp, c))
+            let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats).0;
+            *VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c, w| self.window_vertex_into(vp, c, w)).0
         };
         self.assemble([&cv[0], &cv[1], &cv[2]], || codes, Projected(window), vp, clip, stage, stats, emit);
     }
@@ -720,6 +741,29 @@ impl<VS, FS> Pipeline<VS, FS> {
         FS: FragmentShader<N>,
     {
         raster::prepared(&self.fragment, vp.project(v))
+    }
+
+    /// [`window_vertex`](Self::window_vertex) into `out` (a cache slot),
+    /// its varyings prepared in place; returns its position (see
+    /// [`HAND_ON`]).
+    #[inline(always)]
+    fn window_vertex_into<const N: usize>(
+        &self,
+        vp: &Viewport,
+        v: &ClipVertex<N>,
+        out: &mut WindowVertex<N>,
+    ) -> (i32, i32)
+    where
+        FS: FragmentShader<N>,
+    {
+        let position = if HAND_ON {
+            vp.project_into(v, out)
+        } else {
+            *out = vp.project(v);
+            (out.x, out.y)
+        };
+        out.varyings = self.fragment.prepare(out.varyings);
+        position
     }
 
     #[allow(clippy::too_many_arguments)]

@@ -69,6 +69,20 @@ impl Viewport {
         WindowVertex { x, y, depth, inv_w, varyings: v.varyings }
     }
 
+    /// [`project`](Self::project) into `out` (a vertex cache's slot),
+    /// returning the window position `(x, y)` too. Returned by value and
+    /// copied into the slot, or read back at once, the vertex was loaded in
+    /// wider loads than its stores: a store-forwarding stall on the host.
+    /// Used on 64-bit targets only (on 32-bit ones it would be a second
+    /// copy of the divide in flash).
+    #[inline(never)]
+    #[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
+    pub(crate) fn project_into<const N: usize>(&self, v: &ClipVertex<N>, out: &mut WindowVertex<N>) -> (i32, i32) {
+        let WindowVertex { x, y, depth, inv_w, .. } = self.project_position(&v.position);
+        *out = WindowVertex { x, y, depth, inv_w, varyings: v.varyings };
+        (x, y)
+    }
+
     /// [`project`](Self::project) for the position alone. Inline in each
     /// `project` (measured: one out-of-line copy for every varying count
     /// saved 2.3 KB of the M0's flash, but cost the M4's whole-frame
