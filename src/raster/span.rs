@@ -283,11 +283,12 @@ impl Spans {
         #[cfg(target_pointer_width = "64")]
         {
             let _ = inline;
-            let walks = match self.kind {
-                Traversal::Walk32(w) => (Some(w), None),
-                Traversal::Walk(w) => (None, Some(w)),
-            };
-            Self::walk_locals(walks, f);
+            let (mut w32, mut w64) = (None, None);
+            match self.kind {
+                Traversal::Walk32(w) => w32 = Some(w),
+                Traversal::Walk(w) => w64 = Some(w),
+            }
+            Self::walk_locals(&mut w32, &mut w64, f);
         }
         #[cfg(not(target_pointer_width = "64"))]
         self.walk_in_place(inline, f);
@@ -298,8 +299,13 @@ impl Spans {
     /// 64-bit targets the walk goes from its constructor straight into the
     /// loop's locals, without the move out of a `Spans` (host callgrind:
     /// many-small -1.8 % instructions, the sphere -0.6 %; time within the
-    /// noise). Inlining the constructor too saved the remaining `memcpy`
-    /// (many-small -6.4 %) but cost the sphere +1 %, with no time gained.
+    /// noise), its constructor inline: returned, the `i32` walk was
+    /// read back in wider loads than its stores, a store-forwarding stall
+    /// (about 2 % of the many-small frame in `perf`). With the locals
+    /// borrowed rather than moved into [`walk_locals`](Self::walk_locals)
+    /// (moved, the unused `i64` walk was a 136-byte `memcpy` per triangle):
+    /// callgrind many-small -5.9 %, the sphere -1.5 %; time, alternating
+    /// profile loops, the sphere -1 %, many-small unchanged.
     #[inline(always)]
     pub(crate) fn walk_within<const N: usize>(
         t: &TriangleSetup<N>,
@@ -311,12 +317,13 @@ impl Spans {
         {
             let _ = inline;
             let b = t.bbox().intersect(clip);
-            let walks = if Self::walks_in_i32(t) {
-                (Some(EdgeSpans::new(t, &b)), None)
+            let (mut w32, mut w64) = (None, None);
+            if Self::walks_in_i32(t) {
+                w32 = Some(EdgeSpans::new(t, &b));
             } else {
-                (None, Some(EdgeSpans::new(t, &b)))
-            };
-            Self::walk_locals(walks, f);
+                w64 = Some(EdgeSpans::new(t, &b));
+            }
+            Self::walk_locals(&mut w32, &mut w64, f);
         }
         #[cfg(not(target_pointer_width = "64"))]
         Self::within(t, clip).walk_in_place(inline, f);
@@ -326,10 +333,10 @@ impl Spans {
     /// [`for_each_span_walked`](Self::for_each_span_walked)).
     #[cfg(target_pointer_width = "64")]
     #[inline(always)]
-    fn walk_locals((mut w32, mut w64): (Option<EdgeSpans<i32>>, Option<EdgeSpans<i64>>), mut f: impl FnMut(Span)) {
+    fn walk_locals(w32: &mut Option<EdgeSpans<i32>>, w64: &mut Option<EdgeSpans<i64>>, mut f: impl FnMut(Span)) {
         // One call site of `f`: the span loop it holds is compiled once.
         loop {
-            let span = match (&mut w32, &mut w64) {
+            let span = match (&mut *w32, &mut *w64) {
                 (Some(w), _) => w.next_inline(),
                 (None, Some(w)) => w.next(),
                 (None, None) => None,
@@ -375,7 +382,9 @@ impl Iterator for Spans {
 }
 
 impl<T: WalkInt> EdgeSpans<T> {
-    /// The walk of `t` over `b` (inside its bounding box).
+    /// The walk of `t` over `b` (inside its bounding box). Inline on 64-bit
+    /// targets (see [`Spans::walk_within`]).
+    #[cfg_attr(target_pointer_width = "64", inline(always))]
     fn new<const N: usize>(t: &TriangleSetup<N>, b: &PixelRect) -> Self {
         let b = *b;
         let v = t.vertices();
