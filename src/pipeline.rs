@@ -70,7 +70,7 @@ fn check_indices<I: Index>(indices: &[I], len: usize) -> Result<(), Error> {
 /// passed on in registers, and the window vertex is projected straight
 /// into its slot ([`Viewport::project_into`]). On 64-bit targets, where a
 /// load of values just written by narrower stores stalls store forwarding:
-/// the three read-backs were about 4 % of the host's Gouraud sphere frame
+/// the three read-backs were 4-5 % of the host's Gouraud sphere frame
 /// in `perf` (measured: the sphere at 320x240 -3 % in time, textured-nearest
 /// -4 %). 32-bit cores have no such stall, and there the carried values
 /// cost instructions (M4 sphere +1 %) or a second copy of the divide (2-3 KB
