@@ -326,11 +326,15 @@ where
 }
 
 /// The shortest span [`floor_span`] takes, and the narrowest triangle
-/// that tries it: its check and call cost about 100 instructions per span
-/// on the M4, which it saves back at about 10 per pixel (taken for every
-/// span, it cost the M4's Gouraud sphere, 3 pixels per span, +5 %; from 8
-/// or 12 pixels, +0.8 % and +0.2 %).
-const FLOOR_SPAN_MIN: usize = 16;
+/// that tries it: 16 pixels on 32-bit targets, where its check and call
+/// cost about 100 instructions per span on the M4, which it saves back at
+/// about 10 per pixel (taken for every span, it cost the M4's Gouraud
+/// sphere, 3 pixels per span, +5 %; from 8 or 12 pixels, +0.8 % and
+/// +0.2 %); 8 on 64-bit targets, where it pays from shorter spans
+/// (alternating profile loops, the host's Gouraud sphere at 320x240 from
+/// 16 pixels to: 12, -1 %; 8, -2 %; 6, -1.5 %; 4, -1 %; at 640x480 with 8,
+/// -1.3 %; callgrind -0.9 %).
+const FLOOR_SPAN_MIN: usize = if cfg!(target_pointer_width = "64") { 8 } else { 16 };
 
 /// Whether [`floor_span`] walks its pixels right to left: on 32-bit
 /// targets, where the loop then counts its index down to zero, so both
