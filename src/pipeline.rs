@@ -573,8 +573,8 @@ impl<VS, FS> Pipeline<VS, FS> {
             return;
         }
         // Each vertex has a slot of its own for the whole triangle.
-        let mut codes = [0; 3];
-        for (c, i) in codes.iter_mut().zip(idx) {
+        let mut fresh = [0; 3];
+        for (c, i) in fresh.iter_mut().zip(idx) {
             *c = cache.fill(i, &vertices[i], &self.vertex, &self.volume, stats).1;
         }
         if rows.rejects(|k| cache.band_side(ks[k], &rows)) {
@@ -583,9 +583,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         }
         let VertexCache { slots, windows } = cache;
         let s = ks.map(|k| &slots[k]);
-        if !HAND_ON {
-            codes = s.map(|s| s.outcode.0);
-        }
+        let codes = if HAND_ON { fresh } else { s.map(|s| s.outcode.0) };
         let window = CachedWindows {
             slots,
             windows,
@@ -756,14 +754,14 @@ impl<VS, FS> Pipeline<VS, FS> {
     where
         FS: FragmentShader<N>,
     {
-        let position = if HAND_ON {
-            vp.project_into(v, out)
+        if HAND_ON {
+            let position = vp.project_into(v, out);
+            out.varyings = self.fragment.prepare(out.varyings);
+            position
         } else {
-            *out = vp.project(v);
+            *out = self.window_vertex(vp, v);
             (out.x, out.y)
-        };
-        out.varyings = self.fragment.prepare(out.varyings);
-        position
+        }
     }
 
     #[allow(clippy::too_many_arguments)]
