@@ -94,6 +94,19 @@ impl Reciprocal {
         Some(Self::new(recip_normalised(x << s), 63 - s))
     }
 
+    /// The [`mantissa`](Self::mantissa) and [`shift`](Self::shift) of
+    /// [`of_u32`](Self::of_u32)`(max(x, 1))`, without the compact form:
+    /// for the per-pixel divide of perspective-correct interpolation on
+    /// 64-bit targets, where the form's `- 1` and `+ 1` were on the chain
+    /// each pixel waits for.
+    #[inline(always)]
+    #[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
+    pub(crate) fn parts_of_u32(x: u32) -> (u64, u32) {
+        let x = x.max(1);
+        let s = x.leading_zeros();
+        (div_2_63_by(x << s), 63 - s)
+    }
+
     /// Rebuilds a reciprocal from its [`mantissa`](Self::mantissa) and
     /// [`shift`](Self::shift) (e.g. after storing them compactly); `None`
     /// unless `mantissa` is in [2^31, 2^32] and `shift` in [32, 95], the
@@ -176,6 +189,48 @@ fn recip_normalised(d: u32) -> u64 {
     }
 }
 
+/// [`recip_normalised`] on x86-64 by one `div` of the 64-bit `2^63` by
+/// the 32-bit `d`, which Rust cannot express (its `u64 / u64` is the full
+/// 64-bit `div`, 3 cycles longer and slower in throughput here). Measured
+/// with the per-pixel divide of the host's 320×240 Rgb565 sphere
+/// (alternating `--profile` loops, minimum of 10 rounds, with
+/// [`Reciprocal::parts_of_u32`]): textured-nearest 0.456 → 0.442 ms
+/// (−3 %), textured-bilinear 0.685 → 0.655 ms (−4 %).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+#[allow(unsafe_code)]
+fn div_2_63_by(d: u32) -> u64 {
+    let d = d | 1 << 31;
+    if d == 1 << 31 {
+        // The one quotient of 2^32, which `div` could not return.
+        return 1 << 32;
+    }
+    let q: u32;
+    // SAFETY: `div r32` divides edx:eax = 2^63 by `d` and faults only for a
+    // zero divisor or a quotient of 2^32 or more; here 2^31 < d < 2^32, so
+    // the quotient lies in (2^31, 2^32). It reads and writes only the
+    // registers named (and the flags, which `asm!` assumes clobbered).
+    unsafe {
+        core::arch::asm!(
+            "div {d:e}",
+            d = in(reg) d,
+            inout("eax") 0u32 => q,
+            inout("edx") 1u32 << 31 => _,
+            options(pure, nomem, nostack),
+        );
+    }
+    q as u64
+}
+
+/// [`recip_normalised`] where there is no `div` of a 64-bit dividend by a
+/// 32-bit divisor to use.
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+#[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
+fn div_2_63_by(d: u32) -> u64 {
+    recip_normalised(d | 1 << 31)
+}
+
 /// `floor(2^63 / d)` for `2^31 <= d < 2^32`, without dividing.
 #[inline]
 #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
@@ -236,23 +291,33 @@ mod tests {
         check(u64::MAX);
     }
 
-    #[test]
-    fn of_u32_equals_of() {
-        let check = |x: u32| assert_eq!(Reciprocal::of_u32(x), Reciprocal::of(x as u64), "x = {x}");
-        for x in (0..70_000).chain(u32::MAX - 70_000..=u32::MAX) {
-            check(x);
-        }
-        for k in 0..32 {
-            for d in [-1i64, 0, 1] {
-                check(((1i64 << k) + d).clamp(0, u32::MAX as i64) as u32);
-            }
-        }
+    /// Both ends of the `u32` range, every power of two and its
+    /// neighbours, and random values of every bit length.
+    fn test_u32s() -> impl Iterator<Item = u32> {
+        let powers = (0..32).flat_map(|k| [-1i64, 0, 1].map(|d| ((1i64 << k) + d).clamp(0, u32::MAX as i64) as u32));
         let mut s = 0x2545_F491u32;
-        for _ in 0..200_000 {
+        let random = (0..200_000).map(move |_| {
             s ^= s << 13;
             s ^= s >> 17;
             s ^= s << 5;
-            check(s >> (s % 32));
+            s >> (s % 32)
+        });
+        (0..70_000).chain(u32::MAX - 70_000..=u32::MAX).chain(powers).chain(random)
+    }
+
+    #[test]
+    fn of_u32_equals_of() {
+        for x in test_u32s() {
+            assert_eq!(Reciprocal::of_u32(x), Reciprocal::of(x as u64), "x = {x}");
+        }
+    }
+
+    /// `parts_of_u32` is `of_u32`'s mantissa and shift (0 taken as 1).
+    #[test]
+    fn parts_of_u32_equal_of_u32() {
+        for x in test_u32s() {
+            let r = Reciprocal::of_u32(x.max(1)).unwrap();
+            assert_eq!(Reciprocal::parts_of_u32(x), (r.mantissa(), r.shift()), "x = {x}");
         }
     }
 
@@ -261,6 +326,7 @@ mod tests {
         let check = |d: u32| {
             assert_eq!(recip_newton(d), (1u64 << 63) / d as u64, "d = {d:#x}");
             assert_eq!(recip_normalised(d), recip_newton(d));
+            assert_eq!(div_2_63_by(d), recip_newton(d));
         };
         for k in 0..(1u32 << 16) {
             check((1 << 31) + k);

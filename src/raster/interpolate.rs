@@ -784,19 +784,46 @@ impl<const N: usize> PerspectiveVaryings<N> {
         r.unwrap_or(Reciprocal::ONE)
     }
 
+    /// [`reciprocal`](Self::reciprocal)'s mantissa and shift, for 64-bit
+    /// targets: a `q` below 2^32 (every pixel inside a triangle) by
+    /// [`Reciprocal::parts_of_u32`], whose quotient goes straight into the
+    /// products. Host, 320×240 Rgb565, alternating `--profile` loops
+    /// (minimum of 10 rounds), with its x86-64 divide: textured-nearest
+    /// 0.456 → 0.437 ms (−4 %), textured-bilinear 0.682 → 0.640 ms (−6 %).
+    #[cfg(target_pointer_width = "64")]
+    #[inline(always)]
+    fn reciprocal_parts(acc: &[i64; 3]) -> (u64, u32) {
+        let q = (acc[2] >> BARY_BITS).max(1) as u64;
+        match u32::try_from(q) {
+            Ok(q) => Reciprocal::parts_of_u32(q),
+            Err(_) => {
+                let r = Reciprocal::of(q).unwrap_or(Reciprocal::ONE);
+                (r.mantissa(), r.shift())
+            }
+        }
+    }
+
     /// `(lambda'_1, lambda'_2)` in 0.30 from the accumulators and `r`, their
     /// [`reciprocal`](Self::reciprocal).
     #[inline(always)]
+    #[cfg_attr(target_pointer_width = "64", allow(dead_code))]
     fn lambdas(acc: &[i64; 3], r: Reciprocal) -> (i64, i64) {
+        Self::lambdas_of(acc, r.mantissa(), r.shift())
+    }
+
+    /// [`lambdas`](Self::lambdas) for the reciprocal's mantissa `m` and
+    /// shift.
+    #[inline(always)]
+    fn lambdas_of(acc: &[i64; 3], m: u64, shift: u32) -> (i64, i64) {
         // Inside the triangle b < 2^31 and the mantissa <= 2^32: the product
         // fits a u64 (wrapping, as in release builds, elsewhere).
-        let s = r.shift() - BARY_BITS;
+        let s = shift - BARY_BITS;
         let div = |b: i64| -> i64 {
             let b = (b >> BARY_BITS).max(0) as u64;
             if s >= 64 {
                 0
             } else {
-                (b.wrapping_mul(r.mantissa()) >> s) as i64
+                (b.wrapping_mul(m) >> s) as i64
             }
         };
         (div(acc[0]), div(acc[1]))
@@ -925,14 +952,22 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
         if N == 0 {
             return [Fx::ZERO; N];
         }
-        let r = Self::reciprocal(acc);
-        // 32-bit cores with a 32 x 32 -> 64-bit multiply: in 32-bit operands
-        // where they give the same value.
-        #[cfg(fixel_narrow_long_multiply)]
-        if let Some(v) = self.value_narrow(acc, r) {
-            return v;
-        }
-        let (l1, l2) = Self::lambdas(acc, r);
+        #[cfg(target_pointer_width = "64")]
+        let (l1, l2) = {
+            let (m, shift) = Self::reciprocal_parts(acc);
+            Self::lambdas_of(acc, m, shift)
+        };
+        #[cfg(not(target_pointer_width = "64"))]
+        let (l1, l2) = {
+            let r = Self::reciprocal(acc);
+            // 32-bit cores with a 32 x 32 -> 64-bit multiply: in 32-bit
+            // operands where they give the same value.
+            #[cfg(fixel_narrow_long_multiply)]
+            if let Some(v) = self.value_narrow(acc, r) {
+                return v;
+            }
+            Self::lambdas(acc, r)
+        };
         self.at_lambdas(l1, l2)
     }
 
@@ -1261,8 +1296,8 @@ mod tests {
     #[test]
     fn perspective_reciprocal_is_that_of_max_q_1() {
         // The reciprocal of max(q, 1), q = acc >> 30, by the general `of`,
-        // in this target's form and the 32-bit targets' high-word-first one
-        // (around each of its branches).
+        // in this target's form, the 32-bit targets' high-word-first one
+        // (around each of its branches) and the 64-bit targets' parts.
         let edges = [i64::MIN, -(1 << 40), -1, 0, 1, 2, 3, (1 << 31) - 1, 1 << 31, (1 << 32) - 1, 1 << 32, 1 << 40];
         let mut s = 0x9e37_79b9u32;
         let random = (0..20_000).map(|_| {
@@ -1277,6 +1312,12 @@ mod tests {
                 let expected = Reciprocal::of((acc >> BARY_BITS).max(1) as u64).unwrap();
                 assert_eq!(PerspectiveVaryings::<0>::reciprocal(&[0, 0, acc]), expected, "{acc}");
                 assert_eq!(reciprocal_high_word_first(acc >> BARY_BITS), Some(expected), "{acc}");
+                #[cfg(target_pointer_width = "64")]
+                assert_eq!(
+                    PerspectiveVaryings::<0>::reciprocal_parts(&[0, 0, acc]),
+                    (expected.mantissa(), expected.shift()),
+                    "{acc}"
+                );
             }
         }
     }
