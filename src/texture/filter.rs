@@ -101,9 +101,21 @@ pub(crate) fn linear_texels_on(u: Fx, axis: Axis) -> (i32, u32) {
 /// 1/256: each channel `round(sum w_ij c_ij / 2^16)` with
 /// `w = (256 - a)(256 - b), a (256 - b), (256 - a) b, a b` (summing to
 /// 2^16), rounded once.
+/// Weights above 256 count as 256.
 #[inline(always)]
 #[must_use]
 pub fn bilinear(c: [Rgba8888; 4], a: u32, b: u32) -> Rgba8888 {
+    #[cfg(target_pointer_width = "64")]
+    return bilinear_in_lanes(c, a, b);
+    #[cfg(not(target_pointer_width = "64"))]
+    return bilinear_per_channel(c, a, b);
+}
+
+/// [`bilinear`] one channel at a time: sixteen products.
+#[inline(always)]
+#[cfg_attr(target_pointer_width = "64", allow(dead_code))]
+fn bilinear_per_channel(c: [Rgba8888; 4], a: u32, b: u32) -> Rgba8888 {
+    let (a, b) = (a.min(WEIGHT_ONE), b.min(WEIGHT_ONE));
     let (ia, ib) = (WEIGHT_ONE - a, WEIGHT_ONE - b);
     let w = [ia * ib, a * ib, ia * b, a * b];
     let ch = |k: usize| -> u8 {
@@ -114,6 +126,29 @@ pub fn bilinear(c: [Rgba8888; 4], a: u32, b: u32) -> Rgba8888 {
         (s >> 16) as u8
     };
     Rgba8888::new(ch(0), ch(1), ch(2), ch(3))
+}
+
+/// [`bilinear`] with the four channels in the lanes of a `u64`, for
+/// 64-bit targets: the same sum `sum w_ij c_ij = (256 - b) top + b bottom`
+/// with `top = (256 - a) c00 + a c10` (and `bottom` likewise), the rows in
+/// 16-bit lanes (each at most 256 * 255 < 2^16, so no carry crosses a
+/// lane) and the columns in 32-bit ones (below 2^24): eight products.
+#[inline(always)]
+#[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
+fn bilinear_in_lanes(c: [Rgba8888; 4], a: u32, b: u32) -> Rgba8888 {
+    // Red, blue, green, alpha in lanes 0..4: the texel's bytes 0 and 2,
+    // then 1 and 3 (two masks and shifts).
+    let lanes = |t: Rgba8888| t.r as u64 | (t.b as u64) << 16 | (t.g as u64) << 32 | (t.a as u64) << 48;
+    let (a, b) = (a.min(WEIGHT_ONE) as u64, b.min(WEIGHT_ONE) as u64);
+    let (ia, ib) = (WEIGHT_ONE as u64 - a, WEIGHT_ONE as u64 - b);
+    let top = ia * lanes(c[0]) + a * lanes(c[1]);
+    let bottom = ia * lanes(c[2]) + a * lanes(c[3]);
+    // Lanes 0 and 2 (red, green), or 1 and 3 (blue, alpha), widened to 32
+    // bits, blended and rounded.
+    const EVEN: u64 = 0x0000_FFFF_0000_FFFF;
+    let column = |shift: u32| ib * ((top >> shift) & EVEN) + b * ((bottom >> shift) & EVEN) + (1 << 15 | 1 << 47);
+    let (rg, ba) = (column(0), column(16));
+    Rgba8888::new((rg >> 16) as u8, (rg >> 48) as u8, (ba >> 16) as u8, (ba >> 48) as u8)
 }
 
 /// `c0 (1 - t) + c1 t` with `t` in 1/256, each channel rounded to nearest
@@ -129,6 +164,22 @@ pub fn lerp(c0: Rgba8888, c1: Rgba8888, t: u32) -> Rgba8888 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The lane form of the blend equals the per-channel one for every
+    /// pair of weights (and weights past 256), on random and extreme texels.
+    #[test]
+    fn bilinear_in_lanes_equals_per_channel() {
+        let mut rnd = crate::test_rng::xorshift(0x6C8E_9CF5);
+        let color = |v: u32| Rgba8888::new(v as u8, (v >> 8) as u8, (v >> 16) as u8, (v >> 24) as u8);
+        let extremes = [[0u32; 4], [u32::MAX; 4], [u32::MAX, 0, 0, u32::MAX], [0, u32::MAX, u32::MAX, 0]];
+        let weights = (0..=257u32).flat_map(|a| (0..=257u32).map(move |b| (a, b))).chain([(u32::MAX, 1000)]);
+        for (a, b) in weights {
+            for c in extremes.into_iter().chain((0..4).map(|_| [0; 4].map(|_| rnd(u32::MAX)))) {
+                let c = c.map(color);
+                assert_eq!(bilinear_in_lanes(c, a, b), bilinear_per_channel(c, a, b), "{c:?} {a} {b}");
+            }
+        }
+    }
 
     #[test]
     fn texel_coordinates_on_an_axis_are_the_general_ones() {
