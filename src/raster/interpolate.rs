@@ -793,13 +793,14 @@ impl<const N: usize> PerspectiveVaryings<N> {
     #[cfg(target_pointer_width = "64")]
     #[inline(always)]
     fn reciprocal_parts(acc: &[i64; 3]) -> (u64, u32) {
-        let q = (acc[2] >> BARY_BITS).max(1) as u64;
-        match u32::try_from(q) {
-            Ok(q) => Reciprocal::parts_of_u32(q),
-            Err(_) => {
-                let r = Reciprocal::of(q).unwrap_or(Reciprocal::ONE);
-                (r.mantissa(), r.shift())
-            }
+        let q = acc[2] >> BARY_BITS;
+        // One test for q in [1, 2^32): `q - 1` below 2^32 - 1 (every pixel
+        // inside a triangle); the rest, q <= 0 as 1, out of the loop's way.
+        if ((q as u64).wrapping_sub(1)) < u32::MAX as u64 {
+            Reciprocal::parts_of_u32(q as u32)
+        } else {
+            let r = Reciprocal::of(q.max(1) as u64).unwrap_or(Reciprocal::ONE);
+            (r.mantissa(), r.shift())
         }
     }
 
