@@ -151,6 +151,13 @@ fn in_range_channel(v: Fx) -> u8 {
 /// channels of maxima `$max`, built from three channel values by `$new`.
 macro_rules! integer_channels {
     ($max:expr, $new:expr) => {
+        integer_channels!($max, $new, |c: [Fx; 3]| $new(
+            in_range_channel(c[0]),
+            in_range_channel(c[1]),
+            in_range_channel(c[2])
+        ));
+    };
+    ($max:expr, $new:expr, $in_range:expr) => {
         const PREPARED_MAX: Option<[u16; 3]> = Some($max);
 
         #[inline(always)]
@@ -167,7 +174,7 @@ macro_rules! integer_channels {
 
         #[inline(always)]
         fn from_prepared_rgb_in_range(c: [Fx; 3]) -> Self {
-            $new(in_range_channel(c[0]), in_range_channel(c[1]), in_range_channel(c[2]))
+            $in_range(c)
         }
 
         #[inline(always)]
@@ -196,7 +203,23 @@ impl FromUnitRgb for Rgb565 {
     fn from_unit_rgb(r: Fx, g: Fx, b: Fx) -> Self {
         Rgb565::new(unit_channel(r, 31), unit_channel(g, 63), unit_channel(b, 31))
     }
-    integer_channels!([31, 63, 31], Rgb565::new);
+    // On 64-bit targets each channel's floor (bits 16 and up of its raw
+    // value) is masked into its field straight from the raw value: the same
+    // bits as `Rgb565::new` of the floors, for any raw values. Built from
+    // `new`, the host's clamp-free span loop held red and green in one
+    // vector register and shuffled them apart on every pixel (measured: the
+    // Gouraud sphere 0.198 -> 0.196 ms with every function 64-byte aligned,
+    // so layout aside). The Cortex-M0 took 0.08 % more instructions with
+    // it, so 32-bit targets keep `new`.
+    integer_channels!([31, 63, 31], Rgb565::new, |c: [Fx; 3]| {
+        if cfg!(target_pointer_width = "64") {
+            let [r, g, b] = c.map(|v| v.to_bits() as u32);
+            let raw = (r >> 5) & 0xF800 | (g >> 11) & 0x07E0 | (b >> 16) & 0x1F;
+            Rgb565::from(embedded_graphics_core::pixelcolor::raw::RawU16::new(raw as u16))
+        } else {
+            Rgb565::new(in_range_channel(c[0]), in_range_channel(c[1]), in_range_channel(c[2]))
+        }
+    });
 }
 impl FromUnitRgb for Gray8 {
     #[inline(always)]
@@ -367,6 +390,23 @@ mod tests {
         for v in 0..=255u8 {
             assert_eq!(rescale_8_to_5(v), rescale(v, 255, 31), "{v}");
             assert_eq!(rescale_8_to_6(v), rescale(v, 255, 63), "{v}");
+        }
+    }
+
+    /// `Rgb565`'s in-range form, masked from the raw values, is `new` of
+    /// the floors for any raw values, in range or not.
+    #[test]
+    fn rgb565_in_range_form_equals_new_of_the_floors() {
+        let mut rnd = crate::test_rng::xorshift(0x0BAD_5EED);
+        let edges =
+            [0, 1, 0xFFFF, 0x1_0000, 31 << 16, (32 << 16) - 1, 63 << 16, (64 << 16) - 1, -1, i32::MIN, i32::MAX];
+        let values = edges.into_iter().chain((0..30_000).map(|_| (rnd(u32::MAX) as i32) >> (rnd(12) + 4)));
+        let values: std::vec::Vec<i32> = values.collect();
+        for (k, &r) in values.iter().enumerate() {
+            let (g, b) = (values[(k * 7 + 3) % values.len()], values[(k * 13 + 5) % values.len()]);
+            let c = [r, g, b].map(Fx::from_bits);
+            let floors = c.map(in_range_channel);
+            assert_eq!(Rgb565::from_prepared_rgb_in_range(c), Rgb565::new(floors[0], floors[1], floors[2]), "{c:?}");
         }
     }
 
