@@ -17,12 +17,14 @@
 //! each contribute at most 2^-31); powers of two are exact. The result is a
 //! pure function of `x`, the same on every target.
 //!
-//! No division instruction is used (a Cortex-M0 has none, and a 64-bit
-//! division is slow everywhere): `m` starts from a 256-entry table indexed by
-//! the 8 bits after `d`'s leading one (9 correct bits), takes two
-//! Newton–Raphson steps `X <- X (2 - D X)` in 1.31 fixed point with 32x32-bit
-//! products (about 30 correct bits), and is then corrected to the exact
-//! floor by the sign of the remainder `2^63 - m d`, computed modulo 2^64.
+//! 64-bit targets divide (on x86-64 one `div` of a 64-bit dividend by a
+//! 32-bit divisor). 32-bit targets use no division instruction (a Cortex-M0
+//! has none, and a 64-bit division by a library call is slow): `m` starts
+//! from a 256-entry table indexed by the 8 bits after `d`'s leading one (9
+//! correct bits), takes two Newton–Raphson steps `X <- X (2 - D X)` in 1.31
+//! fixed point with 32x32-bit products (about 30 correct bits), and is then
+//! corrected to the exact floor by the sign of the remainder `2^63 - m d`,
+//! computed modulo 2^64.
 
 /// `1 / x` as `mantissa / 2^shift`; see the [module docs](self).
 ///
@@ -104,7 +106,7 @@ impl Reciprocal {
     pub(crate) fn parts_of_u32(x: u32) -> (u64, u32) {
         let x = x.max(1);
         let s = x.leading_zeros();
-        (div_2_63_by(x << s), 63 - s)
+        (recip_normalised(x << s), 63 - s)
     }
 
     /// Rebuilds a reciprocal from its [`mantissa`](Self::mantissa) and
@@ -172,13 +174,18 @@ const DIVIDES: bool = cfg!(target_pointer_width = "64");
 
 /// `floor(2^63 / d)` for `2^31 <= d < 2^32`.
 ///
-/// On 64-bit targets the hardware divider is faster than the iteration (a
-/// 64-bit division takes about 15 cycles on a current x86-64); elsewhere
-/// [`recip_newton`] computes the same value without dividing. The two are
-/// proven equal for every `d` (see the tests).
+/// On 64-bit targets the hardware divider is faster than the iteration:
+/// on x86-64 one `div` of the 64-bit `2^63` by the 32-bit `d`
+/// (`div_2_63_by`), elsewhere Rust's `u64 / u64`; on others
+/// [`recip_newton`] computes the same value without dividing. They are
+/// proven equal (see the tests).
 #[inline]
 fn recip_normalised(d: u32) -> u64 {
-    #[cfg(target_pointer_width = "64")]
+    #[cfg(target_arch = "x86_64")]
+    {
+        div_2_63_by(d)
+    }
+    #[cfg(all(target_pointer_width = "64", not(target_arch = "x86_64")))]
     {
         // `d` has bit 31 set; or-ing it in tells the compiler `d != 0`.
         (1u64 << 63) / (d | 1 << 31) as u64
@@ -192,10 +199,12 @@ fn recip_normalised(d: u32) -> u64 {
 /// [`recip_normalised`] on x86-64 by one `div` of the 64-bit `2^63` by
 /// the 32-bit `d`, which Rust cannot express (its `u64 / u64` is the full
 /// 64-bit `div`, 3 cycles longer and slower in throughput here). Measured
-/// with the per-pixel divide of the host's 320×240 Rgb565 sphere
-/// (alternating `--profile` loops, minimum of 10 rounds, with
-/// [`Reciprocal::parts_of_u32`]): textured-nearest 0.456 → 0.442 ms
-/// (−3 %), textured-bilinear 0.685 → 0.655 ms (−4 %).
+/// on the host's 320×240 Rgb565 frames (alternating `--profile` loops,
+/// minimum of 10-14 rounds): in the per-pixel divide (with
+/// [`Reciprocal::parts_of_u32`]) textured-nearest 0.456 → 0.442 ms (−3 %)
+/// and bilinear 0.685 → 0.655 ms (−4 %); in the vertices' and triangles'
+/// reciprocals the Gouraud sphere 0.196 → 0.194 ms (−1 %, every function
+/// 64-byte aligned in both builds, so that layout does not decide).
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 #[allow(unsafe_code)]
@@ -220,15 +229,6 @@ fn div_2_63_by(d: u32) -> u64 {
         );
     }
     q as u64
-}
-
-/// [`recip_normalised`] where there is no `div` of a 64-bit dividend by a
-/// 32-bit divisor to use.
-#[cfg(not(target_arch = "x86_64"))]
-#[inline(always)]
-#[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
-fn div_2_63_by(d: u32) -> u64 {
-    recip_normalised(d | 1 << 31)
 }
 
 /// `floor(2^63 / d)` for `2^31 <= d < 2^32`, without dividing.
@@ -326,7 +326,6 @@ mod tests {
         let check = |d: u32| {
             assert_eq!(recip_newton(d), (1u64 << 63) / d as u64, "d = {d:#x}");
             assert_eq!(recip_normalised(d), recip_newton(d));
-            assert_eq!(div_2_63_by(d), recip_newton(d));
         };
         for k in 0..(1u32 << 16) {
             check((1 << 31) + k);
