@@ -296,16 +296,19 @@ impl Spans {
 
     /// [`within`](Self::within)`(t, clip)` walked by
     /// [`for_each_span_walked`](Self::for_each_span_walked)`(inline, f)`. On
-    /// 64-bit targets the walk goes from its constructor straight into the
-    /// loop's locals, without the move out of a `Spans` (host callgrind:
-    /// many-small -1.8 % instructions, the sphere -0.6 %; time within the
-    /// noise), its constructor inline: returned, the `i32` walk was
-    /// read back in wider loads than its stores, a store-forwarding stall
-    /// (about 2 % of the many-small frame in `perf`). With the locals
-    /// borrowed rather than moved into [`walk_locals`](Self::walk_locals)
-    /// (moved, the unused `i64` walk was a 136-byte `memcpy` per triangle):
-    /// callgrind many-small -5.9 %, the sphere -1.5 %; time, alternating
-    /// profile loops, the sphere -1 %, many-small unchanged.
+    /// 64-bit targets three things keep the walk out of memory:
+    /// - it goes from its constructor straight into the loop's locals,
+    ///   without the move out of a `Spans` (host callgrind: many-small
+    ///   -1.8 % instructions, the sphere -0.6 %; time within the noise);
+    /// - the constructor is inline (returned, the `i32` walk was read back
+    ///   in wider loads than its stores, a store-forwarding stall: about
+    ///   2 % of the many-small frame in `perf`);
+    /// - [`walk_locals`](Self::walk_locals) borrows the locals (moved into
+    ///   it, the unused `i64` walk was a 136-byte `memcpy` per triangle).
+    ///
+    /// The last two together: callgrind many-small -5.9 %, the sphere
+    /// -1.5 %; in alternating profile loops the sphere -1 %, many-small
+    /// unchanged.
     #[inline(always)]
     pub(crate) fn walk_within<const N: usize>(
         t: &TriangleSetup<N>,
