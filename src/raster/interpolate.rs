@@ -185,6 +185,16 @@ impl DepthPlane {
         }
         Self(t.plane(z))
     }
+
+    /// The depth accumulator every pixel starts a span with when the plane
+    /// is constant over the pixels (both steps zero: a flat shape at one
+    /// depth), so a span start needs no products; `None` otherwise. The
+    /// same as [`DepthAcc::start`] at any pixel: its products by the steps
+    /// are zero.
+    #[inline(always)]
+    pub fn constant_start<Z: DepthAcc>(&self) -> Option<Z> {
+        self.0.is_constant().then(|| Z::start(self, PixelOffset(0, 0)))
+    }
 }
 
 /// The window depth at a pixel, stepped along a span: the plane's value at
@@ -1193,6 +1203,40 @@ mod tests {
     use crate::setup::{CullMode, FrontFace, WindowVertex};
     use crate::target::PixelRect;
     use crate::test_rng::xorshift;
+
+    /// `DepthPlane::constant_start` is `DepthAcc::start` at every pixel of
+    /// triangles at one depth (either accumulator), and `None` for
+    /// triangles whose depths differ.
+    #[test]
+    fn constant_depth_start_equals_the_start_at_every_pixel() {
+        let clip = PixelRect::new(0, 0, 128, 128).unwrap();
+        let mut rnd = xorshift(0xC0_DE97);
+        let (mut constant, mut varying) = (0, 0);
+        for case in 0..4000 {
+            let z: [u32; 3] = core::array::from_fn(|_| rnd(u32::MAX) | rnd(2));
+            let z = if case % 2 == 0 { [z[0]; 3] } else { z };
+            let v: [WindowVertex<0>; 3] = core::array::from_fn(|k| {
+                WindowVertex::new(rnd(128 * 256) as i32, rnd(128 * 256) as i32, Depth(z[k]), [])
+            });
+            let Some(t) = TriangleSetup::new(v, [], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let plane = DepthPlane::new(&t);
+            let (narrow, wide) = (plane.constant_start::<u32>(), plane.constant_start::<i64>());
+            if z[0] != z[1] || z[1] != z[2] {
+                assert_eq!((narrow, wide), (None, None), "{z:?}");
+                varying += 1;
+                continue;
+            }
+            constant += 1;
+            for span in Spans::new(&t) {
+                let l = t.barycentrics().offset(span.x0, span.y);
+                assert_eq!(narrow, Some(<u32 as DepthAcc>::start(&plane, l)), "{z:?} {span:?}");
+                assert_eq!(wide, Some(<i64 as DepthAcc>::start(&plane, l)), "{z:?} {span:?}");
+            }
+        }
+        assert!(constant > 1000 && varying > 1000, "{constant} {varying}");
+    }
 
     /// Random perspective triangles with two varyings, `w` in 0.125..40.
     fn triangles(seed: u32, count: usize) -> impl Iterator<Item = (TriangleSetup<2>, i64)> {

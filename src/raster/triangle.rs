@@ -562,6 +562,11 @@ where
     let front_facing = t.front_facing();
     let (ds, blend) = (state.depth, state.blend);
     let dz = Z::dx(&depth_plane);
+    // Flat shapes (no varyings) at one depth, the many-small scene's
+    // triangles and 2D overlays: each span's depth without its products.
+    // Known `None` at compile time for shaders with varyings, whose loops
+    // keep no branch for it.
+    let z_constant = if N == 0 { depth_plane.constant_start::<Z>() } else { None };
     // `None` for most shaders, known at compile time: their loops hold
     // only `shade`. Beside the floor form on 64-bit targets only: there the
     // wide triangles' short spans (most of a mesh's) take it too (measured:
@@ -581,7 +586,10 @@ where
         let (a, len) = ((span.x0 - ox) as usize, (span.x1 - span.x0) as usize);
         let Some(crow) = color.run_mut(span.y, a, len) else { return };
         let l = bary.offset(span.x0, span.y);
-        let mut z = Z::start(&depth_plane, l);
+        let mut z = match z_constant {
+            Some(z) if N == 0 => z,
+            _ => Z::start(&depth_plane, l),
+        };
         let mut acc = varyings.start_span(l, len as u32);
         let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
         match depth.as_mut().and_then(|d| d.run_mut(span.y, a, len)) {

@@ -190,6 +190,13 @@ impl LinearPlane {
         Self { base, d1: 0, d2: 0, at_origin: base, wrapping_step: (0, 0), dx: 0, dy: 0 }
     }
 
+    /// Whether the plane is the same at every pixel ([`at_offset`](Self::at_offset)
+    /// is the value at the origin for any offset): both steps zero.
+    #[inline(always)]
+    pub fn is_constant(&self) -> bool {
+        self.wrapping_step == (0, 0)
+    }
+
     /// The accumulator at a pixel: equal to [`at`](Self::at) of that pixel's
     /// barycentrics.
     #[inline(always)]
