@@ -131,9 +131,26 @@ impl ClipVolume {
     /// The built-in planes are plain comparisons (the same signs as
     /// [`distance`](Self::distance), which the tests check); user planes take
     /// a dot product each.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn outcode(&self, p: DVec4) -> Outcode {
+        // The usual vertex, inside every plane of a volume without user
+        // planes, answered in line where `INSIDE_IN_LINE`; every other one
+        // out of line.
+        let (x, y, z, w) = (p.x.to_bits(), p.y.to_bits(), p.z.to_bits(), p.w.to_bits());
+        if INSIDE_IN_LINE
+            && self.user.is_empty()
+            && (w >> 61).wrapping_add(1) as u64 <= 1
+            && builtin_inside_fast(self.space, x, y, z, w)
+        {
+            return Outcode::INSIDE;
+        }
+        self.outcode_general(p)
+    }
+
+    /// [`outcode`](Self::outcode) of any point.
+    #[inline(never)]
+    fn outcode_general(&self, p: DVec4) -> Outcode {
         let (x, y, z, w) = (p.x.to_bits(), p.y.to_bits(), p.z.to_bits(), p.w.to_bits());
         // With |w| <= 2^61, `G w` and `-w` fit an i64 (G <= 4); otherwise
         // the same comparisons in i128.
@@ -143,9 +160,7 @@ impl ClipVolume {
             // axis, and the bits only for the others (measured: 79 -> 70
             // instructions a vertex on the M4, most of the rest saving
             // registers for the bits).
-            if (HIGH_WORDS_FIRST && builtin_inside_high_words(self.space, x, y, z, w))
-                || builtin_inside(self.space, x, y, z, w)
-            {
+            if builtin_inside_fast(self.space, x, y, z, w) {
                 0
             } else {
                 builtin_outcode(self.space, x, y, z, w)
@@ -160,6 +175,25 @@ impl ClipVolume {
         }
         Outcode(code)
     }
+}
+
+/// Whether [`ClipVolume::outcode`] answers a vertex inside every plane in
+/// line. Out of line, the whole test stored the position's words for its
+/// rarer branches before answering. Measured, instructions:
+/// - Cortex-M4, one piece: many-small -1.9 %, gouraud-mesh and the textured
+///   scenes -0.6 %; in bands -0.7 % to +0.1 %; host (callgrind,
+///   320x240) many-small -2.9 %, textured-nearest -1.1 %, the sphere
+///   -0.2 %.
+/// - Cortex-M0 (ARMv6-M): gouraud-mesh +7 %, its vertex loop out of
+///   registers. Told apart from ARMv7-M and later by the compare-and-swap
+///   atomics it lacks, so it keeps the call.
+const INSIDE_IN_LINE: bool = cfg!(any(target_pointer_width = "64", target_has_atomic = "32"));
+
+/// [`builtin_inside`] for `|w| < 2^61`, trying [`builtin_inside_high_words`]
+/// first where [`HIGH_WORDS_FIRST`].
+#[inline(always)]
+fn builtin_inside_fast(space: ClipSpace, x: i64, y: i64, z: i64, w: i64) -> bool {
+    (HIGH_WORDS_FIRST && builtin_inside_high_words(space, x, y, z, w)) || builtin_inside(space, x, y, z, w)
 }
 
 /// Whether [`ClipVolume::outcode`] tries [`builtin_inside_high_words`]
