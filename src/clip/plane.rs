@@ -184,10 +184,9 @@ impl ClipVolume {
 ///   scenes -0.6 %; in bands -0.7 % to +0.1 %; host (callgrind,
 ///   320x240) many-small -2.9 %, textured-nearest -1.1 %, the sphere
 ///   -0.2 %.
-/// - Cortex-M0 (ARMv6-M): gouraud-mesh +7 %, its vertex loop out of
-///   registers. Told apart from ARMv7-M and later by the compare-and-swap
-///   atomics it lacks, so it keeps the call.
-const INSIDE_IN_LINE: bool = cfg!(any(target_pointer_width = "64", target_has_atomic = "32"));
+/// - Cortex-M0 (ARMv6-M, `fixel_no_long_multiply`): gouraud-mesh +7 %,
+///   its vertex loop out of registers, so it keeps the call.
+const INSIDE_IN_LINE: bool = !cfg!(fixel_no_long_multiply);
 
 /// [`builtin_inside`] for `|w| < 2^61`, trying [`builtin_inside_high_words`]
 /// first where [`HIGH_WORDS_FIRST`].
