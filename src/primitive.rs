@@ -28,18 +28,25 @@ impl Topology {
 
     /// Positions (into the stream) of the vertices of triangle `n`, in
     /// drawing order; the provoking vertex of OpenGL is the last of them.
+    /// For `n` below [`triangle_count`](Self::triangle_count) of a stream
+    /// (the only ones a draw asks for); for larger `n` the positions wrap
+    /// around `usize` (no panic) and index nothing meaningful.
     #[must_use]
     pub const fn triangle(self, n: usize) -> [usize; 3] {
+        let (n1, n2) = (n.wrapping_add(1), n.wrapping_add(2));
         match self {
-            Self::TriangleList => [3 * n, 3 * n + 1, 3 * n + 2],
+            Self::TriangleList => {
+                let first = n.wrapping_mul(3);
+                [first, first.wrapping_add(1), first.wrapping_add(2)]
+            }
             Self::TriangleStrip => {
                 if n % 2 == 0 {
-                    [n, n + 1, n + 2]
+                    [n, n1, n2]
                 } else {
-                    [n + 1, n, n + 2]
+                    [n1, n, n2]
                 }
             }
-            Self::TriangleFan => [0, n + 1, n + 2],
+            Self::TriangleFan => [0, n1, n2],
         }
     }
 }
@@ -75,13 +82,19 @@ impl LineTopology {
     }
 
     /// Stream positions of segment `n`'s ends, and whether to draw its last
-    /// pixel, for a stream of `count` vertices.
+    /// pixel, for a stream of `count` vertices. For `n` below
+    /// [`segment_count`](Self::segment_count)`(count)` (the only ones a draw
+    /// asks for); for larger `n` the positions wrap around `usize`, and a
+    /// loop of no vertices closes at position 0 (no panic).
     #[must_use]
     pub const fn segment(self, n: usize, count: usize) -> ([usize; 2], bool) {
         match self {
-            Self::Lines => ([2 * n, 2 * n + 1], true),
-            Self::LineStrip => ([n, n + 1], n + 2 == count),
-            Self::LineLoop => ([n, (n + 1) % count], false),
+            Self::Lines => {
+                let first = n.wrapping_mul(2);
+                ([first, first.wrapping_add(1)], true)
+            }
+            Self::LineStrip => ([n, n.wrapping_add(1)], n.wrapping_add(2) == count),
+            Self::LineLoop => ([n, if count == 0 { 0 } else { n.wrapping_add(1) % count }], false),
         }
     }
 }

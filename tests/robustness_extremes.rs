@@ -144,3 +144,56 @@ fn tracer_constructors_path_tracing_and_grid_sizes() {
         Err(Error::ScratchTooSmall { .. })
     ));
 }
+
+#[test]
+fn buffers_topologies_edges_and_quotients_at_the_ends_of_their_types() {
+    // A stride whose rows overflow `usize` is a buffer too small, not an
+    // overflow (which wrapped in release and accepted a surface whose rows
+    // alias or run past the slice).
+    let mut d = [0u16; 8];
+    assert!(matches!(
+        ColorBuffer::with_stride(&mut d, 4, 3, 1usize << (usize::BITS - 1)),
+        Err(Error::BufferSize { expected: usize::MAX, actual: 8 })
+    ));
+    let mut d = [0u16; 3];
+    assert!(matches!(ColorBuffer::with_stride(&mut d, 4, 2, usize::MAX), Err(Error::BufferSize { .. })));
+    let mut d = [0u16; 14];
+    assert_eq!(ColorBuffer::with_stride(&mut d, 4, 3, 5).map(|s| s.stride()), Ok(5));
+    let mut d = [0u16; 13];
+    assert!(matches!(ColorBuffer::with_stride(&mut d, 4, 3, 5), Err(Error::BufferSize { expected: 14, actual: 13 })));
+
+    // Topology positions for any `n` and `count` (the draws ask only for
+    // the counted ones): wrapped, and a loop of nothing closes at 0.
+    assert_eq!(LineTopology::LineLoop.segment(0, 0), ([0, 0], false));
+    assert_eq!(LineTopology::LineLoop.segment(3, 4), ([3, 0], false));
+    assert_eq!(LineTopology::Lines.segment(usize::MAX / 2 + 1, 2).0, [0, 1]);
+    assert_eq!(LineTopology::LineStrip.segment(usize::MAX, 1), ([usize::MAX, 0], true));
+    assert_eq!(Topology::TriangleList.triangle(usize::MAX / 3 + 1), [2, 3, 4]);
+    assert_eq!(Topology::TriangleFan.triangle(usize::MAX - 1), [0, usize::MAX, 0]);
+    assert_eq!(Topology::TriangleStrip.triangle(usize::MAX), [0, usize::MAX, 1]);
+    assert_eq!(Topology::TriangleStrip.triangle(4), [4, 5, 6]);
+
+    // An edge function evaluated far outside any frame wraps; inside it
+    // is exact.
+    let e = fixel::setup::EdgeFunction::new((i32::MIN, i32::MIN), (i32::MAX, i32::MAX));
+    let _ = e.covers(i32::MIN as i64, i32::MAX as i64);
+    let _ = e.eval(i64::MAX, i64::MIN);
+    let e = fixel::setup::EdgeFunction::new((0, 0), (256, 0));
+    assert_eq!(e.eval(128, 1 << 28), 256 << 28);
+
+    // Reciprocal products for any extra scale: saturated, or 0 (-1 when
+    // rounding a negative value down) once the shift passes every bit.
+    let one = fixel::math::Reciprocal::ONE;
+    assert_eq!(one.mul_floor(1, 1 << 31), i64::MAX);
+    assert_eq!(one.mul_floor(-1, u32::MAX), i64::MIN);
+    assert_eq!(one.mul_floor(0, u32::MAX), 0);
+    assert_eq!(one.mul_round(1 << 40, u32::MAX - 100), i64::MAX);
+    // In range, the product is still the quotient (within 1/x's relative
+    // error of 2^-30).
+    let third = fixel::math::Reciprocal::of(3).unwrap();
+    assert!((third.mul_round(1 << 40, 0) - (1i64 << 40) / 3).abs() <= (1 << 40) / 3 / (1 << 30) + 1);
+
+    // Outside its documented domain `div255` answers without a panic.
+    let _ = fixel::color::div255(u32::MAX);
+    assert_eq!(fixel::color::div255(65535), 257);
+}

@@ -46,12 +46,13 @@ pub enum BlendMode {
 }
 
 /// `round(x / 255)` for `x <= 65535`, exactly (no ties occur: 255 is odd),
-/// without a division: `(y + (y >> 8)) >> 8` with `y = x + 128`.
+/// without a division: `(y + (y >> 8)) >> 8` with `y = x + 128`. Larger
+/// `x` give an unspecified value (the sums wrap; no panic).
 #[inline]
 #[must_use]
 pub const fn div255(x: u32) -> u32 {
-    let y = x + 128;
-    (y + (y >> 8)) >> 8
+    let y = x.wrapping_add(128);
+    y.wrapping_add(y >> 8) >> 8
 }
 
 /// Blends fragment `src` into the stored `dst` as `mode` says (see

@@ -142,7 +142,7 @@ impl Reciprocal {
     #[inline]
     #[must_use]
     pub fn mul_floor(self, y: i64, extra: u32) -> i64 {
-        super::wide_mul::mul_shift(y, self.mantissa(), self.shift as i32 - extra as i32, false)
+        super::wide_mul::mul_shift(y, self.mantissa(), self.shift_less(extra), false)
     }
 
     /// `y / x` scaled by `2^extra`, rounded to nearest (ties towards +inf).
@@ -151,7 +151,14 @@ impl Reciprocal {
     #[inline]
     #[must_use]
     pub fn mul_round(self, y: i64, extra: u32) -> i64 {
-        super::wide_mul::mul_shift(y, self.mantissa(), self.shift as i32 - extra as i32, true)
+        super::wide_mul::mul_shift(y, self.mantissa(), self.shift_less(extra), true)
+    }
+
+    /// `shift - extra`, for any `extra` (at least `-2^31 + 96`: there
+    /// every product saturates all the same).
+    #[inline(always)]
+    fn shift_less(self, extra: u32) -> i32 {
+        (self.shift as i64 - extra as i64).max(i32::MIN as i64) as i32
     }
 }
 

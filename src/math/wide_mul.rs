@@ -347,8 +347,11 @@ pub(crate) fn mul_shift_i128(y: i64, m: u64, s: i32, round: bool) -> i64 {
     if s >= 32 && m <= 1 << 32 {
         // |p| < 2^95, so p >> 32 (and any further shift) fits an i64: no
         // saturation. The rounding bias 2^(s-1) cannot overflow either.
+        // From s = 127 on every quotient is 0 (or -1 rounding down from a
+        // negative p): shifting by 127 with the bias 2^126 gives them.
+        let s = s.min(127);
         let p = if round { p + (1i128 << (s - 1)) } else { p };
-        return (p >> s.min(127)) as i64;
+        return (p >> s) as i64;
     }
     let v = if s > 0 {
         let s = s as u32;
@@ -714,6 +717,23 @@ mod tests {
                     assert_eq!(saturating_mul_u32(y, m as u32), y.saturating_mul(m as i64), "{y} {m}");
                     let halves = saturating_mul_u32_halves(y, m as u32);
                     assert_eq!(halves, y.saturating_mul(m as i64), "{y} {m}");
+                }
+            }
+        }
+    }
+
+    /// Shifts past every bit of the product: 0, or -1 rounding a negative
+    /// product down, and no overflow of the rounding bias (s >= 128).
+    #[test]
+    fn shifts_past_the_product() {
+        for s in [95, 96, 126, 127, 128, 129, 200, i32::MAX] {
+            for (y, m) in [(1i64, 1u64), (-1, 1), (i64::MAX, 1 << 32), (i64::MIN, 1 << 32), (0, 3)] {
+                let floor = if y < 0 && s > 96 { -1 } else { mul_shift_i128(y, m, s.min(96), false).min(0) };
+                if s > 96 {
+                    assert_eq!(mul_shift_i128(y, m, s, false), floor, "{y} {m} {s}");
+                    assert_eq!(mul_shift_i128(y, m, s, true), 0, "{y} {m} {s}");
+                    assert_eq!(mul_shift(y, m, s, true), 0, "{y} {m} {s}");
+                    assert_eq!(mul_shift_halves(y, m, s, false), floor, "{y} {m} {s}");
                 }
             }
         }

@@ -79,19 +79,23 @@ impl EdgeFunction {
         Self { a: a as i64, b: b as i64, c, bias: if top_left { 0 } else { -1 } }
     }
 
-    /// `E(x, y)` at a sub-pixel position, without the bias.
+    /// `E(x, y)` at a sub-pixel position, without the bias: exact for an
+    /// edge of [`new`](Self::new) (`|A|, |B| < 2^32`, `|C| < 2^62`) at
+    /// `|x|, |y| < 2^29`, which holds every sub-pixel position of a frame;
+    /// beyond, the value wraps around `i64` (no panic).
     #[inline]
     #[must_use]
     pub fn eval(&self, x: i64, y: i64) -> i64 {
-        self.a * x + self.b * y + self.c
+        self.a.wrapping_mul(x).wrapping_add(self.b.wrapping_mul(y)).wrapping_add(self.c)
     }
 
     /// Whether the sub-pixel position `(x, y)` is covered by this edge's
-    /// half-plane under the top-left rule: `E + bias >= 0`.
+    /// half-plane under the top-left rule: `E + bias >= 0` (for `E` as
+    /// [`eval`](Self::eval) has it).
     #[inline]
     #[must_use]
     pub fn covers(&self, x: i64, y: i64) -> bool {
-        self.eval(x, y) + self.bias >= 0
+        self.eval(x, y).wrapping_add(self.bias) >= 0
     }
 
     /// Whether this is a top or left edge.

@@ -46,10 +46,15 @@ impl<'a, T: Copy> Surface<'a, T> {
     }
 
     /// A surface whose rows are `stride` elements apart (`stride >= width`);
-    /// the slice needs at least `stride * (height - 1) + width` elements.
+    /// the slice needs at least `stride * (height - 1) + width` elements
+    /// ([`Error::BufferSize`] otherwise, with `expected` `usize::MAX` when
+    /// that count overflows `usize`).
     pub fn with_stride(data: &'a mut [T], width: u32, height: u32, stride: usize) -> Result<Self, Error> {
         check_dims(width, height, stride)?;
-        let expected = stride * (height as usize - 1) + width as usize;
+        // `height >= 1` (checked); a stride whose rows overflow `usize`
+        // needs more elements than any slice holds.
+        let expected =
+            stride.checked_mul(height as usize - 1).and_then(|n| n.checked_add(width as usize)).unwrap_or(usize::MAX);
         if data.len() < expected {
             return Err(Error::BufferSize { expected, actual: data.len() });
         }
