@@ -154,8 +154,9 @@ impl Reciprocal {
         super::wide_mul::mul_shift(y, self.mantissa(), self.shift_less(extra), true)
     }
 
-    /// `shift - extra`, for any `extra` (at least `-2^31 + 96`: there
-    /// every product saturates all the same).
+    /// `shift - extra` as `mul_shift`'s `i32` shift, clamped at `i32::MIN`
+    /// (reached only for `extra` above 2^31, where every nonzero product
+    /// saturates either way).
     #[inline(always)]
     fn shift_less(self, extra: u32) -> i32 {
         (self.shift as i64 - extra as i64).max(i32::MIN as i64) as i32

@@ -726,15 +726,14 @@ mod tests {
     /// product down, and no overflow of the rounding bias (s >= 128).
     #[test]
     fn shifts_past_the_product() {
-        for s in [95, 96, 126, 127, 128, 129, 200, i32::MAX] {
+        // |y m| < 2^96: from s = 97 on the quotient is below 1/2.
+        for s in [97, 126, 127, 128, 129, 200, i32::MAX] {
             for (y, m) in [(1i64, 1u64), (-1, 1), (i64::MAX, 1 << 32), (i64::MIN, 1 << 32), (0, 3)] {
-                let floor = if y < 0 && s > 96 { -1 } else { mul_shift_i128(y, m, s.min(96), false).min(0) };
-                if s > 96 {
-                    assert_eq!(mul_shift_i128(y, m, s, false), floor, "{y} {m} {s}");
-                    assert_eq!(mul_shift_i128(y, m, s, true), 0, "{y} {m} {s}");
-                    assert_eq!(mul_shift(y, m, s, true), 0, "{y} {m} {s}");
-                    assert_eq!(mul_shift_halves(y, m, s, false), floor, "{y} {m} {s}");
-                }
+                let floor = if y < 0 { -1 } else { 0 };
+                assert_eq!(mul_shift_i128(y, m, s, false), floor, "{y} {m} {s}");
+                assert_eq!(mul_shift_halves(y, m, s, false), floor, "{y} {m} {s}");
+                assert_eq!(mul_shift_i128(y, m, s, true), 0, "{y} {m} {s}");
+                assert_eq!(mul_shift(y, m, s, true), 0, "{y} {m} {s}");
             }
         }
     }

@@ -79,10 +79,11 @@ impl EdgeFunction {
         Self { a: a as i64, b: b as i64, c, bias: if top_left { 0 } else { -1 } }
     }
 
-    /// `E(x, y)` at a sub-pixel position, without the bias: exact for an
-    /// edge of [`new`](Self::new) (`|A|, |B| < 2^32`, `|C| < 2^62`) at
-    /// `|x|, |y| < 2^29`, which holds every sub-pixel position of a frame;
-    /// beyond, the value wraps around `i64` (no panic).
+    /// `E(x, y)` at a sub-pixel position, without the bias: exact while the
+    /// true value fits an `i64`, e.g. for an edge between points within
+    /// `+-2^29` (every sub-pixel position of a frame) at such a point, where
+    /// `|A x|, |B y|, |C| < 2^59`; beyond, the value wraps around `i64` (no
+    /// panic).
     #[inline]
     #[must_use]
     pub fn eval(&self, x: i64, y: i64) -> i64 {
