@@ -138,11 +138,7 @@ impl ClipVolume {
         // planes, answered in line where `INSIDE_IN_LINE`; every other one
         // out of line.
         let (x, y, z, w) = (p.x.to_bits(), p.y.to_bits(), p.z.to_bits(), p.w.to_bits());
-        if INSIDE_IN_LINE
-            && self.user.is_empty()
-            && (w >> 61).wrapping_add(1) as u64 <= 1
-            && builtin_inside_fast(self.space, x, y, z, w)
-        {
+        if INSIDE_IN_LINE && self.user.is_empty() && compares_in_i64(w) && builtin_inside_fast(self.space, x, y, z, w) {
             return Outcode::INSIDE;
         }
         self.outcode_general(p)
@@ -152,10 +148,8 @@ impl ClipVolume {
     #[inline(never)]
     fn outcode_general(&self, p: DVec4) -> Outcode {
         let (x, y, z, w) = (p.x.to_bits(), p.y.to_bits(), p.z.to_bits(), p.w.to_bits());
-        // With |w| <= 2^61, `G w` and `-w` fit an i64 (G <= 4); otherwise
-        // the same comparisons in i128.
-        const { assert!(GUARD_BAND > 0 && GUARD_BAND <= 4) };
-        let mut code = if (w >> 61).wrapping_add(1) as u64 <= 1 {
+        // Otherwise the same comparisons in i128.
+        let mut code = if compares_in_i64(w) {
             // Most vertices are inside every plane: one range check per
             // axis, and the bits only for the others (measured: 79 -> 70
             // instructions a vertex on the M4, most of the rest saving
@@ -188,7 +182,15 @@ impl ClipVolume {
 ///   its vertex loop out of registers, so it keeps the call.
 const INSIDE_IN_LINE: bool = !cfg!(fixel_no_long_multiply);
 
-/// [`builtin_inside`] for `|w| < 2^61`, trying [`builtin_inside_high_words`]
+/// Whether the built-in planes' comparisons fit an `i64` for this `w`:
+/// with `-2^61 <= w < 2^61`, `G w` and `-w` do (`G <= 4`).
+#[inline(always)]
+fn compares_in_i64(w: i64) -> bool {
+    const { assert!(GUARD_BAND > 0 && GUARD_BAND <= 4) };
+    (w >> 61).wrapping_add(1) as u64 <= 1
+}
+
+/// [`builtin_inside`] where [`compares_in_i64`], trying [`builtin_inside_high_words`]
 /// first where [`HIGH_WORDS_FIRST`].
 #[inline(always)]
 fn builtin_inside_fast(space: ClipSpace, x: i64, y: i64, z: i64, w: i64) -> bool {

@@ -586,6 +586,8 @@ where
         let (a, len) = ((span.x0 - ox) as usize, (span.x1 - span.x0) as usize);
         let Some(crow) = color.run_mut(span.y, a, len) else { return };
         let l = bary.offset(span.x0, span.y);
+        // `N == 0` again here: read from the closure's environment, the
+        // constant `None` was not folded on the M4 (+1 instruction a span).
         let mut z = match z_constant {
             Some(z) if N == 0 => z,
             _ => Z::start(&depth_plane, l),
