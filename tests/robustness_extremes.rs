@@ -66,7 +66,8 @@ fn effects_at_the_ends_of_their_ranges() {
     assert_eq!(trail_alpha(1, 4), fx(0.5));
     assert_eq!(tile_max_len(u32::MAX, u32::MAX), (1usize << 29).saturating_mul(1 << 29));
     let dof = fixel::effects::depth_of_field::DepthOfField::tile_len(1 << 20, 1 << 20);
-    assert_eq!(dof, (1usize << 17).pow(2));
+    // 2^34 entries: saturated on 32-bit targets, like `tile_max_len`.
+    assert_eq!(dof, (1usize << 17).saturating_mul(1 << 17));
 
     use fixel::effects::sprites::{Hexagon, Ring};
     let _ = Ring { radius: Fx::MIN, width: Fx::ONE }.color(Vec3::ZERO);
@@ -196,4 +197,35 @@ fn buffers_topologies_edges_and_quotients_at_the_ends_of_their_types() {
     // Outside its documented domain `div255` answers without a panic.
     let _ = fixel::color::div255(u32::MAX);
     assert_eq!(fixel::color::div255(65535), 257);
+}
+
+/// Sizes whose texel or pixel count, `width * height`, overflows a 32-bit
+/// `usize` (65,536 x 65,537 is 2^32 + 2^16): on the i686 and Cortex-M
+/// targets the count wrapped to 65,536, so a buffer of that length was
+/// accepted for a frame 2^16 times larger (or, in a debug build, the
+/// product panicked). Each is now refused; on 64-bit targets the same
+/// calls were already refused.
+#[test]
+fn sizes_past_a_32_bit_usize() {
+    let (w, h) = (1u32 << 16, (1u32 << 16) + 1);
+    let wrapped = (1usize << 16).wrapping_add((1usize << 16).wrapping_mul(1 << 16));
+    assert!(wrapped == 1 << 16 || usize::BITS > 32);
+    let mut sums = vec![[0u16; 3]; 1 << 16];
+    assert!(matches!(
+        fixel::effects::motion_blur::Accumulator::new(&mut sums, w, h),
+        Err(Error::BufferSize { actual: 65_536, .. })
+    ));
+    let mut texels = vec![Rgba8888::BLACK; 1 << 16];
+    let checker = fixel::texture::procedural::Checker { scale: Fx::ONE, a: Rgba8888::WHITE, b: Rgba8888::BLACK };
+    assert!(matches!(
+        fixel::texture::procedural::bake(&checker, &mut texels, w, h),
+        Err(Error::BufferSize { actual: 65_536, .. })
+    ));
+    let mut pixels = vec![0u16; 1 << 16];
+    assert!(DepthBuffer::new(&mut pixels, w, h).is_err());
+    // The mip chain's texel count (about 4/3 of 2^62 here) saturates
+    // where `usize` is narrower.
+    let levels = fixel::texture::mipmap::levels_len(u32::MAX, u32::MAX);
+    let exact: u128 = (1..32).map(|k| ((u32::MAX >> k) as u128).pow(2)).sum();
+    assert_eq!(levels as u128, exact.min(usize::MAX as u128));
 }

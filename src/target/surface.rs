@@ -37,7 +37,9 @@ impl<'a, T: Copy> Surface<'a, T> {
     /// [`MAX_TARGET_SIZE`], [`Error::BufferSize`] when the slice length is not
     /// `width * height`.
     pub fn new(data: &'a mut [T], width: u32, height: u32) -> Result<Self, Error> {
-        let expected = width as usize * height as usize;
+        // Saturated: on 16- and 32-bit targets the product of two `u32`s
+        // can overflow `usize` (no slice is that long, so it is then wrong).
+        let expected = (width as usize).saturating_mul(height as usize);
         if data.len() != expected {
             check_dims(width, height, width as usize)?;
             return Err(Error::BufferSize { expected, actual: data.len() });

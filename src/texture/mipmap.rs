@@ -47,14 +47,16 @@ pub const fn level_size(width: u32, height: u32, k: u32) -> (u32, u32) {
 
 /// Texels in levels `1..` of a full chain (what [`build_levels`] writes
 /// and [`MipChain::new`] reads, level after level, each row-major with no
-/// padding). Multiply by the format's `ELEMENTS` for the slice length.
+/// padding), at most `usize::MAX`. Multiply by the format's `ELEMENTS` for
+/// the slice length.
 #[must_use]
 pub const fn levels_len(width: u32, height: u32) -> usize {
-    let mut n = 0;
+    let mut n: usize = 0;
     let mut k = 1;
     while k < level_count(width, height) {
         let (w, h) = level_size(width, height, k);
-        n += w as usize * h as usize;
+        // Saturated: past `usize` on 32-bit targets for huge sizes.
+        n = n.saturating_add((w as usize).saturating_mul(h as usize));
         k += 1;
     }
     n

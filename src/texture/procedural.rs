@@ -121,7 +121,9 @@ pub(crate) fn bake_with<C: FromColor<Rgba8888>>(
     height: u32,
     mut f: impl FnMut(Fx, Fx) -> Rgba8888,
 ) -> Result<(), Error> {
-    let n = width as usize * height as usize;
+    // Saturated where it overflows `usize` (32-bit targets): no slice is
+    // that long.
+    let n = (width as usize).saturating_mul(height as usize);
     if width == 0 || height == 0 {
         return Err(Error::InvalidDimensions);
     }

@@ -39,7 +39,9 @@ impl<'a> Accumulator<'a> {
     /// An empty accumulator of `width x height` over `sums` (exactly
     /// `width * height` entries, else [`Error::BufferSize`]).
     pub fn new(sums: &'a mut [[u16; 3]], width: u32, height: u32) -> Result<Self, Error> {
-        let n = width as usize * height as usize;
+        // Saturated where it overflows `usize` (32-bit targets): no slice
+        // is that long.
+        let n = (width as usize).saturating_mul(height as usize);
         if width == 0 || height == 0 {
             return Err(Error::InvalidDimensions);
         }
@@ -100,8 +102,8 @@ impl<'a> Accumulator<'a> {
     fn check(&self, w: u32, h: u32) -> Result<(), Error> {
         if (w, h) != (self.width, self.height) {
             return Err(Error::BufferSize {
-                expected: self.width as usize * self.height as usize,
-                actual: w as usize * h as usize,
+                expected: (self.width as usize).saturating_mul(self.height as usize),
+                actual: (w as usize).saturating_mul(h as usize),
             });
         }
         Ok(())
