@@ -21,6 +21,7 @@ pub use polygon_offset::PolygonOffset;
 pub use rect::PixelRect;
 pub use sample_buffers::{SampleBuffers, MAX_SAMPLES};
 pub use stencil::{StencilBuffer, StencilFace, StencilFunc, StencilOp, StencilTest};
+pub(crate) use surface::element_count;
 pub use surface::{ColorBuffer, DepthBuffer, Surface};
 #[cfg(feature = "embedded-graphics")]
 mod draw_target;

@@ -30,6 +30,15 @@ pub type ColorBuffer<'a, C> = Surface<'a, C>;
 /// [`DepthFormat`](super::DepthFormat)).
 pub type DepthBuffer<'a, D> = Surface<'a, D>;
 
+/// `width * height` elements, saturated at `usize::MAX` where the product
+/// overflows `usize` (16- and 32-bit targets): no slice is that long, so a
+/// buffer length compared with it is refused.
+#[inline]
+#[must_use]
+pub(crate) const fn element_count(width: u32, height: u32) -> usize {
+    (width as usize).saturating_mul(height as usize)
+}
+
 impl<'a, T: Copy> Surface<'a, T> {
     /// A surface of exactly `width * height` elements.
     ///
@@ -37,9 +46,7 @@ impl<'a, T: Copy> Surface<'a, T> {
     /// [`MAX_TARGET_SIZE`], [`Error::BufferSize`] when the slice length is not
     /// `width * height`.
     pub fn new(data: &'a mut [T], width: u32, height: u32) -> Result<Self, Error> {
-        // Saturated: on 16- and 32-bit targets the product of two `u32`s
-        // can overflow `usize` (no slice is that long, so it is then wrong).
-        let expected = (width as usize).saturating_mul(height as usize);
+        let expected = element_count(width, height);
         if data.len() != expected {
             check_dims(width, height, width as usize)?;
             return Err(Error::BufferSize { expected, actual: data.len() });

@@ -15,6 +15,7 @@
 use super::format::{EncodeTexel, TexelFormat};
 use super::view::Texture;
 use crate::color::Rgba8888;
+use crate::target::element_count;
 use crate::Error;
 
 /// The most levels a chain can have: a 4096-texel side has 13.
@@ -55,8 +56,7 @@ pub const fn levels_len(width: u32, height: u32) -> usize {
     let mut k = 1;
     while k < level_count(width, height) {
         let (w, h) = level_size(width, height, k);
-        // Saturated: past `usize` on 32-bit targets for huge sizes.
-        n = n.saturating_add((w as usize).saturating_mul(h as usize));
+        n = n.saturating_add(element_count(w, h));
         k += 1;
     }
     n

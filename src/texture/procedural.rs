@@ -11,6 +11,7 @@
 use super::noise::fractal;
 use crate::color::{FromColor, Rgba8888};
 use crate::math::{Fx, Vec3};
+use crate::target::element_count;
 use crate::Error;
 
 /// A texture defined by a function of a point.
@@ -121,9 +122,7 @@ pub(crate) fn bake_with<C: FromColor<Rgba8888>>(
     height: u32,
     mut f: impl FnMut(Fx, Fx) -> Rgba8888,
 ) -> Result<(), Error> {
-    // Saturated where it overflows `usize` (32-bit targets): no slice is
-    // that long.
-    let n = (width as usize).saturating_mul(height as usize);
+    let n = element_count(width, height);
     if width == 0 || height == 0 {
         return Err(Error::InvalidDimensions);
     }

@@ -3,7 +3,7 @@
 
 use crate::color::{FromColor, Rgba8888};
 use crate::math::Fx;
-use crate::target::ColorBuffer;
+use crate::target::{element_count, ColorBuffer};
 use crate::Error;
 
 /// The alpha of copy `k` of `n` (0 the oldest, `n - 1` the present) when
@@ -39,9 +39,7 @@ impl<'a> Accumulator<'a> {
     /// An empty accumulator of `width x height` over `sums` (exactly
     /// `width * height` entries, else [`Error::BufferSize`]).
     pub fn new(sums: &'a mut [[u16; 3]], width: u32, height: u32) -> Result<Self, Error> {
-        // Saturated where it overflows `usize` (32-bit targets): no slice
-        // is that long.
-        let n = (width as usize).saturating_mul(height as usize);
+        let n = element_count(width, height);
         if width == 0 || height == 0 {
             return Err(Error::InvalidDimensions);
         }
@@ -102,8 +100,8 @@ impl<'a> Accumulator<'a> {
     fn check(&self, w: u32, h: u32) -> Result<(), Error> {
         if (w, h) != (self.width, self.height) {
             return Err(Error::BufferSize {
-                expected: (self.width as usize).saturating_mul(self.height as usize),
-                actual: (w as usize).saturating_mul(h as usize),
+                expected: element_count(self.width, self.height),
+                actual: element_count(w, h),
             });
         }
         Ok(())
