@@ -341,6 +341,16 @@ pub(crate) trait Varyings<const N: usize>: Sized {
         let _ = (acc, len, b, count);
         false
     }
+    /// Bounds on the raw value of each varying at every pixel of every
+    /// span of `t`, from which [`span_within`](Self::span_within) and
+    /// [`floor_accumulators`](Self::floor_accumulators) need not test the
+    /// spans (once per triangle); `None` (the default) where the mode
+    /// cannot bound them.
+    #[inline(always)]
+    fn raw_range(&self, t: &TriangleSetup<N>) -> Option<RawRange<N>> {
+        let _ = t;
+        None
+    }
     /// The form of [`floor_accumulators`](Self::floor_accumulators) for
     /// varyings 0..3 whose floors are read in `bits` bits (once per
     /// triangle); `None` (the default) where the mode has no such form, or
@@ -353,11 +363,13 @@ pub(crate) trait Varyings<const N: usize>: Sized {
     /// Varyings 0..3 of the span of `len` pixels starting at `acc` as
     /// `u32`s holding each floor in its top `bits_i` bits, stepped by
     /// [`FloorSteps::dx`]; `None` unless every pixel of the span has each
-    /// floor in `[0, 2^bits_i)`, where that form is exact. Called only with
-    /// steps from [`floor_steps`](Self::floor_steps).
+    /// floor in `[0, 2^bits_i)`, where that form is exact; with `proven`
+    /// (the triangle's [`raw_range`](Self::raw_range) shows it,
+    /// [`RawRange::floors_fit`]) that is known, and not tested. Called only
+    /// with steps from [`floor_steps`](Self::floor_steps).
     #[inline(always)]
-    fn floor_accumulators(&self, acc: &Self::Acc, len: u32, steps: &FloorSteps) -> Option<[u32; 3]> {
-        let _ = (acc, len, steps);
+    fn floor_accumulators(&self, acc: &Self::Acc, len: u32, steps: &FloorSteps, proven: bool) -> Option<[u32; 3]> {
+        let _ = (acc, len, steps, proven);
         None
     }
     /// `(d/dx, d/dy)` of varying `i` at barycentrics `l`, per pixel.
@@ -392,6 +404,46 @@ pub(crate) struct FloorSteps {
 /// varyings ([`Varyings::acc_bounds`]).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct AccBounds<const N: usize>([Option<(i32, i32)>; N]);
+
+/// Inclusive bounds `[lo, hi]` on the raw (16.16) value of each varying of
+/// a triangle over all its pixels ([`Varyings::raw_range`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RawRange<const N: usize>([(i64, i64); N]);
+
+impl<const N: usize> RawRange<N> {
+    /// Whether the first `count` varyings (all from `N` on) stay within
+    /// `bounds` (raw, inclusive; `None`: any), as
+    /// [`Varyings::span_within`] asks of each span.
+    #[inline(always)]
+    pub fn within(&self, bounds: &[Option<(i32, i32)>; N], count: usize) -> bool {
+        let inside = |(&(lo, hi), b): (&(i64, i64), &Option<(i32, i32)>)| match *b {
+            Some((b_lo, b_hi)) => b_lo as i64 <= lo && hi <= b_hi as i64,
+            None => true,
+        };
+        // As in `span_within`: `take` only below `N` (it kept the loop).
+        let mut all = self.0.iter().zip(bounds);
+        if count < N {
+            all.take(count).all(inside)
+        } else {
+            all.all(inside)
+        }
+    }
+
+    /// Whether varyings 0..3 have their floors in `[0, 2^bits_i)`, as
+    /// [`Varyings::floor_accumulators`] asks of each span.
+    #[inline(always)]
+    pub fn floors_fit(&self, bits: [u32; 3]) -> bool {
+        N >= 3 && self.0.iter().zip(bits).all(|(&(lo, hi), b)| lo >= 0 && hi < 1i64 << (16 + b.min(40)))
+    }
+}
+
+/// How far (in accumulator units) a [`LinearVaryings`] accumulator of a
+/// triangle with
+/// [`has_small_barycentric_error`](TriangleSetup::has_small_barycentric_error)
+/// may lie from its vertex values' range: `2 + (w + 1) / 2 + 4 e` for a box
+/// width `w <= 2^11` and barycentric error `e <=`
+/// [`Barycentrics::SMALL_ERROR`] (see [`LinearVaryings::raw_range`]).
+const ACC_MARGIN: i64 = 2 + ((1 << 11) + 1) / 2 + 4 * Barycentrics::SMALL_ERROR as i64;
 
 /// Screen-linear varyings with narrow block-floating accumulators sharing
 /// one exponent per triangle.
@@ -680,21 +732,57 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
     /// with both ends within the limit, every pixel is. With `len <= 2^16`
     /// and `|dx| < 2^31` the `i64` product is exact.
     #[inline(always)]
-    fn floor_accumulators(&self, acc: &[LinearAcc; N], len: u32, steps: &FloorSteps) -> Option<[u32; 3]> {
-        if len > 1 << 16 || N < 3 {
+    fn floor_accumulators(&self, acc: &[LinearAcc; N], len: u32, steps: &FloorSteps, proven: bool) -> Option<[u32; 3]> {
+        if N < 3 || (!proven && len > 1 << 16) {
             return None;
         }
         let last = len.saturating_sub(1) as i64;
         let mut out = [0; 3];
         for (i, o) in out.iter_mut().enumerate() {
             let a = self.narrow(*acc.get(i)?);
-            let end = a as i64 + last * self.dx[i] as i64;
-            if a as u32 > steps.limit[i] || end as u64 > steps.limit[i] as u64 {
-                return None;
+            if !proven {
+                let end = a as i64 + last * self.dx[i] as i64;
+                if a as u32 > steps.limit[i] || end as u64 > steps.limit[i] as u64 {
+                    return None;
+                }
             }
             *o = (a as u32) << steps.shift[i];
         }
         Some(out)
+    }
+
+    /// The start of a span is `a_0 = floor((P + bias) / 2^down)` for the
+    /// plane's value `P` (units of 2^-30 raw) at its first pixel, and pixel
+    /// `k` holds `a_0 + k dx` with `|dx - p.dx / 2^down| <= 1/2`, so within
+    /// `(T_k - 1 - k / 2, T_k + k / 2]` of `T_k = (P_k + bias) / 2^down`,
+    /// where `P_k` is the plane at that pixel and `k` is below the box's
+    /// width. `P_k` is a convex combination of the vertex values `v` (`|v|
+    /// < 2^b`), off by at most `e (|v_1 - v_0| + |v_2 - v_0|) < e 2^(b +
+    /// 2)` for barycentrics within `e` of their exact values, below `4 e`
+    /// in accumulator units (`down >= b`); a vertex value itself is the
+    /// accumulator `v 2^out + floor(bias / 2^down)`, with that rounding
+    /// below `2^out`. For a triangle with
+    /// [`has_small_barycentric_error`](TriangleSetup::has_small_barycentric_error)
+    /// every accumulator therefore lies within [`ACC_MARGIN`] of the
+    /// vertex values' range (`|v 2^out| < 2^30`, so inside `i32`: none
+    /// wraps on the way), and each value read, `a >> out`, within
+    /// `(ACC_MARGIN >> out) + 1` of theirs.
+    #[inline(always)]
+    fn raw_range(&self, t: &TriangleSetup<N>) -> Option<RawRange<N>> {
+        if self.saturate || !t.has_small_barycentric_error() {
+            return None;
+        }
+        let margin = (ACC_MARGIN >> self.out) + 1;
+        let mut range = [(0, 0); N];
+        for ((r, p), &dx) in range.iter_mut().zip(&self.planes).zip(&self.dx) {
+            // `dx` rounds `p.dx` unless either saturated.
+            if !p.dx_is_exact() || dx == i32::MAX || dx == i32::MIN {
+                return None;
+            }
+            let (lo, hi) = p.vertex_range();
+            *r = (lo - margin, hi + margin);
+        }
+        Some(RawRange(range))
     }
 
     fn derivatives(&self, _: (i64, i64), i: usize) -> (Fx, Fx) {
@@ -1524,6 +1612,84 @@ mod tests {
             }
         }
         assert!(inside > 1000 && outside > 1000, "{inside} {outside}");
+    }
+
+    /// [`LinearVaryings::raw_range`] holds at every pixel of every span (the
+    /// values the span loops read, stepped as they step them, with no `i32`
+    /// wrap on the way), and where it shows a span test passes, that test
+    /// passes on every span: the clamp-free bounds
+    /// ([`Varyings::span_within`]) and the floor form
+    /// ([`Varyings::floor_accumulators`], equal with and without `proven`).
+    /// Colours in their channels' range, wider and negative values, far
+    /// vertices and slivers.
+    #[test]
+    fn raw_range_holds_at_every_pixel_and_proves_the_span_tests() {
+        let clip = PixelRect::new(0, 0, 96, 80).unwrap();
+        let mut rnd = xorshift(0x4A_77E5);
+        let bits = [5, 6, 5];
+        let bounds = [Some((0, (32 << 16) - 1)), Some((0, (64 << 16) - 1)), Some((0, (32 << 16) - 1))];
+        let (mut proven, mut unproven, mut spans) = (0, 0, 0);
+        for case in 0..5000 {
+            let sliver = (case % 5 == 0).then_some(1);
+            let mut p = crate::test_rng::triangle(&mut rnd, (96, 80), &[2, 12, 60, 500, 5000], sliver);
+            if case % 3 == 0 {
+                // Vertices on pixel centres, where a pixel takes a vertex's
+                // value and the range has no slack inside the triangle.
+                p.iter_mut().for_each(|q| *q = (q.0 & !255 | 128, q.1 & !255 | 128));
+            }
+            // Prepared colours ([0.5, max + 0.5] in channel units), or values
+            // reaching past the channels, or of any sign and size.
+            let kind = rnd(3);
+            let v: [WindowVertex<3>; 3] = core::array::from_fn(|k| {
+                let mut ch = |max: u32| {
+                    let raw = match kind {
+                        0 => rnd(max << 16) + (1 << 15),
+                        1 => rnd((max + 2) << 16),
+                        _ => rnd(1 << 30) << rnd(2) >> rnd(12),
+                    };
+                    Fx::from_bits(if kind == 2 && rnd(2) == 0 { -(raw as i32) } else { raw as i32 })
+                };
+                WindowVertex::new(p[k].0, p[k].1, Depth(0), [ch(31), ch(63), ch(31)])
+            });
+            let Some(t) = TriangleSetup::new(v, [Fx::ZERO; 3], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let lv = LinearVaryings::new(&t);
+            let Some(range) = lv.raw_range(&t) else {
+                unproven += 1;
+                continue;
+            };
+            proven += 1;
+            let within = range.within(&bounds, 3);
+            let floors_fit = range.floors_fit(bits);
+            let acc_bounds = lv.acc_bounds(&bounds);
+            let steps = lv.floor_steps(bits);
+            for span in Spans::new(&t) {
+                let len = (span.x1 - span.x0) as u32;
+                let start = lv.start(t.barycentrics().offset(span.x0, span.y));
+                let mut acc = start;
+                for k in 0..len as i64 {
+                    for i in 0..3 {
+                        let (lo, hi) = range.0[i];
+                        let value = lv.value(&acc)[i].to_bits() as i64;
+                        assert!((lo..=hi).contains(&value), "{p:?} {span:?} {k} {i}: {value} {:?}", range.0[i]);
+                        let exact = lv.narrow(start[i]) as i64 + k * lv.dx[i] as i64;
+                        assert_eq!(lv.narrow(acc[i]) as i64, exact, "{p:?} {span:?} {k} {i}");
+                    }
+                    lv.step(&mut acc);
+                }
+                if within {
+                    assert!(lv.span_within(&start, len, &acc_bounds, 3), "{p:?} {span:?}");
+                }
+                if let (true, Some(steps)) = (floors_fit, &steps) {
+                    let checked = lv.floor_accumulators(&start, len, steps, false);
+                    assert!(checked.is_some(), "{p:?} {span:?}");
+                    assert_eq!(checked, lv.floor_accumulators(&start, len, steps, true), "{p:?} {span:?}");
+                }
+                spans += usize::from(within && floors_fit);
+            }
+        }
+        assert!(proven > 2000 && unproven > 50 && spans > 10_000, "{proven} {unproven} {spans}");
     }
 
     /// The quotient rule evaluated exactly (`i128` long division), the

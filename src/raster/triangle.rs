@@ -344,6 +344,25 @@ const FLOOR_SPAN_MIN: usize = if cfg!(target_pointer_width = "64") { 8 } else { 
 /// write the same pixels (`floor_span_orders_agree`).
 const FLOOR_RIGHT_TO_LEFT: bool = cfg!(not(target_pointer_width = "64"));
 
+/// Whether the triangle's [`Varyings::raw_range`] shows, for every span,
+/// the clamp-free bounds `bounds` on the first `count` varyings
+/// ([`Varyings::span_within`]) and the floor form in `floor_bits`
+/// ([`Varyings::floor_accumulators`]). Out of line: one copy per mode,
+/// where inlined into every span loop it took the Cortex-M0's image 4 KB.
+#[inline(never)]
+fn proven_span_tests<const N: usize, V: Varyings<N>>(
+    varyings: &V,
+    t: &TriangleSetup<N>,
+    bounds: Option<&[Option<(i32, i32)>; N]>,
+    count: usize,
+    floor_bits: Option<[u32; 3]>,
+) -> (bool, bool) {
+    match varyings.raw_range(t) {
+        Some(r) => (bounds.is_some_and(|b| r.within(b, count)), floor_bits.is_some_and(|bits| r.floors_fit(bits))),
+        None => (false, false),
+    }
+}
+
 /// One more pixel that [`floor_span`] did not write, out of line. The
 /// count kept in a register cost the M4's loop a spill on every pixel
 /// written (the usual case), and a call in the loop also keeps LLVM from
@@ -577,6 +596,17 @@ where
     } else {
         None
     };
+    // Both span tests at once for the whole triangle where the range of
+    // its varyings shows them (every triangle of colours within their
+    // channels' range but slivers and the huge): then no span tests its
+    // ends.
+    let raw_bounds = if bounds.is_some() { shader.clamp_free_bounds() } else { None };
+    let floor_bits = FS::FLOOR_BITS.filter(|_| floor_steps.is_some());
+    let (all_within, floors_fit) = if raw_bounds.is_some() || floor_bits.is_some() {
+        proven_span_tests(varyings, t, raw_bounds.as_ref(), FS::CLAMP_FREE_VARYINGS, floor_bits)
+    } else {
+        (false, false)
+    };
     let mut written = 0u32;
     // Without varyings (flat colour) a span costs little beyond its walk:
     // the walk's step inline (measured: M4 many-small -2.9 % without its
@@ -598,7 +628,7 @@ where
             Some(drow) => {
                 let floors = match &floor_steps {
                     Some(f) if FLOOR && crow.len() >= FLOOR_SPAN_MIN => {
-                        varyings.floor_accumulators(&acc, crow.len() as u32, f).map(|a| (a, f.dx))
+                        varyings.floor_accumulators(&acc, crow.len() as u32, f, floors_fit).map(|a| (a, f.dx))
                     }
                     _ => None,
                 };
@@ -614,7 +644,9 @@ where
                             count
                         }
                     }
-                    (None, Some(b)) if varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) => {
+                    (None, Some(b))
+                        if all_within || varyings.span_within(&acc, crow.len() as u32, b, FS::CLAMP_FREE_VARYINGS) =>
+                    {
                         depth_span::<_, _, _, _, _, T, B, Z, ShadeInBounds>(&cx, crow, drow, z, dz, acc, ds)
                     }
                     _ => depth_span::<_, _, _, _, _, T, B, Z, Shade>(&cx, crow, drow, z, dz, acc, ds),

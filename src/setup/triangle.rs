@@ -75,6 +75,34 @@ impl Barycentrics {
         64 - m.leading_zeros()
     }
 
+    /// A bound on `|lambda_k - lambda_k*|` (units of 2^-30) at the centre of
+    /// every pixel `(i, j)` with offsets `di = i - o_x >= 0`, `dj = j - o_y
+    /// >= 0` and `di + dj < reach` from the origin `o`, for steps of bit
+    /// length at most `step_bits`; `lambda_k* = 2^30 E_k / area2` is the
+    /// exact value. `u64::MAX` where no useful bound exists.
+    ///
+    /// Each [`Reciprocal::mul_floor`] has a relative error below 2^-30 plus
+    /// the floor's 1, so a step `s` (`|s| < S = 2^step_bits`) is off by
+    /// `e_s < 1 + 2^-30 |s*| <= 3 + S / 2^29`. The origin's value is off by
+    /// less than `1 + 2^-30 |lambda*(o)|`, and `|lambda*(o)| <= 2^30 + reach
+    /// (S + e_s)` for a pixel inside the triangle (where `0 <= lambda* <=
+    /// 2^30`) within `reach`; each of the `di + dj` steps adds `e_s`. Hence
+    /// the error is below `3 + reach (e_s + 2 + (S + e_s) / 2^30)`.
+    pub(crate) const fn error_bound(reach: u64, step_bits: u32) -> u64 {
+        if step_bits > 40 {
+            return u64::MAX;
+        }
+        let s = 1u64 << step_bits;
+        let e_s = 3 + (s >> 29);
+        let per_pixel = e_s + 2 + ((s + e_s) >> 30) + 1;
+        reach.saturating_mul(per_pixel).saturating_add(3)
+    }
+
+    /// [`error_bound`](Self::error_bound) for the triangles that
+    /// [`TriangleSetup::has_small_barycentric_error`]: a box reaching fewer
+    /// than 2^11 pixels from the origin, steps below 2^33.
+    pub(crate) const SMALL_ERROR: u64 = Self::error_bound(1 << 11, 33);
+
     /// The barycentrics of a triangle with edge functions `edges` (edge `k`
     /// opposite vertex `k`) and positive doubled area `area2`, from origin
     /// pixel `(i0, j0)`; `None` only for a zero area.
@@ -195,6 +223,21 @@ impl LinearPlane {
     #[inline(always)]
     pub fn is_constant(&self) -> bool {
         self.wrapping_step == (0, 0)
+    }
+
+    /// The smallest and largest of the three vertex values (raw integers).
+    #[inline(always)]
+    pub fn vertex_range(&self) -> (i64, i64) {
+        let a0 = self.base >> BARY_BITS;
+        let (a1, a2) = (a0.wrapping_add(self.d1), a0.wrapping_add(self.d2));
+        (a0.min(a1).min(a2), a0.max(a1).max(a2))
+    }
+
+    /// Whether [`dx`](Self::dx) is the exact step of
+    /// [`at_offset`](Self::at_offset) (it saturates only for slivers).
+    #[inline(always)]
+    pub fn dx_is_exact(&self) -> bool {
+        self.dx == self.wrapping_step.0
     }
 
     /// The accumulator at a pixel: equal to [`at`](Self::at) of that pixel's
@@ -637,6 +680,21 @@ impl<const N: usize> TriangleSetup<N> {
         &self.bary
     }
 
+    /// Whether the plane barycentrics lie within
+    /// [`Barycentrics::SMALL_ERROR`] (units of 2^-30) of their exact values
+    /// at every pixel centre of the box inside the triangle: the box reaches
+    /// fewer than 2^11 pixels from the unclipped box's first pixel (the
+    /// origin), and the steps are below 2^33 (every triangle but slivers).
+    /// Two compares, where the bound itself took a product.
+    #[inline(always)]
+    pub(crate) fn has_small_barycentric_error(&self) -> bool {
+        // Offsets from the origin to the clipped box's last pixel: both
+        // non-negative, their sum below `reach`.
+        let (ox, oy) = self.bary.origin;
+        let reach = (self.bbox.x1() as i64 - ox as i64) + (self.bbox.y1() as i64 - oy as i64);
+        !self.has_constant_depth() && reach <= 1 << 11 && self.step_bits <= 33
+    }
+
     /// Whether the triangle has no varyings and one depth at its three
     /// vertices (after the clamp to the depth margins). Its only plane, the
     /// depth, is then constant, so setup leaves the barycentrics out: the
@@ -802,6 +860,57 @@ mod tests {
             checked += 1;
         }
         assert!(checked > 2000, "{checked}");
+    }
+
+    /// The integer-linear barycentrics at every covered pixel centre lie
+    /// within [`Barycentrics::error_bound`] of the exact `2^30 E_k / area2`
+    /// (compared exactly in `i128`), and within `SMALL_ERROR` for the
+    /// triangles with `has_small_barycentric_error`: triangles of every
+    /// size from slivers to far beyond the clip rectangle (whose origin
+    /// then lies far from the pixels drawn).
+    #[test]
+    fn barycentrics_stay_within_their_error_bound() {
+        let clip = PixelRect::new(0, 0, 96, 64).unwrap();
+        let mut rnd = xorshift(0xBA7_CE27);
+        let (mut small, mut other, mut worst) = (0, 0, 0i128);
+        for case in 0..6000 {
+            // Every fourth a sliver: the third vertex near the first edge.
+            let sliver = (case % 4 == 0).then_some(2);
+            let p = crate::test_rng::triangle(&mut rnd, (96, 64), &[1, 3, 20, 200, 3000, 40_000], sliver);
+            let v: [WindowVertex<1>; 3] =
+                core::array::from_fn(|k| WindowVertex::new(p[k].0, p[k].1, Depth(k as u32), [Fx::ONE]));
+            let Some(t) = TriangleSetup::new(v, [Fx::ONE], CullMode::None, FrontFace::Ccw, &clip) else { continue };
+            let (ox, oy) = t.bary.origin;
+            let reach = (t.bbox.x1() - ox) as u64 + (t.bbox.y1() - oy) as u64;
+            let bound = Barycentrics::error_bound(reach, t.step_bits as u32);
+            let is_small = t.has_small_barycentric_error();
+            if is_small {
+                assert!(bound <= Barycentrics::SMALL_ERROR, "{p:?}: {bound}");
+                small += 1;
+            } else {
+                other += 1;
+            }
+            let b = t.bbox();
+            for j in b.y0()..b.y1() {
+                for i in b.x0()..b.x1() {
+                    if !t.covers(i, j) {
+                        continue;
+                    }
+                    let (x, y) = (((i as i64) << 8) + 128, ((j as i64) << 8) + 128);
+                    let l = t.plane_barycentrics().at(i, j);
+                    for (k, lambda) in [(1, l.0), (2, l.1)] {
+                        // |lambda - 2^30 E / area2| * area2, exactly.
+                        let e = t.edges[k].eval(x, y) as i128;
+                        let off = (lambda as i128 * t.area2 as i128 - (e << 30)).abs();
+                        assert!(off < bound as i128 * t.area2 as i128, "{p:?} ({i}, {j}) {k}: {off} {bound}");
+                        worst = worst.max(off / t.area2 as i128);
+                    }
+                }
+            }
+        }
+        assert!(small > 1000 && other > 100, "{small} {other}");
+        // The bound is not vacuous: errors of a few units occur.
+        assert!(worst >= 2, "{worst}");
     }
 
     #[test]
