@@ -247,17 +247,9 @@ fn clamp_free_spans_equal_the_clamped_shader() {
     let mut rnd = common::xorshift(0x5eed_1234u32);
     // Triangles whose varying 0 runs from well below the band to well
     // above it, so spans lie inside, outside and across it.
-    let tris: Vec<[WindowVertex<2>; 3]> = (0..400)
-        .map(|_| {
-            let (cx, cy) = (rnd(w * 256) as i32, rnd(h * 256) as i32);
-            let r = [4, 16, 40][rnd(3) as usize] * 256;
-            core::array::from_fn(|_| {
-                let v = [Fx::from_bits(rnd(30 << 16) as i32), Fx::from_bits(rnd(1 << 20) as i32 - (1 << 19))];
-                let (x, y) = (cx + rnd(2 * r) as i32 - r as i32, cy + rnd(2 * r) as i32 - r as i32);
-                WindowVertex::new(x, y, Depth(rnd(u32::MAX)), v)
-            })
-        })
-        .collect();
+    let tris = random_triangles(&mut rnd, (w, h), 400, &[4, 16, 40], |rnd| {
+        [Fx::from_bits(rnd(30 << 16) as i32), Fx::from_bits(rnd(1 << 20) as i32 - (1 << 19))]
+    });
     let depths = [
         DepthState::LESS_EQUAL_WRITE,
         DepthState::new(DepthFunc::Less, true),
@@ -299,6 +291,74 @@ fn depth_and_blend_states() -> [RasterState; 4] {
         RasterState::new().with_depth(DepthState::new(DepthFunc::Greater, false)),
         RasterState::new().with_depth(DepthState::LESS_EQUAL_WRITE).with_blend(BlendMode::Additive),
     ]
+}
+
+/// `n` triangles in a `w` x `h` window, each with its vertices within a
+/// radius from `radii` (pixels) of a random point, at random depths, with
+/// varyings from `varyings`.
+fn random_triangles<const N: usize>(
+    rnd: &mut impl FnMut(u32) -> u32,
+    (w, h): (u32, u32),
+    n: usize,
+    radii: &[u32],
+    mut varyings: impl FnMut(&mut dyn FnMut(u32) -> u32) -> [Fx; N],
+) -> Vec<[WindowVertex<N>; 3]> {
+    (0..n)
+        .map(|_| {
+            let (cx, cy) = (rnd(w * 256) as i32, rnd(h * 256) as i32);
+            let r = radii[rnd(radii.len() as u32) as usize] * 256;
+            core::array::from_fn(|_| {
+                let v = varyings(rnd);
+                let (x, y) = (cx + rnd(2 * r) as i32 - r as i32, cy + rnd(2 * r) as i32 - r as i32);
+                WindowVertex::new(x, y, Depth(rnd(u32::MAX)), v)
+            })
+        })
+        .collect()
+}
+
+/// Counts the fragments it shades, and discards those whose varying 1 is
+/// negative.
+struct DiscardingCount<'a> {
+    shaded: &'a std::cell::Cell<u32>,
+}
+
+impl FragmentShader<2> for DiscardingCount<'_> {
+    type Color = u8;
+    fn shade(&self, f: &Fragment<'_, 2>) -> Option<u8> {
+        if f.varyings[1] < Fx::ZERO {
+            return None;
+        }
+        self.shaded.set(self.shaded.get() + 1);
+        Some((f.varyings[0].to_bits() >> 16) as u8)
+    }
+}
+
+/// The count a draw returns is the number of fragments shaded and written,
+/// through depth tests that fail (random depths over overlapping
+/// triangles) and fragments the shader discards, in every depth and blend
+/// state and interpolation mode (the span loops count them in two ways:
+/// on 32-bit targets, the pixels not written).
+#[test]
+fn draws_count_the_fragments_they_write() {
+    let (w, h) = (64u32, 48u32);
+    let mut rnd = common::xorshift(0xC0_4E75);
+    let tris = random_triangles(&mut rnd, (w, h), 300, &[2, 8, 30], |rnd| {
+        [Fx::from_bits(rnd(200 << 16) as i32), Fx::from_bits(rnd(2 << 16) as i32 - (1 << 16))]
+    });
+    for interpolation in [Interpolation::Linear, Interpolation::Flat, Interpolation::Perspective] {
+        for state in depth_and_blend_states() {
+            let state = state.with_interpolation(interpolation);
+            let (mut px, mut z) = (vec![0u8; (w * h) as usize], vec![u16::MAX / 2; (w * h) as usize]);
+            let mut fb =
+                Framebuffer::new(ColorBuffer::new(&mut px, w, h).unwrap(), DepthBuffer::new(&mut z, w, h).unwrap())
+                    .unwrap();
+            let shaded = std::cell::Cell::new(0);
+            let shader = DiscardingCount { shaded: &shaded };
+            let written: u32 = tris.iter().map(|t| raster::draw_triangle(&mut fb, *t, &shader, &state)).sum();
+            assert_eq!(written, shaded.get(), "{interpolation:?} {state:?}");
+            assert!(written > 1000, "{interpolation:?} {state:?}: {written}");
+        }
+    }
 }
 
 /// [`VertexColor`] with only its general form: `shade` and `prepare`, no

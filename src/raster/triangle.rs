@@ -213,6 +213,9 @@ where
     S: Shading,
 {
     let mut written = 0;
+    let skipped = core::cell::Cell::new(0u32);
+    // Known at compile time (see `DEPTH_SPAN_COUNTS_SKIPPED`).
+    let count_skips = DEPTH_SPAN_COUNTS_SKIPPED && N > 0;
     // The span's fragment, its row, facing and derivative source set once:
     // a shader that reads varyings by index keeps the fragment in memory,
     // and the pixel then stores only what changes.
@@ -223,6 +226,7 @@ where
         let (c, d) = (&mut crow[k], &mut drow[k]);
         let zw = z.depth();
         let zs = D::from_depth(zw);
+        let mut shaded = false;
         if T::pass(zs, *d, &state) {
             frag.x = cx.x + k as i32;
             frag.depth = zw;
@@ -232,14 +236,33 @@ where
                 if T::write(&state) {
                     *d = zs;
                 }
-                written += 1;
+                shaded = true;
+                if !count_skips {
+                    written += 1;
+                }
             }
+        }
+        if count_skips && !shaded {
+            count_skipped(&skipped);
         }
         z.step(dz);
         cx.varyings.step(&mut acc);
     }
-    written
+    if count_skips {
+        n as u32 - skipped.get()
+    } else {
+        written
+    }
 }
+
+/// Whether [`depth_span`] of a shader with varyings counts the pixels it
+/// does not write, out of line ([`count_skipped`]), instead of those it
+/// writes in a register: on 32-bit targets, where that register was a step
+/// reloaded every pixel (measured on the M4 in one piece: gouraud-mesh
+/// -0.71 %, textured-nearest -0.85 %, bilinear -0.47 %, fill -0.33 %).
+/// Flat shapes keep the register: their loop has one to spare, and
+/// many-small's depth tests fail often (+2.75 % with the call).
+const DEPTH_SPAN_COUNTS_SKIPPED: bool = cfg!(not(target_pointer_width = "64"));
 
 /// One span of a shader with a floor form ([`FragmentShader::FLOOR_BITS`])
 /// whose floors fit that form on every pixel: varyings 0..3 held as their
