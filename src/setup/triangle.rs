@@ -76,10 +76,11 @@ impl Barycentrics {
     }
 
     /// A bound on `|lambda_k - lambda_k*|` (units of 2^-30) at the centre of
-    /// every pixel `(i, j)` with offsets `di = i - o_x >= 0`, `dj = j - o_y
-    /// >= 0` and `di + dj < reach` from the origin `o`, for steps of bit
-    /// length at most `step_bits`; `lambda_k* = 2^30 E_k / area2` is the
-    /// exact value. `u64::MAX` where no useful bound exists.
+    /// every pixel `(i, j)` inside the triangle whose offsets from the
+    /// origin `o`, `di = i - o_x` and `dj = j - o_y`, are non-negative with
+    /// `di + dj < reach`, for steps of bit length at most `step_bits`;
+    /// `lambda_k* = 2^30 E_k / area2` is the exact value. `u64::MAX` where
+    /// no useful bound exists.
     ///
     /// Each [`Reciprocal::mul_floor`] has a relative error below 2^-30 plus
     /// the floor's 1, so a step `s` (`|s| < S = 2^step_bits`) is off by
@@ -688,8 +689,8 @@ impl<const N: usize> TriangleSetup<N> {
     /// Two compares, where the bound itself took a product.
     #[inline(always)]
     pub(crate) fn has_small_barycentric_error(&self) -> bool {
-        // Offsets from the origin to the clipped box's last pixel: both
-        // non-negative, their sum below `reach`.
+        // Offsets from the origin to one past the clipped box's last pixel:
+        // every pixel's `di + dj` is below their sum.
         let (ox, oy) = self.bary.origin;
         let reach = (self.bbox.x1() as i64 - ox as i64) + (self.bbox.y1() as i64 - oy as i64);
         !self.has_constant_depth() && reach <= 1 << 11 && self.step_bits <= 33
