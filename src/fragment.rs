@@ -137,9 +137,11 @@ pub trait FragmentShader<const N: usize> {
     /// any value) inside which [`shade_in_bounds`](Self::shade_in_bounds)
     /// gives exactly [`shade`](Self::shade)'s result: for a shader that
     /// clamps what it reads, the range where the clamps cannot act. The
-    /// rasterizer checks them per span of screen-linear varyings, whose
-    /// values change monotonically along the span, so the span's two ends
-    /// bound every pixel of it. `None` (the default): no such form.
+    /// rasterizer checks them for screen-linear varyings: once per triangle
+    /// where the vertex values, with a proven margin for rounding, lie
+    /// within them, else per span, whose values change monotonically, so
+    /// its two ends bound every pixel of it. `None` (the default): no such
+    /// form.
     #[inline(always)]
     fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; N]> {
         None

@@ -317,9 +317,11 @@ fn random_triangles<const N: usize>(
 }
 
 /// Counts the fragments it shades, and discards those whose varying 1 is
-/// negative.
+/// negative; its clamp-free form (varying 0 within a byte's range) counts
+/// its own calls too.
 struct DiscardingCount<'a> {
     shaded: &'a std::cell::Cell<u32>,
+    in_bounds: &'a std::cell::Cell<u32>,
 }
 
 impl FragmentShader<2> for DiscardingCount<'_> {
@@ -329,7 +331,15 @@ impl FragmentShader<2> for DiscardingCount<'_> {
             return None;
         }
         self.shaded.set(self.shaded.get() + 1);
-        Some((f.varyings[0].to_bits() >> 16) as u8)
+        Some((f.varyings[0].to_bits() >> 16).clamp(0, 255) as u8)
+    }
+    const CLAMP_FREE_VARYINGS: usize = 1;
+    fn clamp_free_bounds(&self) -> Option<[Option<(i32, i32)>; 2]> {
+        Some([Some((0, (256 << 16) - 1)), None])
+    }
+    fn shade_in_bounds(&self, f: &Fragment<'_, 2>) -> Option<u8> {
+        self.in_bounds.set(self.in_bounds.get() + 1);
+        self.shade(f)
     }
 }
 
@@ -352,11 +362,17 @@ fn draws_count_the_fragments_they_write() {
             let mut fb =
                 Framebuffer::new(ColorBuffer::new(&mut px, w, h).unwrap(), DepthBuffer::new(&mut z, w, h).unwrap())
                     .unwrap();
-            let shaded = std::cell::Cell::new(0);
-            let shader = DiscardingCount { shaded: &shaded };
+            let (shaded, in_bounds) = (std::cell::Cell::new(0), std::cell::Cell::new(0));
+            let shader = DiscardingCount { shaded: &shaded, in_bounds: &in_bounds };
             let written: u32 = tris.iter().map(|t| raster::draw_triangle(&mut fb, *t, &shader, &state)).sum();
             assert_eq!(written, shaded.get(), "{interpolation:?} {state:?}");
             assert!(written > 1000, "{interpolation:?} {state:?}: {written}");
+            // The clamp-free form ran, where the targets have it (64-bit
+            // ones and ARMv6-M), for the usual states' screen-linear spans.
+            let usual = state.blend == BlendMode::Replace && state.depth.write;
+            if cfg!(target_pointer_width = "64") && usual && interpolation != Interpolation::Perspective {
+                assert!(in_bounds.get() > 100, "{interpolation:?} {state:?}: {}", in_bounds.get());
+            }
         }
     }
 }
