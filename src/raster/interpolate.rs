@@ -736,12 +736,11 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         if N < 3 || (!proven && len > 1 << 16) {
             return None;
         }
-        let last = len.saturating_sub(1) as i64;
         let mut out = [0; 3];
         for (i, o) in out.iter_mut().enumerate() {
             let a = self.narrow(*acc.get(i)?);
             if !proven {
-                let end = a as i64 + last * self.dx[i] as i64;
+                let end = a as i64 + len.saturating_sub(1) as i64 * self.dx[i] as i64;
                 if a as u32 > steps.limit[i] || end as u64 > steps.limit[i] as u64 {
                     return None;
                 }

@@ -614,16 +614,16 @@ where
     // wide triangles' short spans (most of a mesh's) take it too (measured:
     // the host's Gouraud sphere -2 to -6 % in time, fill -1 %); on 32-bit
     // ones it would be a third loop in flash for a few spans.
-    let bounds = if CLAMP_FREE_SPANS && (!FLOOR || cfg!(target_pointer_width = "64")) {
-        shader.clamp_free_bounds().map(|b| varyings.acc_bounds(&b))
+    let raw_bounds = if CLAMP_FREE_SPANS && (!FLOOR || cfg!(target_pointer_width = "64")) {
+        shader.clamp_free_bounds()
     } else {
         None
     };
+    let bounds = raw_bounds.map(|b| varyings.acc_bounds(&b));
     // Both span tests at once for the whole triangle where the range of
     // its varyings shows them (every triangle of colours within their
     // channels' range but slivers and the huge): then no span tests its
     // ends.
-    let raw_bounds = if bounds.is_some() { shader.clamp_free_bounds() } else { None };
     let floor_bits = FS::FLOOR_BITS.filter(|_| floor_steps.is_some());
     let (all_within, floors_fit) = if raw_bounds.is_some() || floor_bits.is_some() {
         proven_span_tests(varyings, t, raw_bounds.as_ref(), FS::CLAMP_FREE_VARYINGS, floor_bits)
