@@ -97,12 +97,14 @@ impl Reciprocal {
     }
 
     /// The [`mantissa`](Self::mantissa) and [`shift`](Self::shift) of
-    /// [`of_u32`](Self::of_u32)`(max(x, 1))`, without the compact form:
-    /// for the per-pixel divide of perspective-correct interpolation on
-    /// 64-bit targets, where the form's `- 1` and `+ 1` were on the chain
-    /// each pixel waits for.
+    /// [`of_u32`](Self::of_u32)`(max(x, 1))`, without the compact form (and
+    /// without `of_u32`'s shortcut for powers of two, whose value the
+    /// general path computes too): for the per-pixel divide of
+    /// perspective-correct interpolation, where the form's `- 1` and `+ 1`
+    /// were on the chain each pixel waits for (64-bit targets), and for its
+    /// proven pixels on 32-bit ones (`PerspectiveVaryings::in_range`).
     #[inline(always)]
-    #[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
+    #[cfg_attr(not(any(target_pointer_width = "64", fixel_narrow_long_multiply)), allow(dead_code))]
     pub(crate) fn parts_of_u32(x: u32) -> (u64, u32) {
         let x = x.max(1);
         let s = x.leading_zeros();

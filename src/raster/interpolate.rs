@@ -35,7 +35,10 @@
 //!   `lambda'_k = b_k / q` by one 64-bit product each, and each varying is
 //!   `a_0 + lambda'_1 (a_1 - a_0) + lambda'_2 (a_2 - a_0)`: the same
 //!   quotient as `(a/w) / (1/w)`, with every intermediate bounded by the
-//!   vertex values.
+//!   vertex values. On 32-bit cores with a long multiply, a triangle whose
+//!   pixels are proven to pass the divide's range tests
+//!   (`PerspectiveVaryings::in_range`: `w` within a ratio of 64, values
+//!   below 4096, no sliver) reads its pixels without them.
 //!
 //! - **Span-subdivided perspective** ([`SubdividedVaryings`]) does that
 //!   divide only at the first pixel of every run of `every` pixels and at
@@ -326,6 +329,14 @@ pub(crate) trait Varyings<const N: usize>: Sized {
     fn step(&self, acc: &mut Self::Acc);
     /// The varyings.
     fn value(&self, acc: &Self::Acc) -> [Fx; N];
+    /// [`value`](Self::value) at the centre of a pixel inside the
+    /// triangle, reached by [`step`](Self::step)s from a span's start: what
+    /// the span loops read. The same value; a mode may leave out tests
+    /// that such pixels are proven to pass (the default is `value`).
+    #[inline(always)]
+    fn value_inside(&self, acc: &Self::Acc) -> [Fx; N] {
+        self.value(acc)
+    }
     /// `bounds` on the varyings (raw 16.16, inclusive; `None`: any) as bounds on this
     /// mode's accumulators, for [`span_within`](Self::span_within) (once
     /// per triangle).
@@ -810,6 +821,18 @@ pub(crate) struct PerspectiveVaryings<const N: usize> {
     narrow: NarrowOperands<N>,
 }
 
+/// The least normalised `1/w` of a triangle whose pixels
+/// [`PerspectiveVaryings::in_range`] proves: 2^24, a ratio of at most 64
+/// between the vertices' `w` (the largest `q_k` is at least 2^29).
+#[cfg(any(test, fixel_narrow_long_multiply))]
+const IN_RANGE_MIN_Q: i64 = 1 << 24;
+
+/// The vertex values (raw 16.16) of a triangle whose pixels
+/// [`PerspectiveVaryings::in_range`] proves lie in `[-2^28, 2^28)`
+/// (-4096.0 to 4096.0): `raw + 2^28` below `2^29` as a `u32`.
+#[cfg(any(test, fixel_narrow_long_multiply))]
+const IN_RANGE_RAW_LIMIT: u32 = 1 << 28;
+
 /// A triangle's vertex values as [`PerspectiveVaryings::value_narrow`]
 /// reads them.
 #[derive(Clone, Copy, Debug)]
@@ -818,6 +841,9 @@ struct NarrowOperands<const N: usize> {
     /// Every `d1`, `d2` is below 2^29 in magnitude: the triangle's pixels
     /// may take the narrow form.
     fits: bool,
+    /// Every pixel inside the triangle is proven to take the narrow form
+    /// without its tests ([`PerspectiveVaryings::in_range`]).
+    in_range: bool,
     /// `d1`, `d2` and `a_0` as `i32`s (the differences' low words: exact
     /// when `fits`). Kept apart from the `i64` arrays: read from those as
     /// `d as i32`, the compiler multiplied the `i64`s again (measured on the
@@ -843,8 +869,22 @@ impl<const N: usize> PerspectiveVaryings<N> {
         #[cfg(any(test, fixel_narrow_long_multiply))]
         let narrow = {
             let small = |d: &[i64; N]| d.iter().all(|&d| d.unsigned_abs() < 1 << 29);
+            // Each `raw + 2^28` or-ed in: below 2^29 exactly when all are.
+            let biased = v
+                .iter()
+                .flat_map(|p| p.varyings)
+                .fold(0u32, |or, a| or | (a.to_bits() as u32).wrapping_add(IN_RANGE_RAW_LIMIT));
+            // The q planes' differences are below 2^31 (31 bits):
+            // `steps_exactly` answers for them without comparing the steps
+            // (slivers aside).
+            let in_range = N > 0
+                && biased < 2 * IN_RANGE_RAW_LIMIT
+                && q[0].min(q[1]).min(q[2]) >= IN_RANGE_MIN_Q
+                && t.has_small_barycentric_error()
+                && (t.steps_exactly(31) || planes.iter().all(LinearPlane::dx_is_exact));
             NarrowOperands {
                 fits: small(&d1) && small(&d2),
+                in_range,
                 d1: d1.map(|d| d as i32),
                 d2: d2.map(|d| d as i32),
                 a0: core::array::from_fn(|i| v[0].varyings[i].to_bits()),
@@ -858,6 +898,70 @@ impl<const N: usize> PerspectiveVaryings<N> {
             #[cfg(any(test, fixel_narrow_long_multiply))]
             narrow,
         }
+    }
+
+    /// Whether every pixel inside the triangle is proven to have `q` in
+    /// `[2^23, 2^31)`, both `lambda'_k` in `[0, 2^31)` and every varying's
+    /// sum inside `i32`, so that [`value_in_range`](Self::value_in_range)
+    /// equals [`value`](Varyings::value) there. True for a triangle whose
+    /// vertex values are in `[-2^28, 2^28)` ([`IN_RANGE_RAW_LIMIT`]) and
+    /// `q_k` at least [`IN_RANGE_MIN_Q`], whose planes step exactly
+    /// (`steps_exactly`, or else each `dx_is_exact`) and
+    /// whose barycentrics stay within `E` = [`Barycentrics::SMALL_ERROR`]
+    /// (`has_small_barycentric_error`). The proof:
+    ///
+    /// - Each accumulator is its plane at the pixel's barycentrics (the
+    ///   steps are exact), `base + l1 d1 + l2 d2` with `l` within `E` of the
+    ///   exact `l*`: so `q = acc_q >> 30` is within `2E + 1` of the exact
+    ///   `q* = sum l*_k q_k` (`|d| < 2^30`) and `b_k` within `E + 1` of
+    ///   `b*_k = l*_k q_k <= q*`. Inside the triangle `q* >= min q_k >=
+    ///   2^24`, so `q` lies in `[2^24 - 2E - 1, 2^30 + 2E]`, inside `[2^23,
+    ///   2^31)`: the reciprocal's shift `s = 33 - lz(q)` is in `[25, 32]`.
+    /// - `lambda'_k = floor(max(b_k, 0) m / 2^s) <= 2^30 b_k / q` (`m` is a
+    ///   floor), at most `2^30 (q* + E + 1) / (q* - 2E - 1) < 1.012 2^30`.
+    /// - With `|a_k| <= 2^28`, `|d_k| < 2^29` and the sum
+    ///   `a_0 + (lambda'_1 d_1 + lambda'_2 d_2 + 2^29) / 2^30` is below
+    ///   `2^28 + 1.012 2^30 + 1 < 2^31` in magnitude: no saturation.
+    ///
+    /// Tested at every pixel of random triangles, the bounds themselves
+    /// included (`in_range_values_equal_the_general_ones`).
+    #[inline(always)]
+    #[cfg(any(test, fixel_narrow_long_multiply))]
+    pub(crate) fn in_range(&self) -> bool {
+        self.narrow.in_range
+    }
+
+    /// [`value`](Varyings::value) at a pixel that
+    /// [`in_range`](Self::in_range) proves, without the tests that pixel
+    /// passes: the products of [`value_narrow`](Self::value_narrow), whose
+    /// tests it passes (`|d_k| < 2^29`, `s` in `[1, 32]`, `lambda'_k <
+    /// 2^31`), with `b_k` taken as `max(b_k, 0)` as the general form takes
+    /// it (below 2^31: a `u32`), and the divide without its tests for `q`
+    /// (in `[2^23, 2^31)`: its own maximum with 1, and its high word 0).
+    /// For 32-bit cores with a 32 x 32 -> 64-bit multiply: measured on the
+    /// Cortex-M4 in one piece, textured-nearest and bilinear about 25
+    /// instructions fewer a pixel (-2.1 % and -1.9 % a frame, with the
+    /// per-triangle test), for 3.4 KB of flash. In `i64` operands on the
+    /// Cortex-M0 it saved 0.4 % for 3.7 KB, on x86-64 0.2-0.5 % of the
+    /// textured frames' instructions with no time difference the machine
+    /// could resolve: those keep `value`.
+    #[inline(always)]
+    #[cfg(any(test, fixel_narrow_long_multiply))]
+    fn value_in_range(&self, acc: &[i64; 3]) -> [Fx; N] {
+        use crate::math::wide_mul::widening_mul;
+        let n = &self.narrow;
+        let (m, shift) = Reciprocal::parts_of_u32(low_word_of_shift(acc[2], BARY_BITS) as u32);
+        let s = shift - BARY_BITS;
+        // max(b, 0) from the low word and the accumulator's sign.
+        let b = |a: i64| if a < 0 { 0 } else { low_word_of_shift(a, BARY_BITS) as u32 };
+        let lambda = |b: u32| ((b as u64 * m) >> s) as u32 as i32;
+        let (l1, l2) = (lambda(b(acc[0])), lambda(b(acc[1])));
+        let mut out = [Fx::ZERO; N];
+        for (i, o) in out.iter_mut().enumerate() {
+            let off = widening_mul(l1, n.d1[i]) + widening_mul(l2, n.d2[i]) + HALF;
+            *o = Fx::from_bits(n.a0[i].saturating_add((off >> BARY_BITS) as i32));
+        }
+        out
     }
 
     /// The reciprocal of `q` (0.30) for accumulators `acc`.
@@ -1067,6 +1171,15 @@ impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
             Self::lambdas(acc, r)
         };
         self.at_lambdas(l1, l2)
+    }
+
+    #[inline(always)]
+    fn value_inside(&self, acc: &[i64; 3]) -> [Fx; N] {
+        #[cfg(fixel_narrow_long_multiply)]
+        if self.in_range() {
+            return self.value_in_range(acc);
+        }
+        self.value(acc)
     }
 
     fn derivatives(&self, l: (i64, i64), i: usize) -> (Fx, Fx) {
@@ -1689,6 +1802,79 @@ mod tests {
             }
         }
         assert!(proven > 2000 && unproven > 50 && spans > 10_000, "{proven} {unproven} {spans}");
+    }
+
+    /// [`PerspectiveVaryings::in_range`]: at every pixel of every span of
+    /// the random triangles it proves, both of its forms equal the general
+    /// `value`, and the bounds its proof claims hold (`q` in `[2^23,
+    /// 2^31)`, `lambda'_k < 1.012 2^30`, every sum inside `i32`). Vertex
+    /// `w` ratios up to about 100 (both sides of the proof's 64) and 20,000,
+    /// vertex values up to the proof's 2^28 and past it to `i32::MAX`,
+    /// vertices on pixel centres,
+    /// slivers and boxes up to 1,000 pixels wide.
+    #[test]
+    fn in_range_values_equal_the_general_ones() {
+        let clip = PixelRect::new(0, 0, 1200, 1000).unwrap();
+        let mut rnd = xorshift(0x014A_46E5);
+        let (mut proven, mut unproven, mut pixels, mut worst) = (0, 0, 0u64, 0i64);
+        for case in 0..6000 {
+            let sliver = (case % 7 == 0).then_some(1);
+            let radii: &[u32] = if case % 50 == 0 { &[300, 600] } else { &[2, 8, 30, 90] };
+            let (w, h) = if case % 50 == 0 { (1200, 1000) } else { (120, 100) };
+            let mut p = crate::test_rng::triangle(&mut rnd, (w, h), radii, sliver);
+            if case % 3 == 0 {
+                p.iter_mut().for_each(|q| *q = (q.0 & !255 | 128, q.1 & !255 | 128));
+            }
+            // w from 1/8 up, the vertices' apart by ratios up to about 100
+            // (both sides of the proof's 64) or 20,000.
+            let spread = 1 + if case % 4 == 0 { rnd(20_000) } else { rnd(100) };
+            let kind = rnd(4);
+            let v: [WindowVertex<3>; 3] = core::array::from_fn(|k| {
+                let w = (1 << 13) + rnd(1 << 13) * (1 + rnd(spread));
+                let mut value = || {
+                    let raw = match kind {
+                        0 => rnd(1 << 17) as i32,
+                        1 => ((1 << 28) - 1 - rnd(1 << 20)) as i32,
+                        2 => (i32::MAX as u32 - rnd(1 << 12)) as i32,
+                        _ => (rnd(1 << 30) >> rnd(8)) as i32,
+                    };
+                    Fx::from_bits(if rnd(2) == 0 { -raw } else { raw })
+                };
+                let uv = [value(), value(), value()];
+                WindowVertex::new(p[k].0, p[k].1, Depth(0), uv).with_w(Fx::from_bits(w as i32))
+            });
+            let Some(t) = TriangleSetup::new(v, [Fx::ZERO; 3], CullMode::None, FrontFace::Ccw, &clip) else {
+                continue;
+            };
+            let pv = PerspectiveVaryings::new(&t);
+            if !pv.in_range() {
+                unproven += 1;
+                continue;
+            }
+            proven += 1;
+            for span in Spans::new(&t) {
+                let mut acc = pv.start_span(t.barycentrics().offset(span.x0, span.y), (span.x1 - span.x0) as u32);
+                for _ in span.x0..span.x1 {
+                    let general = pv.value(&acc);
+                    assert_eq!(pv.value_in_range(&acc), general, "{p:?} {span:?} {acc:?}");
+                    assert_eq!(pv.value_inside(&acc), general);
+                    let q = acc[2] >> BARY_BITS;
+                    assert!((1 << 23..1 << 31).contains(&q), "{p:?} {span:?}: q = {q}");
+                    let (l1, l2) = PerspectiveVaryings::<3>::lambdas(&acc, PerspectiveVaryings::<3>::reciprocal(&acc));
+                    assert!(l1.max(l2) < (1 << 30) + (1 << 30) / 80, "{p:?} {span:?}: {l1} {l2}");
+                    worst = worst.max(l1.max(l2) - (1 << 30));
+                    for i in 0..3 {
+                        let sum = (pv.a0[i] + l1 * pv.d1[i] + l2 * pv.d2[i]) >> BARY_BITS;
+                        assert!(i32::try_from(sum).is_ok(), "{p:?} {span:?} {i}: {sum}");
+                    }
+                    pv.step(&mut acc);
+                    pixels += 1;
+                }
+            }
+        }
+        assert!(proven > 2000 && unproven > 500 && pixels > 1_000_000, "{proven} {unproven} {pixels}");
+        // The slack used of the proof's 1.012: lambda' above 1 by this many units of 2^-30.
+        assert!(worst < 1 << 22, "{worst}");
     }
 
     /// The quotient rule evaluated exactly (`i128` long division), the

@@ -230,7 +230,7 @@ where
         if T::pass(zs, *d, &state) {
             frag.x = cx.x + k as i32;
             frag.depth = zw;
-            frag.varyings = cx.varyings.value(&acc);
+            frag.varyings = cx.varyings.value_inside(&acc);
             if let Some(col) = S::shade(cx.shader, &frag) {
                 C::merge(c, col, B::mode(cx.blend));
                 if T::write(&state) {
@@ -682,7 +682,7 @@ where
                         cx.y,
                         z.depth(),
                         front_facing,
-                        varyings.value(&acc),
+                        varyings.value_inside(&acc),
                         &derivatives,
                     );
                     if let Some(col) = shader.shade(&frag) {

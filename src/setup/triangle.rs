@@ -696,6 +696,16 @@ impl<const N: usize> TriangleSetup<N> {
         !self.has_constant_depth() && reach <= 1 << 11 && self.step_bits <= 33
     }
 
+    /// Whether every plane over vertex values whose differences have at
+    /// most `d_bits` bits steps exactly ([`LinearPlane::dx_is_exact`]):
+    /// [`plane`](Self::plane) saturates no step when `step_bits + d_bits
+    /// <= 62`.
+    #[inline(always)]
+    #[cfg_attr(not(any(test, fixel_narrow_long_multiply)), allow(dead_code))]
+    pub(crate) fn steps_exactly(&self, d_bits: u32) -> bool {
+        self.step_bits as u32 + d_bits <= 62
+    }
+
     /// Whether the triangle has no varyings and one depth at its three
     /// vertices (after the clamp to the depth margins). Its only plane, the
     /// depth, is then constant, so setup leaves the barycentrics out: the
