@@ -37,8 +37,9 @@
 //!   quotient as `(a/w) / (1/w)`, with every intermediate bounded by the
 //!   vertex values. On 32-bit cores with a long multiply, a triangle whose
 //!   pixels are proven to pass the divide's range tests
-//!   (`PerspectiveVaryings::in_range`: `w` within a ratio of 64, values
-//!   below 4096, no sliver) reads its pixels without them.
+//!   (`PerspectiveVaryings::in_range`: vertex `w` within a ratio of 32 to
+//!   64, values in `[-4096, 4096)`, no sliver thinner than about 1/8
+//!   pixel) reads its pixels without them.
 //!
 //! - **Span-subdivided perspective** ([`SubdividedVaryings`]) does that
 //!   divide only at the first pixel of every run of `every` pixels and at
@@ -822,8 +823,9 @@ pub(crate) struct PerspectiveVaryings<const N: usize> {
 }
 
 /// The least normalised `1/w` of a triangle whose pixels
-/// [`PerspectiveVaryings::in_range`] proves: 2^24, a ratio of at most 64
-/// between the vertices' `w` (the largest `q_k` is at least 2^29).
+/// [`PerspectiveVaryings::in_range`] proves: 2^24. The largest `q_k` is in
+/// `[2^29, 2^30]`, so every triangle whose vertices' `w` lie within a
+/// ratio of 32 passes, and some up to a ratio of 64.
 #[cfg(any(test, fixel_narrow_long_multiply))]
 const IN_RANGE_MIN_Q: i64 = 1 << 24;
 
@@ -941,7 +943,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
     /// For 32-bit cores with a 32 x 32 -> 64-bit multiply: measured on the
     /// Cortex-M4 in one piece, textured-nearest and bilinear about 25
     /// instructions fewer a pixel (-2.1 % and -1.9 % a frame, with the
-    /// per-triangle test), for 3.4 KB of flash. In `i64` operands on the
+    /// per-triangle test), for 3.3-3.4 KB of flash. In `i64` operands on the
     /// Cortex-M0 it saved 0.4 % for 3.7 KB, on x86-64 0.2-0.5 % of the
     /// textured frames' instructions with no time difference the machine
     /// could resolve: those keep `value`.
@@ -1808,16 +1810,20 @@ mod tests {
     /// the random triangles it proves, both of its forms equal the general
     /// `value`, and the bounds its proof claims hold (`q` in `[2^23,
     /// 2^31)`, `lambda'_k < 1.012 2^30`, every sum inside `i32`). Vertex
-    /// `w` ratios up to about 100 (both sides of the proof's 64) and 20,000,
-    /// vertex values up to the proof's 2^28 and past it to `i32::MAX`,
-    /// vertices on pixel centres,
-    /// slivers and boxes up to 1,000 pixels wide.
+    /// `w` ratios up to about 100 (both sides of the proof's limit) and
+    /// 20,000, and powers of two 64 and 128 apart (`q_k` exactly 2^24 and
+    /// 2^23); vertex values up to the proof's limits (exactly `-2^28` and
+    /// `2^28 - 1` too) and past them to `i32::MAX`; vertices on pixel
+    /// centres, slivers, boxes up to 1,000 pixels wide, and clip
+    /// rectangles far from the frame's origin.
     #[test]
     fn in_range_values_equal_the_general_ones() {
-        let clip = PixelRect::new(0, 0, 1200, 1000).unwrap();
         let mut rnd = xorshift(0x014A_46E5);
         let (mut proven, mut unproven, mut pixels, mut worst) = (0, 0, 0u64, 0i64);
         for case in 0..6000 {
+            // Far from the origin (within the window range) for some.
+            let (x0, y0) = if case % 13 == 0 { (-12_000, 9_000) } else { (0, 0) };
+            let clip = PixelRect::from_origin_size(x0, y0, 1200, 1000).unwrap();
             let sliver = (case % 7 == 0).then_some(1);
             let radii: &[u32] = if case % 50 == 0 { &[300, 600] } else { &[2, 8, 30, 90] };
             let (w, h) = if case % 50 == 0 { (1200, 1000) } else { (120, 100) };
@@ -1825,17 +1831,25 @@ mod tests {
             if case % 3 == 0 {
                 p.iter_mut().for_each(|q| *q = (q.0 & !255 | 128, q.1 & !255 | 128));
             }
+            p.iter_mut().for_each(|q| *q = (q.0 + (x0 << 8), q.1 + (y0 << 8)));
             // w from 1/8 up, the vertices' apart by ratios up to about 100
-            // (both sides of the proof's 64) or 20,000.
+            // (both sides of the proof's limit) or 20,000; or exactly 1/8,
+            // 8 and 16.
             let spread = 1 + if case % 4 == 0 { rnd(20_000) } else { rnd(100) };
-            let kind = rnd(4);
+            let powers = case % 11 == 0;
+            let kind = rnd(5);
             let v: [WindowVertex<3>; 3] = core::array::from_fn(|k| {
-                let w = (1 << 13) + rnd(1 << 13) * (1 + rnd(spread));
+                let w = if powers {
+                    [1 << 13, 1 << 19, 1 << 20][rnd(3) as usize]
+                } else {
+                    (1 << 13) + rnd(1 << 13) * (1 + rnd(spread))
+                };
                 let mut value = || {
                     let raw = match kind {
                         0 => rnd(1 << 17) as i32,
                         1 => ((1 << 28) - 1 - rnd(1 << 20)) as i32,
                         2 => (i32::MAX as u32 - rnd(1 << 12)) as i32,
+                        3 => return Fx::from_bits(if rnd(2) == 0 { -(1 << 28) } else { (1 << 28) - 1 }),
                         _ => (rnd(1 << 30) >> rnd(8)) as i32,
                     };
                     Fx::from_bits(if rnd(2) == 0 { -raw } else { raw })

@@ -699,7 +699,8 @@ impl<const N: usize> TriangleSetup<N> {
     /// Whether every plane over vertex values whose differences have at
     /// most `d_bits` bits steps exactly ([`LinearPlane::dx_is_exact`]):
     /// [`plane`](Self::plane) saturates no step when `step_bits + d_bits
-    /// <= 62`.
+    /// <= 62` (for a triangle with varyings; one without them at a constant
+    /// depth takes other barycentrics for other planes).
     #[inline(always)]
     #[cfg_attr(not(any(test, fixel_narrow_long_multiply)), allow(dead_code))]
     pub(crate) fn steps_exactly(&self, d_bits: u32) -> bool {
