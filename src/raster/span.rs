@@ -405,7 +405,7 @@ impl<T: WalkInt> EdgeSpans<T> {
         }
         // The edge joining vertices a and c is the one opposite the third.
         let edges = t.edges();
-        let (long, upper, lower) = (edges[3 - top - bot], edges[3 - top - mid], edges[3 - mid - bot]);
+        let (long, upper, lower) = (&edges[3 - top - bot], &edges[3 - top - mid], edges[3 - mid - bot]);
         // First row whose centre is at or below sub-pixel y.
         let row_at = |y: i32| (y + SUBPIXEL_HALF - 1) >> SUBPIXEL_BITS;
         let (ymid, ybot) = (v[mid].y, v[bot].y);
@@ -423,13 +423,13 @@ impl<T: WalkInt> EdgeSpans<T> {
             (EdgeWalk::NONE, EdgeWalk::NONE)
         } else {
             let short = if j < split {
-                EdgeWalk::new(&upper, j, b.x0())
+                EdgeWalk::new(upper, j, b.x0())
             } else {
                 // Already below the middle vertex: no switch later.
                 split = end;
                 EdgeWalk::new(&lower, j, b.x0())
             };
-            (EdgeWalk::new(&long, j, b.x0()), short)
+            (EdgeWalk::new(long, j, b.x0()), short)
         };
         Self { j, split, end, long: long_walk, short, lower, long_left: long.a > 0, x0: b.x0(), width }
     }
