@@ -855,6 +855,25 @@ struct NarrowOperands<const N: usize> {
     a0: [i32; N],
 }
 
+#[cfg(any(test, fixel_narrow_long_multiply))]
+impl<const N: usize> NarrowOperands<N> {
+    /// The varyings `a_0 + round(lambda'_1 d_1 + lambda'_2 d_2)` for
+    /// perspective-correct barycentrics `l1, l2` (0.30, below 2^31) in
+    /// 32-bit operands: each product one `smull` or `smlal`, the sum one
+    /// saturating addition (`value_narrow`'s proof of equality with
+    /// `at_lambdas`).
+    #[inline(always)]
+    fn at_lambdas(&self, l1: i32, l2: i32) -> [Fx; N] {
+        use crate::math::wide_mul::widening_mul;
+        let mut out = [Fx::ZERO; N];
+        for (i, o) in out.iter_mut().enumerate() {
+            let off = widening_mul(l1, self.d1[i]) + widening_mul(l2, self.d2[i]) + HALF;
+            *o = Fx::from_bits(self.a0[i].saturating_add((off >> BARY_BITS) as i32));
+        }
+        out
+    }
+}
+
 impl<const N: usize> PerspectiveVaryings<N> {
     /// The `b1`, `b2`, `q` planes of `t` and its vertex values.
     pub fn new(t: &TriangleSetup<N>) -> Self {
@@ -950,20 +969,13 @@ impl<const N: usize> PerspectiveVaryings<N> {
     #[inline(always)]
     #[cfg(any(test, fixel_narrow_long_multiply))]
     fn value_in_range(&self, acc: &[i64; 3]) -> [Fx; N] {
-        use crate::math::wide_mul::widening_mul;
         let n = &self.narrow;
         let (m, shift) = Reciprocal::parts_of_u32(low_word_of_shift(acc[2], BARY_BITS) as u32);
         let s = shift - BARY_BITS;
         // max(b, 0) from the low word and the accumulator's sign.
         let b = |a: i64| if a < 0 { 0 } else { low_word_of_shift(a, BARY_BITS) as u32 };
         let lambda = |b: u32| ((b as u64 * m) >> s) as u32 as i32;
-        let (l1, l2) = (lambda(b(acc[0])), lambda(b(acc[1])));
-        let mut out = [Fx::ZERO; N];
-        for (i, o) in out.iter_mut().enumerate() {
-            let off = widening_mul(l1, n.d1[i]) + widening_mul(l2, n.d2[i]) + HALF;
-            *o = Fx::from_bits(n.a0[i].saturating_add((off >> BARY_BITS) as i32));
-        }
-        out
+        n.at_lambdas(lambda(b(acc[0])), lambda(b(acc[1])))
     }
 
     /// The reciprocal of `q` (0.30) for accumulators `acc`.
@@ -1067,7 +1079,6 @@ impl<const N: usize> PerspectiveVaryings<N> {
     #[inline(always)]
     #[cfg(any(test, fixel_narrow_long_multiply))]
     fn value_narrow(&self, acc: &[i64; 3], r: Reciprocal) -> Option<[Fx; N]> {
-        use crate::math::wide_mul::widening_mul;
         let n = &self.narrow;
         if !n.fits {
             return None;
@@ -1082,13 +1093,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
         if ((p1 >> 32) as u32 | (p2 >> 32) as u32) >> (s - 1) != 0 {
             return None;
         }
-        let (l1, l2) = ((p1 >> s) as u32 as i32, (p2 >> s) as u32 as i32);
-        let mut out = [Fx::ZERO; N];
-        for (i, o) in out.iter_mut().enumerate() {
-            let off = widening_mul(l1, n.d1[i]) + widening_mul(l2, n.d2[i]) + HALF;
-            *o = Fx::from_bits(n.a0[i].saturating_add((off >> BARY_BITS) as i32));
-        }
-        Some(out)
+        Some(n.at_lambdas((p1 >> s) as u32 as i32, (p2 >> s) as u32 as i32))
     }
 
     /// The varyings `a_0 + l1 (a_1 - a_0) + l2 (a_2 - a_0)` for
