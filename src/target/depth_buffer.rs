@@ -35,7 +35,19 @@ pub trait DepthFormat: Copy + Ord + core::fmt::Debug + 'static {
     fn from_depth(d: Depth) -> Self;
     /// Converts a stored value back to a window depth.
     fn to_depth(self) -> Depth;
+    /// Sets every element of `run` to `value`: the depth buffer's clear.
+    /// The default is `run.fill(value)`.
+    #[inline]
+    fn fill(run: &mut [Self], value: Self) {
+        run.fill(value);
+    }
 }
+
+/// Whether `u16` and `u32` depth buffers are cleared by
+/// [`fill_words`](super::word_fill::fill_words): on bare-metal targets,
+/// whose `memset` is compiler-builtins' word loop. Hosted targets keep
+/// `fill`, which calls their C library's `memset`.
+const CLEAR_IN_WORDS: bool = cfg!(target_os = "none");
 
 impl DepthFormat for u16 {
     const FAR: Self = u16::MAX;
@@ -48,6 +60,14 @@ impl DepthFormat for u16 {
     fn to_depth(self) -> Depth {
         Depth(((self as u32) << 16) | self as u32)
     }
+    #[inline]
+    fn fill(run: &mut [Self], value: Self) {
+        if CLEAR_IN_WORDS {
+            super::word_fill::fill_words(run, value);
+        } else {
+            run.fill(value);
+        }
+    }
 }
 
 impl DepthFormat for u32 {
@@ -59,6 +79,14 @@ impl DepthFormat for u32 {
     #[inline(always)]
     fn to_depth(self) -> Depth {
         Depth(self)
+    }
+    #[inline]
+    fn fill(run: &mut [Self], value: Self) {
+        if CLEAR_IN_WORDS {
+            super::word_fill::fill_words(run, value);
+        } else {
+            run.fill(value);
+        }
     }
 }
 

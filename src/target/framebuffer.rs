@@ -39,7 +39,7 @@ impl<'a, C: Copy, D: DepthFormat> Framebuffer<'a, C, D> {
     pub fn clear(&mut self, color: C) {
         self.color.clear(color);
         if let Some(d) = &mut self.depth {
-            d.clear(D::FAR);
+            d.fill_runs(|run| D::fill(run, D::FAR));
         }
         self.clear_stencil(0);
     }

@@ -12,6 +12,7 @@ mod rect;
 mod sample_buffers;
 pub mod stencil;
 mod surface;
+mod word_fill;
 
 pub use depth_buffer::{Depth, DepthFormat};
 pub use depth_test::{DepthFunc, DepthState};

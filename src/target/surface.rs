@@ -103,19 +103,26 @@ impl<'a, T: Copy> Surface<'a, T> {
 
     /// Sets every pixel to `value`.
     pub fn clear(&mut self, value: T) {
+        self.fill_runs(|run| fill_pairs(run, value));
+    }
+
+    /// Calls `fill` on the surface's pixels: one run where the rows lie
+    /// back to back, else each row.
+    #[inline]
+    pub(crate) fn fill_runs(&mut self, mut fill: impl FnMut(&mut [T])) {
         let w = self.width() as usize;
         if self.stride == w {
             // Rows back to back: one run over the whole surface.
             let n = w * self.height() as usize;
             if let Some(all) = self.data.get_mut(..n) {
-                fill_pairs(all, value);
+                fill(all);
             }
             return;
         }
         for y in 0..self.height() as usize {
             let start = y * self.stride;
             if let Some(row) = self.data.get_mut(start..start + w) {
-                fill_pairs(row, value);
+                fill(row);
             }
         }
     }

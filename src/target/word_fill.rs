@@ -1,0 +1,94 @@
+//! Clearing a run of `u16` or `u32` depths in whole aligned words, eight
+//! at a time.
+//!
+//! On bare-metal targets `run.fill(FAR)` of a depth buffer becomes a call
+//! of compiler-builtins' `memset` (the bytes of `FAR` are all `0xFF`),
+//! which stores one word per loop test: about 3 instructions a word on the
+//! Cortex-M4. Eight words held in eight registers are one `stm` there.
+
+/// An integer a depth buffer stores, which fills a 32-bit word by
+/// repetition: `u16` and `u32` only (the trait is sealed).
+pub(crate) trait WordFill: Copy + sealed::Sealed {
+    /// `self` repeated through 32 bits.
+    fn word(self) -> u32;
+}
+
+mod sealed {
+    /// Implemented for `u16` and `u32` only, which
+    /// [`fill_words`](super::fill_words)'s safety argument relies on.
+    pub trait Sealed {}
+    impl Sealed for u16 {}
+    impl Sealed for u32 {}
+}
+
+impl WordFill for u16 {
+    #[inline(always)]
+    fn word(self) -> u32 {
+        self as u32 * 0x0001_0001
+    }
+}
+
+impl WordFill for u32 {
+    #[inline(always)]
+    fn word(self) -> u32 {
+        self
+    }
+}
+
+/// Sets every element of `run` to `value`, as `run.fill(value)` does: the
+/// 4-aligned middle of the run as blocks of eight words, the ends one
+/// element at a time.
+#[allow(unsafe_code)]
+#[inline]
+pub(crate) fn fill_words<T: WordFill>(run: &mut [T], value: T) {
+    // SAFETY: `T` is `u16` or `u32` (sealed above): plain integers without
+    // padding, so the run's memory may be viewed as `[u32; 8]`s, which
+    // are plain integers too, and any bits written through that view are
+    // valid `T`s. `align_to_mut` only splits the slice, and the three
+    // parts borrow disjoint parts of `run` for as long as `run` is
+    // borrowed here.
+    let (head, words, tail) = unsafe { run.align_to_mut::<[u32; 8]>() };
+    // Opaque to the optimiser, so that it can neither turn the loops back
+    // into `memset` nor fold the eight words into one register.
+    let value = core::hint::black_box(value);
+    let block = core::hint::black_box([value.word(); 8]);
+    head.iter_mut().for_each(|d| *d = value);
+    for w in words {
+        *w = block;
+    }
+    tail.iter_mut().for_each(|d| *d = value);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every start alignment and length up to 40 elements, and a long
+    /// run: the same elements as `fill`, nothing outside the run touched.
+    #[test]
+    fn word_fills_equal_fill() {
+        fn check<T: WordFill + PartialEq + core::fmt::Debug>(values: [T; 3], guard: T) {
+            for start in 0..4 {
+                for len in (0..40).chain([1000, 1001]) {
+                    for &v in &values {
+                        let mut a = [guard; 1100];
+                        let mut b = a;
+                        fill_words(&mut a[start..start + len], v);
+                        b[start..start + len].fill(v);
+                        assert_eq!(a, b, "start {start}, length {len}, value {v:?}");
+                    }
+                }
+            }
+        }
+        check::<u16>([u16::MAX, 0x1234, 0], 0x5A5A);
+        check::<u32>([u32::MAX, 0x1234_5678, 0], 0x5A5A_5A5A);
+    }
+
+    /// The repeated words.
+    #[test]
+    fn words_repeat_the_value() {
+        assert_eq!(0xABCDu16.word(), 0xABCD_ABCD);
+        assert_eq!(u16::MAX.word(), u32::MAX);
+        assert_eq!(0x1234_5678u32.word(), 0x1234_5678);
+    }
+}
