@@ -79,6 +79,16 @@ struct EdgeWalk<T> {
     dr: T,
 }
 
+/// An edge function as a walk in `T` reads it: `A`, `B` and `C + bias`.
+/// The walk keeps the lower short edge in this form until it reaches it
+/// (in `i32`, 12 bytes where the [`EdgeFunction`] is 32).
+#[derive(Clone, Copy, Debug)]
+struct WalkEdge<T> {
+    a: T,
+    b: T,
+    c: T,
+}
+
 /// The integer an edge walk steps in.
 trait WalkInt:
     Copy + Ord + core::ops::Add<Output = Self> + core::ops::Sub<Output = Self> + core::ops::Neg<Output = Self>
@@ -87,15 +97,22 @@ trait WalkInt:
     const ONE: Self;
     /// `v`, which the caller has proven in range.
     fn narrow(v: i64) -> Self;
+    /// The value, widened.
+    fn widen(self) -> i64;
     /// `(floor(n / den), n mod den)` for `den > 0` (any result for others,
     /// which no walk reads).
     fn floor_div(n: i64, den: i64) -> (Self, Self);
     /// The value as an `i32` (a column offset inside the box).
     fn to_i32(self) -> i32;
+    /// `e` as the walk reads it; its values the caller has proven in range.
+    #[inline(always)]
+    fn edge(e: &EdgeFunction) -> WalkEdge<Self> {
+        WalkEdge { a: Self::narrow(e.a), b: Self::narrow(e.b), c: Self::narrow(e.c + e.bias) }
+    }
     /// `A x + B y + C + bias`, which the caller has proven in range.
     #[inline(always)]
-    fn edge_at(e: &EdgeFunction, x: i64, y: i64) -> i64 {
-        e.a * x + e.b * y + e.c + e.bias
+    fn edge_at(e: &WalkEdge<Self>, x: i64, y: i64) -> i64 {
+        e.a.widen() * x + e.b.widen() * y + e.c.widen()
     }
 }
 
@@ -105,6 +122,10 @@ impl WalkInt for i64 {
     #[inline(always)]
     fn narrow(v: i64) -> Self {
         v
+    }
+    #[inline(always)]
+    fn widen(self) -> i64 {
+        self
     }
     #[inline(always)]
     fn floor_div(n: i64, den: i64) -> (Self, Self) {
@@ -125,6 +146,10 @@ impl WalkInt for i32 {
         v as i32
     }
     #[inline(always)]
+    fn widen(self) -> i64 {
+        self as i64
+    }
+    #[inline(always)]
     fn floor_div(n: i64, den: i64) -> (Self, Self) {
         // One hardware division on cores that have it (a 64-bit quotient
         // by reciprocal is a dozen multiplications on a 32-bit core).
@@ -135,16 +160,20 @@ impl WalkInt for i32 {
     fn to_i32(self) -> i32 {
         self
     }
+    /// The low words: `C + bias` modulo 2^32, where `edge_at` needs no
+    /// more.
+    #[inline(always)]
+    fn edge(e: &EdgeFunction) -> WalkEdge<Self> {
+        WalkEdge { a: e.a as i32, b: e.b as i32, c: (e.c as i32).wrapping_add(e.bias as i32) }
+    }
     /// In wrapping `i32` arithmetic: every operation is exact modulo 2^32,
     /// and the value (a walk's start, below 2^30 in magnitude; see
     /// [`WALK32_EXTENT`]) fits, so the low words give it exactly, with one
     /// 32-bit multiply a product where the `i64` form took three on a
     /// 32-bit core.
     #[inline(always)]
-    fn edge_at(e: &EdgeFunction, x: i64, y: i64) -> i64 {
-        let w = |v: i64| v as i32;
-        w(e.a).wrapping_mul(w(x)).wrapping_add(w(e.b).wrapping_mul(w(y))).wrapping_add(w(e.c)).wrapping_add(w(e.bias))
-            as i64
+    fn edge_at(e: &WalkEdge<Self>, x: i64, y: i64) -> i64 {
+        e.a.wrapping_mul(x as i32).wrapping_add(e.b.wrapping_mul(y as i32)).wrapping_add(e.c) as i64
     }
 }
 
@@ -153,12 +182,12 @@ impl<T: WalkInt> EdgeWalk<T> {
 
     /// The walk of `e` from row `j`, columns measured from `x0`.
     #[inline]
-    fn new(e: &EdgeFunction, j: i32, x0: i32) -> Self {
+    fn new(e: &WalkEdge<T>, j: i32, x0: i32) -> Self {
         let y = ((j as i64) << SUBPIXEL_BITS) + SUBPIXEL_HALF as i64;
         let k = T::edge_at(e, SUBPIXEL_HALF as i64 + ((x0 as i64) << SUBPIXEL_BITS), y);
-        let den = e.a.abs() << SUBPIXEL_BITS;
+        let den = e.a.widen().abs() << SUBPIXEL_BITS;
         let (q, r) = T::floor_div(k, den);
-        let (dq, dr) = T::floor_div(e.b << SUBPIXEL_BITS, den);
+        let (dq, dr) = T::floor_div(e.b.widen() << SUBPIXEL_BITS, den);
         Self { q, r, den: T::narrow(den), dq, dr }
     }
 
@@ -211,7 +240,7 @@ struct EdgeSpans<T> {
     long: EdgeWalk<T>,
     short: EdgeWalk<T>,
     /// The lower short edge, walked from `split` (unused if there is none).
-    lower: EdgeFunction,
+    lower: WalkEdge<T>,
     /// Whether the long edge bounds the rows from the left.
     long_left: bool,
     x0: i32,
@@ -405,7 +434,7 @@ impl<T: WalkInt> EdgeSpans<T> {
         }
         // The edge joining vertices a and c is the one opposite the third.
         let edges = t.edges();
-        let (long, upper, lower) = (&edges[3 - top - bot], &edges[3 - top - mid], edges[3 - mid - bot]);
+        let (long, upper, lower) = (&edges[3 - top - bot], &edges[3 - top - mid], T::edge(&edges[3 - mid - bot]));
         // First row whose centre is at or below sub-pixel y.
         let row_at = |y: i32| (y + SUBPIXEL_HALF - 1) >> SUBPIXEL_BITS;
         let (ymid, ybot) = (v[mid].y, v[bot].y);
@@ -423,13 +452,13 @@ impl<T: WalkInt> EdgeSpans<T> {
             (EdgeWalk::NONE, EdgeWalk::NONE)
         } else {
             let short = if j < split {
-                EdgeWalk::new(upper, j, b.x0())
+                EdgeWalk::new(&T::edge(upper), j, b.x0())
             } else {
                 // Already below the middle vertex: no switch later.
                 split = end;
                 EdgeWalk::new(&lower, j, b.x0())
             };
-            (EdgeWalk::new(long, j, b.x0()), short)
+            (EdgeWalk::new(&T::edge(long), j, b.x0()), short)
         };
         Self { j, split, end, long: long_walk, short, lower, long_left: long.a > 0, x0: b.x0(), width }
     }
@@ -492,7 +521,7 @@ impl<T: WalkInt> EdgeWalk<T> {
     #[cold]
     #[inline(never)]
     #[cfg(target_pointer_width = "64")]
-    fn lower_at(lower: EdgeFunction, j: i32, x0: i32) -> Self {
+    fn lower_at(lower: WalkEdge<T>, j: i32, x0: i32) -> Self {
         Self::new(&lower, j, x0)
     }
 }
