@@ -35,8 +35,9 @@ pub trait DepthFormat: Copy + Ord + core::fmt::Debug + 'static {
     fn from_depth(d: Depth) -> Self;
     /// Converts a stored value back to a window depth.
     fn to_depth(self) -> Depth;
-    /// Sets every element of `run` to `value`: the depth buffer's clear.
-    /// The default is `run.fill(value)`.
+    /// Sets every element of `run` to `value`: the depth buffer's clear
+    /// ([`Framebuffer::clear`](super::Framebuffer::clear)), which relies on
+    /// exactly that. The default is `run.fill(value)`.
     #[inline]
     fn fill(run: &mut [Self], value: Self) {
         run.fill(value);
@@ -45,7 +46,7 @@ pub trait DepthFormat: Copy + Ord + core::fmt::Debug + 'static {
 
 /// Whether `u16` and `u32` depth buffers are cleared by
 /// [`fill_words`](super::word_fill::fill_words): on bare-metal targets,
-/// whose `memset` is compiler-builtins' word loop. Hosted targets keep
+/// whose `memset` is compiler-builtins' word loop. Hosted targets take
 /// `fill`, which calls their C library's `memset`.
 const CLEAR_IN_WORDS: bool = cfg!(target_os = "none");
 

@@ -338,8 +338,9 @@ mod tests {
         assert_eq!(d, [1, 2, 2, 0, 0, 1, 1, 1, 0, 0, 0, 0]);
     }
 
-    /// `clear` (blocks of 16) and the depth clear (`DepthFormat::fill`
-    /// through `fill_runs`) set every pixel of contiguous and strided
+    /// `clear` (blocks of 16) and the depth clear's `fill_runs`, with
+    /// `DepthFormat::fill` (the host's `fill`) and with the bare-metal
+    /// targets' `fill_words`, set every pixel of contiguous and strided
     /// surfaces of widths around the block size, and nothing between rows.
     #[test]
     fn clears_set_every_pixel_and_nothing_else() {
@@ -361,6 +362,10 @@ mod tests {
                 let mut d = [7u16; 200];
                 Surface::with_stride(&mut d[..n], w, h, stride).unwrap().fill_runs(|r| u16::fill(r, u16::FAR));
                 assert_eq!(d, expect(u16::FAR), "depth: width {w}, height {h}, stride {stride}");
+                let mut d = [7u16; 200];
+                let words = |r: &mut [u16]| crate::target::word_fill::fill_words(r, u16::FAR);
+                Surface::with_stride(&mut d[..n], w, h, stride).unwrap().fill_runs(words);
+                assert_eq!(d, expect(u16::FAR), "words: width {w}, height {h}, stride {stride}");
             }
         }
     }

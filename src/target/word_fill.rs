@@ -1,10 +1,11 @@
 //! Clearing a run of `u16` or `u32` depths in whole aligned words, eight
 //! at a time.
 //!
-//! On bare-metal targets `run.fill(FAR)` of a depth buffer becomes a call
-//! of compiler-builtins' `memset` (the bytes of `FAR` are all `0xFF`),
+//! On bare-metal targets a store loop of `FAR` over a depth buffer becomes a
+//! call of compiler-builtins' `memset` (the bytes of `FAR` are all `0xFF`),
 //! which stores one word per loop test: about 3 instructions a word on the
-//! Cortex-M4. Eight words held in eight registers are one `stm` there.
+//! Cortex-M4. Eight words held in eight registers are four `strd` a block
+//! there (LLVM unrolls four blocks): about 0.6 instructions a word.
 
 /// An integer a depth buffer stores, which fills a 32-bit word by
 /// repetition: `u16` and `u32` only (the trait is sealed).
@@ -49,9 +50,13 @@ pub(crate) fn fill_words<T: WordFill>(run: &mut [T], value: T) {
     // borrowed here.
     let (head, words, tail) = unsafe { run.align_to_mut::<[u32; 8]>() };
     // Opaque to the optimiser, so that it can neither turn the loops back
-    // into `memset` nor fold the eight words into one register.
+    // into `memset` nor fold the eight words into one register: each word
+    // its own value, held in a register of its own (one array through
+    // `black_box` stayed in memory, and every block was copied from it by
+    // two `ldm` and two `stm`).
     let value = core::hint::black_box(value);
-    let block = core::hint::black_box([value.word(); 8]);
+    let word = value.word();
+    let block: [u32; 8] = core::array::from_fn(|_| core::hint::black_box(word));
     head.iter_mut().for_each(|d| *d = value);
     for w in words {
         *w = block;
@@ -63,8 +68,7 @@ pub(crate) fn fill_words<T: WordFill>(run: &mut [T], value: T) {
 mod tests {
     use super::*;
 
-    /// Every start alignment and length up to 40 elements, and a long
-    /// run: the same elements as `fill`, nothing outside the run touched.
+    /// Every start alignment, lengths 0 to 39, 1,000 and 1,001: the same elements as `fill`, nothing outside the run touched.
     #[test]
     fn word_fills_equal_fill() {
         fn check<T: WordFill + PartialEq + core::fmt::Debug>(values: [T; 3], guard: T) {
