@@ -5,7 +5,8 @@
 //! call of compiler-builtins' `memset` (the bytes of `FAR` are all `0xFF`),
 //! which stores one word per loop test: about 3 instructions a word on the
 //! Cortex-M4. Eight words held in eight registers are four `strd` a block
-//! there (LLVM unrolls four blocks): about 0.6 instructions a word.
+//! there (LLVM unrolls four blocks): about 0.6 instructions a word. ARMv6-M
+//! takes blocks of four words.
 
 /// An integer a depth buffer stores, which fills a 32-bit word by
 /// repetition: `u16` and `u32` only (the trait is sealed).
@@ -36,27 +37,39 @@ impl WordFill for u32 {
     }
 }
 
+/// Words a block: 8 where eight registers are free (Cortex-M3 and up), 4
+/// on ARMv6-M, whose multiple stores take only the eight low registers
+/// (measured on the M0 with 8: fill +0.7 %, the textured scenes +0.13 %,
+/// the words spilled).
+const BLOCK: usize = if cfg!(fixel_no_long_multiply) { 4 } else { 8 };
+
 /// Sets every element of `run` to `value`, as `run.fill(value)` does: the
-/// 4-aligned middle of the run as blocks of eight words, the ends one
+/// 4-aligned middle of the run as blocks of [`BLOCK`] words, the ends one
 /// element at a time.
-#[allow(unsafe_code)]
 #[inline]
 pub(crate) fn fill_words<T: WordFill>(run: &mut [T], value: T) {
+    fill_in_blocks::<T, BLOCK>(run, value);
+}
+
+/// [`fill_words`] with blocks of `B` words.
+#[allow(unsafe_code)]
+#[inline(always)]
+fn fill_in_blocks<T: WordFill, const B: usize>(run: &mut [T], value: T) {
     // SAFETY: `T` is `u16` or `u32` (sealed above): plain integers without
-    // padding, so the run's memory may be viewed as `[u32; 8]`s, which
+    // padding, so the run's memory may be viewed as `[u32; B]`s, which
     // are plain integers too, and any bits written through that view are
     // valid `T`s. `align_to_mut` only splits the slice, and the three
     // parts borrow disjoint parts of `run` for as long as `run` is
     // borrowed here.
-    let (head, words, tail) = unsafe { run.align_to_mut::<[u32; 8]>() };
+    let (head, words, tail) = unsafe { run.align_to_mut::<[u32; B]>() };
     // Opaque to the optimiser, so that it can neither turn the loops back
-    // into `memset` nor fold the eight words into one register: each word
-    // its own value, held in a register of its own (one array through
+    // into `memset` nor fold the block's words into one register: each
+    // word its own value, held in a register of its own (one array through
     // `black_box` stayed in memory, and every block was copied from it by
     // two `ldm` and two `stm`).
     let value = core::hint::black_box(value);
     let word = value.word();
-    let block: [u32; 8] = core::array::from_fn(|_| core::hint::black_box(word));
+    let block: [u32; B] = core::array::from_fn(|_| core::hint::black_box(word));
     head.iter_mut().for_each(|d| *d = value);
     for w in words {
         *w = block;
@@ -77,9 +90,15 @@ mod tests {
                     for &v in &values {
                         let mut a = [guard; 1100];
                         let mut b = a;
-                        fill_words(&mut a[start..start + len], v);
+                        fill_in_blocks::<T, 4>(&mut a[start..start + len], v);
+                        let mut c = b;
+                        fill_in_blocks::<T, 8>(&mut c[start..start + len], v);
+                        let mut d = b;
+                        fill_words(&mut d[start..start + len], v);
                         b[start..start + len].fill(v);
-                        assert_eq!(a, b, "start {start}, length {len}, value {v:?}");
+                        assert_eq!(a, b, "blocks of 4: start {start}, length {len}, value {v:?}");
+                        assert_eq!(c, b, "blocks of 8: start {start}, length {len}, value {v:?}");
+                        assert_eq!(d, b, "start {start}, length {len}, value {v:?}");
                     }
                 }
             }
