@@ -148,14 +148,6 @@ fn to_fx(v: i64) -> Fx {
 pub(crate) trait PlanePoint: Copy {
     /// The plane's accumulator here.
     fn eval(self, p: &LinearPlane) -> i64;
-    /// [`eval`](Self::eval), at a pixel by [`LinearPlane::at_offset_signed`]:
-    /// for the span starts of screen-linear varyings on 32-bit targets,
-    /// where the unsigned form cost the Cortex-M4's fill loop a register
-    /// (measured: +7 % instructions).
-    #[inline(always)]
-    fn eval_signed(self, p: &LinearPlane) -> i64 {
-        self.eval(p)
-    }
 }
 
 impl PlanePoint for (i64, i64) {
@@ -169,10 +161,6 @@ impl PlanePoint for PixelOffset {
     #[inline(always)]
     fn eval(self, p: &LinearPlane) -> i64 {
         p.at_offset(self)
-    }
-    #[inline(always)]
-    fn eval_signed(self, p: &LinearPlane) -> i64 {
-        p.at_offset_signed(self)
     }
 }
 
@@ -642,7 +630,13 @@ impl<const N: usize> Varyings<N> for LinearVaryings<N> {
         }
         let mut acc = [0; N];
         for (a, p) in acc.iter_mut().zip(self.planes.iter()) {
-            let x = l.eval_signed(p).wrapping_add(self.bias);
+            // At a span's first pixel on 32-bit targets `eval` is
+            // `at_offset`'s unsigned form, two multiplies a product where
+            // the signed one took three. (It once cost the M4's fill loop a
+            // register, +7 %, when the floor form's loop was inline; since
+            // it is out of line the unsigned form saves about 15
+            // instructions a span: gouraud-mesh -1.1 %.)
+            let x = l.eval(p).wrapping_add(self.bias);
             // 64-bit: `(x >> down) 2^(32 - out)` with `32 - out = down + 2`
             // is `x` with its low `down` bits cleared, times 4 (the `i32`
             // accumulator fits, so nothing is truncated).

@@ -254,9 +254,11 @@ impl LinearPlane {
         return at_unsigned_offset(self.at_origin, self.wrapping_step, o.0 as u32, o.1 as u32);
     }
 
-    /// [`at_offset`](Self::at_offset) with the offsets as `i64`s on every
-    /// target.
+    /// [`at_offset`](Self::at_offset) with the offsets as `i64`s: the form
+    /// of 64-bit targets (on others only the tests compare it with the
+    /// unsigned one).
     #[inline(always)]
+    #[cfg_attr(not(target_pointer_width = "64"), allow(dead_code))]
     pub fn at_offset_signed(&self, o: PixelOffset) -> i64 {
         let (sx, sy) = self.wrapping_step;
         self.at_origin.wrapping_add(o.0.wrapping_mul(sx)).wrapping_add(o.1.wrapping_mul(sy))
