@@ -359,6 +359,16 @@ where
 /// -1.3 %; callgrind -0.9 %).
 const FLOOR_SPAN_MIN: usize = if cfg!(target_pointer_width = "64") { 8 } else { 16 };
 
+/// Whether every span loop of a 32-bit target steps the edge walk inline,
+/// not only the loops of flat colour, whose spans cost little beyond their
+/// walk (M4 many-small -2.9 % without its generator). For every loop it
+/// first cost 6 KB of flash and the textured scenes 1 %; since the span
+/// starts' unsigned offsets (`LinearVaryings::start`) it pays on the M4:
+/// in one piece gouraud-mesh -0.9 %, the textured scenes -0.3 to -0.5 %,
+/// fill -0.4 %, for 0.4-1.2 KB. Not on ARMv6-M, where it was a wash (fill
+/// +0.17 %, the sphere -0.13 %) for 0.7-1.8 KB.
+const INLINE_WALK_STEP: bool = !cfg!(fixel_no_long_multiply);
+
 /// Whether [`floor_span`] walks its pixels right to left: on 32-bit
 /// targets, where the loop then counts its index down to zero, so both
 /// rows share it and its test is the decrement's flags (measured: the
@@ -631,11 +641,9 @@ where
         (false, false)
     };
     let mut written = 0u32;
-    // Without varyings (flat colour) a span costs little beyond its walk:
-    // the walk's step inline (measured: M4 many-small -2.9 % without its
-    // generator; inlined into every loop it cost 6 KB of flash and the
-    // textured scenes 1 %).
-    Spans::walk_within(t, &clip, N == 0, |span| {
+    // The walk's step inline ([`INLINE_WALK_STEP`]; on 64-bit targets it
+    // always is).
+    Spans::walk_within(t, &clip, N == 0 || INLINE_WALK_STEP, |span| {
         let (a, len) = ((span.x0 - ox) as usize, (span.x1 - span.x0) as usize);
         let Some(crow) = color.run_mut(span.y, a, len) else { return };
         let l = bary.offset(span.x0, span.y);
