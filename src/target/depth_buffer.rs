@@ -44,12 +44,6 @@ pub trait DepthFormat: Copy + Ord + core::fmt::Debug + 'static {
     }
 }
 
-/// Whether `u16` and `u32` depth buffers are cleared by
-/// [`fill_words`](super::word_fill::fill_words): on bare-metal targets,
-/// whose `memset` is compiler-builtins' word loop. Hosted targets take
-/// `fill`, which calls their C library's `memset`.
-const CLEAR_IN_WORDS: bool = cfg!(target_os = "none");
-
 impl DepthFormat for u16 {
     const FAR: Self = u16::MAX;
     const BITS: u32 = 16;
@@ -63,11 +57,7 @@ impl DepthFormat for u16 {
     }
     #[inline]
     fn fill(run: &mut [Self], value: Self) {
-        if CLEAR_IN_WORDS {
-            super::word_fill::fill_words(run, value);
-        } else {
-            run.fill(value);
-        }
+        super::word_fill::clear_depths(run, value);
     }
 }
 
@@ -83,11 +73,7 @@ impl DepthFormat for u32 {
     }
     #[inline]
     fn fill(run: &mut [Self], value: Self) {
-        if CLEAR_IN_WORDS {
-            super::word_fill::fill_words(run, value);
-        } else {
-            run.fill(value);
-        }
+        super::word_fill::clear_depths(run, value);
     }
 }
 

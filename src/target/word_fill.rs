@@ -1,5 +1,4 @@
-//! Clearing a run of `u16` or `u32` depths in whole aligned words, eight
-//! at a time.
+//! Clearing a run of `u16` or `u32` depths in blocks of aligned words.
 //!
 //! On bare-metal targets a store loop of `FAR` over a depth buffer becomes a
 //! call of compiler-builtins' `memset` (the bytes of `FAR` are all `0xFF`),
@@ -34,6 +33,22 @@ impl WordFill for u32 {
     #[inline(always)]
     fn word(self) -> u32 {
         self
+    }
+}
+
+/// Whether [`clear_depths`] takes [`fill_words`]: on bare-metal targets,
+/// whose `memset` is compiler-builtins' word loop. Hosted targets take
+/// `fill`, which calls their C library's `memset`.
+const CLEAR_IN_WORDS: bool = cfg!(target_os = "none");
+
+/// Sets every element of `run` to `value`: the clear of a `u16` or `u32`
+/// depth buffer ([`DepthFormat::fill`](super::DepthFormat::fill)).
+#[inline]
+pub(crate) fn clear_depths<T: WordFill>(run: &mut [T], value: T) {
+    if CLEAR_IN_WORDS {
+        fill_words(run, value);
+    } else {
+        run.fill(value);
     }
 }
 
@@ -81,7 +96,8 @@ fn fill_in_blocks<T: WordFill, const B: usize>(run: &mut [T], value: T) {
 mod tests {
     use super::*;
 
-    /// Every start alignment, lengths 0 to 39, 1,000 and 1,001: the same elements as `fill`, nothing outside the run touched.
+    /// Every start alignment, lengths 0 to 39, 1,000 and 1,001, both block
+    /// sizes: the same elements as `fill`, nothing outside the run touched.
     #[test]
     fn word_fills_equal_fill() {
         fn check<T: WordFill + PartialEq + core::fmt::Debug>(values: [T; 3], guard: T) {
