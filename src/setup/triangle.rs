@@ -541,13 +541,16 @@ impl<const N: usize> TriangleSetup<N> {
         // no barycentrics: one reciprocal and six wide products fewer (see
         // `has_constant_depth`, whose depths are these, clamped).
         let z = |k: usize| clamped_depth(v[k].depth.0);
-        let bary = if N == 0 && z(0) == z(1) && z(1) == z(2) {
-            Barycentrics::constant_at((i0, j0))
+        // Step bits at most 64: a byte, in the padding beside the flags
+        // (0 for the constant barycentrics, whose steps are 0: known here,
+        // where computed after the choice they were 25 instructions a
+        // triangle on the M4).
+        let (bary, step_bits) = if N == 0 && z(0) == z(1) && z(1) == z(2) {
+            (Barycentrics::constant_at((i0, j0)), 0)
         } else {
-            Barycentrics::of(&edges, area2, (i0, j0))?
+            let bary = Barycentrics::of(&edges, area2, (i0, j0))?;
+            (bary, bary.step_bits() as u8)
         };
-        // At most 64: a byte, in the padding beside the flags.
-        let step_bits = bary.step_bits() as u8;
         // Copied once, last, straight into the result: chosen as whole
         // arrays first (`*v` or `[v[0], v[2], v[1]]`), the vertices were
         // scalarised field by field and spilled (M4: about 170
