@@ -169,13 +169,22 @@ impl PlanePoint for PixelOffset {
 pub(crate) struct DepthPlane(LinearPlane);
 
 impl DepthPlane {
+    /// The depth plane of `t`. Inline where the depth is constant (a
+    /// flat shape: `plane` of three equal values, without its products),
+    /// so that case is no call: on the Cortex-M4 the call was about 20
+    /// instructions of many-small's triangles.
+    #[inline(always)]
     pub fn new<const N: usize>(t: &TriangleSetup<N>) -> Self {
-        let z = t.vertices().map(|p| p.depth.0 as i64);
         if t.has_constant_depth() {
-            // `plane` of three equal values, without its products.
-            return Self(LinearPlane::constant(z[0]));
+            return Self(LinearPlane::constant(t.vertices()[0].depth.0 as i64));
         }
-        Self(t.plane(z))
+        Self::sloped(t)
+    }
+
+    /// [`new`](Self::new) for a depth that is not constant.
+    #[inline(never)]
+    fn sloped<const N: usize>(t: &TriangleSetup<N>) -> Self {
+        Self(t.plane(t.vertices().map(|p| p.depth.0 as i64)))
     }
 
     /// The depth accumulator every pixel starts a span with when the plane
