@@ -201,6 +201,13 @@ pub trait ShaderRun<const N: usize, C> {
     /// What the computation returns.
     type Output;
 
+    /// Whether the computation is a common one: where each specialised
+    /// copy of a loop costs flash that counts, a shader may keep its
+    /// specialised copies for common computations only. `true` unless the
+    /// computation says otherwise; the rasterizer's span loops say it for
+    /// perspective-correct varyings (what textures use) alone.
+    const COMMON: bool = true;
+
     /// Runs the computation with `shader`.
     fn run<S: FragmentShader<N, Color = C>>(self, shader: &S) -> Self::Output;
 }

@@ -313,6 +313,8 @@ impl Interpolation {
 pub(crate) trait Varyings<const N: usize>: Sized {
     /// The per-pixel state.
     type Acc: Copy;
+    /// Whether the mode is [`Interpolation::Perspective`].
+    const PERSPECTIVE: bool = false;
     /// The state at `l`.
     fn start(&self, l: impl PlanePoint) -> Self::Acc;
     /// The state at `l`, the first pixel of a span of `len` pixels (modes
@@ -1146,6 +1148,7 @@ impl<const N: usize> PerspectiveVaryings<N> {
 
 impl<const N: usize> Varyings<N> for PerspectiveVaryings<N> {
     type Acc = [i64; 3];
+    const PERSPECTIVE: bool = true;
 
     #[inline(always)]
     fn start(&self, l: impl PlanePoint) -> [i64; 3] {

@@ -495,6 +495,8 @@ where
 {
     type Output = u32;
 
+    const COMMON: bool = V::PERSPECTIVE;
+
     #[inline(always)]
     fn run<S: FragmentShader<N, Color = Col>>(self, shader: &S) -> u32 {
         fill_spans::<N, V, C, D, S, T, B, Z, true>(self.varyings, self.t, self.fb, shader, self.state)

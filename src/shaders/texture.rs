@@ -20,6 +20,14 @@ use crate::vertex::{ClipVertex, VertexShader};
 /// longer fits its 256 KiB).
 const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "texture-fast-paths"));
 
+/// Whether, without [`USUAL_LAYOUTS`], the two lit layouts (`texel(u, v)
+/// I`, nearest or bilinear) still run as `UsualLayout` shaders, in the span
+/// loops of perspective-correct varyings only ([`ShaderRun::COMMON`]): on
+/// 32-bit cores with a long multiply (ARMv7-M and up), not on ARMv6-M,
+/// whose parts have the least flash. Measured in the Cortex-M4 firmware
+/// (one piece): see the README.
+const LIT_LAYOUTS: bool = cfg!(not(fixel_no_long_multiply));
+
 /// Where the lit colour a texel is combined with comes from.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum LitColor {
@@ -168,17 +176,29 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
     /// other configuration runs as it is, and so does every one on 32-bit
     /// targets unless the `texture-fast-paths` feature asks for them (see
     /// `USUAL_LAYOUTS`).
+    ///
+    /// Without the feature, 32-bit cores with a long multiply still run
+    /// the two lit layouts so, in the span loops of perspective-correct
+    /// varyings only (see `LIT_LAYOUTS`).
     #[inline(always)]
     fn specialized<R: ShaderRun<N, Rgba8888>>(&self, run: R) -> R::Output {
+        if !(USUAL_LAYOUTS || LIT_LAYOUTS && R::COMMON) {
+            return run.run(self);
+        }
         let lit = N >= 3 && (self.combine, self.lit) == (Combine::Modulate, LitColor::Intensity(2));
-        let unlit = N >= 2 && self.is_unlit();
-        let usual = USUAL_LAYOUTS && self.uv == 0 && (lit || unlit) && !self.sampler.needs_lod();
+        let unlit = USUAL_LAYOUTS && N >= 2 && self.is_unlit();
+        let usual = self.uv == 0 && (lit || unlit) && !self.sampler.needs_lod();
         match self.sampler.repeat_masks(self.texture.base()) {
             Some(masks) if usual => match (self.sampler.mag, lit) {
                 (Filter::Nearest, true) => run.run(&UsualLayout::<F, false, true> { shader: self, masks }),
                 (Filter::Linear, true) => run.run(&UsualLayout::<F, true, true> { shader: self, masks }),
-                (Filter::Nearest, false) => run.run(&UsualLayout::<F, false, false> { shader: self, masks }),
-                (Filter::Linear, false) => run.run(&UsualLayout::<F, true, false> { shader: self, masks }),
+                (Filter::Nearest, false) if USUAL_LAYOUTS => {
+                    run.run(&UsualLayout::<F, false, false> { shader: self, masks })
+                }
+                (Filter::Linear, false) if USUAL_LAYOUTS => {
+                    run.run(&UsualLayout::<F, true, false> { shader: self, masks })
+                }
+                _ => run.run(self),
             },
             _ => run.run(self),
         }
@@ -269,13 +289,32 @@ mod tests {
     }
 
     /// Shades every fragment with the shader `specialized` runs, and names
-    /// its type.
-    struct ShadeAll<'f, const N: usize>(&'f [Fragment<'static, N>]);
+    /// its type; a common computation ([`ShaderRun::COMMON`]) when `COMMON`.
+    struct ShadeAll<'f, const N: usize, const COMMON: bool>(&'f [Fragment<'static, N>]);
 
-    impl<const N: usize> ShaderRun<N, Rgba8888> for ShadeAll<'_, N> {
+    impl<const N: usize, const COMMON: bool> ShaderRun<N, Rgba8888> for ShadeAll<'_, N, COMMON> {
         type Output = (&'static str, std::vec::Vec<Option<Rgba8888>>);
+        const COMMON: bool = COMMON;
         fn run<S: FragmentShader<N, Color = Rgba8888>>(self, shader: &S) -> Self::Output {
             (core::any::type_name::<S>(), self.0.iter().map(|f| shader.shade(f)).collect())
+        }
+    }
+
+    /// Which usual layout a test case is, if any.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    enum Layout {
+        Lit,
+        Unlit,
+        Neither,
+    }
+
+    /// Whether `specialized` runs layout `l` as a `UsualLayout` for a
+    /// computation that is common or not.
+    fn chosen(l: Layout, common: bool) -> bool {
+        match l {
+            Layout::Lit => USUAL_LAYOUTS || LIT_LAYOUTS && common,
+            Layout::Unlit => USUAL_LAYOUTS,
+            Layout::Neither => false,
         }
     }
 
@@ -296,21 +335,28 @@ mod tests {
             .collect()
     }
 
-    /// Runs each shader through `specialized` on `fragments`: every colour
-    /// must be `shade`'s, and the specialised type must be chosen exactly
-    /// for the cases marked (on 64-bit targets). Returns how many were.
+    /// Runs each shader through `specialized` on `fragments`, as a common
+    /// computation and as another: every colour must be `shade`'s, and the
+    /// specialised type must be chosen exactly where [`chosen`] says.
+    /// Returns how many were, for common computations.
     fn check_specialized<F: TexelFormat, const N: usize>(
         fragments: &[Fragment<'static, N>],
-        cases: std::vec::Vec<(TextureShader<'_, F>, bool)>,
+        cases: std::vec::Vec<(TextureShader<'_, F>, Layout)>,
     ) -> u32 {
         let mut specialised = 0;
-        for (shader, expected) in cases {
-            let (name, colors) = shader.specialized(ShadeAll(fragments));
-            let is_specialised = name.contains("UsualLayout");
-            assert_eq!(is_specialised, expected && USUAL_LAYOUTS, "{name}");
-            specialised += is_specialised as u32;
-            for (f, c) in fragments.iter().zip(colors) {
-                assert_eq!(c, shader.shade(f), "{name} {:?}", f.varyings);
+        for (shader, layout) in cases {
+            for common in [true, false] {
+                let (name, colors) = if common {
+                    shader.specialized(ShadeAll::<N, true>(fragments))
+                } else {
+                    shader.specialized(ShadeAll::<N, false>(fragments))
+                };
+                let is_specialised = name.contains("UsualLayout");
+                assert_eq!(is_specialised, chosen(layout, common), "{name} {layout:?} {common}");
+                specialised += (is_specialised && common) as u32;
+                for (f, c) in fragments.iter().zip(colors) {
+                    assert_eq!(c, shader.shade(f), "{name} {:?}", f.varyings);
+                }
             }
         }
         specialised
@@ -318,7 +364,8 @@ mod tests {
 
     /// The specialised shader gives `shade`'s colour for every fragment, and
     /// is chosen exactly for the usual lit and unlit layouts on 64-bit
-    /// targets.
+    /// targets (and with the feature), for the lit ones in common
+    /// computations on other cores with a long multiply.
     #[test]
     fn specialized_shades_as_the_shader() {
         let texels: std::vec::Vec<Rgba8888> = (0..64 * 32u32)
@@ -332,34 +379,42 @@ mod tests {
         fn bilinear<'a, F: TexelFormat>(s: &TextureShader<'a, F>) -> TextureShader<'a, F> {
             TextureShader { sampler: Sampler::BILINEAR, ..s.clone() }
         }
+        use Layout::{Lit, Neither, Unlit};
         let cases = std::vec![
-            (usual.clone(), true),
-            (usual.clone().with_combine(Combine::Modulate).with_uv(0), true),
-            (bilinear(&usual), true),
-            (unlit.clone(), true),
-            (replace.clone(), true),
-            (bilinear(&replace), true),
-            (TextureShader { texture: other, ..usual.clone() }, false),
-            (usual.clone().with_lit(LitColor::Intensity(1)), false),
-            (usual.clone().with_lit(LitColor::Rgb(0)), false),
-            (usual.clone().with_uv(1), false),
-            (replace.clone().with_uv(1), false),
-            (usual.clone().with_combine(Combine::Decal), false),
-            (unlit.clone().with_combine(Combine::Decal), false),
-            (TextureShader { sampler: Sampler::TRILINEAR, ..usual.clone() }, false),
-            (TextureShader { sampler: Sampler::TRILINEAR, ..replace.clone() }, false),
+            (usual.clone(), Lit),
+            (usual.clone().with_combine(Combine::Modulate).with_uv(0), Lit),
+            (bilinear(&usual), Lit),
+            (unlit.clone(), Unlit),
+            (replace.clone(), Unlit),
+            (bilinear(&replace), Unlit),
+            (TextureShader { texture: other, ..usual.clone() }, Neither),
+            (usual.clone().with_lit(LitColor::Intensity(1)), Neither),
+            (usual.clone().with_lit(LitColor::Rgb(0)), Neither),
+            (usual.clone().with_uv(1), Neither),
+            (replace.clone().with_uv(1), Neither),
+            (usual.clone().with_combine(Combine::Decal), Neither),
+            (unlit.clone().with_combine(Combine::Decal), Neither),
+            (TextureShader { sampler: Sampler::TRILINEAR, ..usual.clone() }, Neither),
+            (TextureShader { sampler: Sampler::TRILINEAR, ..replace.clone() }, Neither),
             (
                 TextureShader {
                     sampler: Sampler::NEAREST.with_address(AddressMode::ClampToEdge, AddressMode::Repeat),
                     ..usual.clone()
                 },
-                false,
+                Neither,
             ),
         ];
         let specialised = check_specialized(&fragments::<3>(3000, 0x2545_F491), cases);
-        assert_eq!(specialised, if USUAL_LAYOUTS { 6 } else { 0 });
+        let expected = if USUAL_LAYOUTS {
+            6
+        } else if LIT_LAYOUTS {
+            3
+        } else {
+            0
+        };
+        assert_eq!(specialised, expected);
         // With only `u, v`: unlit layouts only (the lit one has no varying 2).
-        let cases = std::vec![(unlit.clone(), true), (bilinear(&replace), true), (usual.clone(), false)];
+        let cases = std::vec![(unlit.clone(), Unlit), (bilinear(&replace), Unlit), (usual.clone(), Neither)];
         let specialised = check_specialized(&fragments::<2>(3000, 0x1B87_3593), cases);
         assert_eq!(specialised, if USUAL_LAYOUTS { 2 } else { 0 });
     }

@@ -20,7 +20,7 @@
 
 use core::fmt;
 use fixel::color::Rgba8888;
-#[cfg(feature = "texture-fast-paths")]
+#[cfg(any(feature = "texture-fast-paths", not(fw_m0)))]
 use fixel::fragment::ShaderRun;
 use fixel::fragment::{Fragment, FragmentShader};
 use fixel::math::Fx;
@@ -169,11 +169,12 @@ impl FragmentShader<3> for SphereShader {
         self.0.prepare(varyings)
     }
 
-    /// With fixel's `texture-fast-paths` feature, the texture shader's own
-    /// specialised span loops. Without it this wrapper runs as it is (its
-    /// `shade` kept out of line on the M0); forwarding then would run the
-    /// inner shader, inlined into every span loop (34 KB more M0 flash).
-    #[cfg(feature = "texture-fast-paths")]
+    /// The texture shader's own specialised span loops: on the M4 always
+    /// (fixel runs its lit layouts so on ARMv7-M), on the M0 with fixel's
+    /// `texture-fast-paths` feature. Without it the M0 runs this wrapper as
+    /// it is (its `shade` kept out of line); forwarding there would run
+    /// the inner shader, inlined into every span loop (34 KB more flash).
+    #[cfg(any(feature = "texture-fast-paths", not(fw_m0)))]
     #[inline(always)]
     fn specialized<R: ShaderRun<3, Rgba8888>>(&self, run: R) -> R::Output {
         self.0.specialized(run)
