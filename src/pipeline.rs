@@ -18,7 +18,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::triangle::{rejections_at, FullSetup, Passed, SetupStage};
+use crate::setup::triangle::{rejections_in_range, FullSetup, Passed, SetupStage};
 use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect, PolygonOffset};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -696,16 +696,26 @@ impl<VS, FS> Pipeline<VS, FS> {
             // one) copies none of its vertices out of a cache: the
             // rejections read only the positions.
             // The signed area the rejections found (never 0 for a passing
-            // triangle), or 0 where they have not run yet.
+            // triangle), or 0 where they have not run yet. Every vertex is
+            // inside the guard band, so its window position is in range
+            // (`GUARD_BAND_IN_RANGE`): the rejections need not test it.
+            let (cull, front_face) = (self.state.cull, self.state.front_face);
             let mut area2 = 0;
             if let Some(p) = window.positions() {
-                let Some(passed) = rejections_at(p, self.state.cull, self.state.front_face) else {
+                let Some(passed) = rejections_in_range(p, cull, front_face) else {
                     stats.triangles_set_up += 1;
                     return;
                 };
                 area2 = passed.area2();
             }
             window.with_triangle(stats, |wv, stats| {
+                if area2 == 0 {
+                    let Some(passed) = rejections_in_range(wv.map(|v| (v.x, v.y)), cull, front_face) else {
+                        stats.triangles_set_up += 1;
+                        return;
+                    };
+                    area2 = passed.area2();
+                }
                 // The provoking vertex's prepared varyings: projection
                 // passes varyings through unchanged, so they are `prepare`
                 // of its clip varyings, already computed.

@@ -814,7 +814,33 @@ pub(crate) fn rejections_at(v: [(i32, i32); 3], cull: CullMode, front_face: Fron
     if v.iter().fold(false, |out, p| out | outside(p.0) | outside(p.1)) {
         return None;
     }
-    // Within +-limit (2^22) the differences fit an i32 and the products
+    rejections_in_range(v, cull, front_face)
+}
+
+/// Whether a vertex inside the guard band (`|x|, |y| <= G w` with `G =`
+/// [`GUARD_BAND`](crate::clip::GUARD_BAND) and `w >= W_MIN`: outcode 0)
+/// projects, by a pipeline's viewport, inside +-[`MAX_WINDOW_COORD`]
+/// pixels, so [`rejections_in_range`] may skip the coordinate test. The
+/// viewport's origin is within `M =` [`MAX_TARGET_SIZE`](crate::MAX_TARGET_SIZE)
+/// and its size at most `M` (`Pipeline::viewport_in` checks both), so the
+/// window coordinate `x0 + (x / w + 1) W / 2` lies within `M + (G + 1) M /
+/// 2` pixels, and the reciprocal's and the snap's errors add far less than
+/// one. Asserted at compile time; tested on random vertices and viewports
+/// (`guard_band_projections_are_in_range`).
+pub(crate) const GUARD_BAND_IN_RANGE: bool = {
+    let m = crate::MAX_TARGET_SIZE as i64;
+    m + (crate::clip::GUARD_BAND as i64 + 1) * m / 2 + 1 < MAX_WINDOW_COORD as i64
+};
+const _: () = assert!(GUARD_BAND_IN_RANGE);
+
+/// [`rejections_at`] for positions known to lie within
+/// +-[`MAX_WINDOW_COORD`] pixels, without testing them: the projections,
+/// by a pipeline's viewport, of vertices inside the guard band (outcode 0;
+/// see [`GUARD_BAND_IN_RANGE`]). The coordinate test was about 20
+/// instructions of every triangle a Cortex-M4 assembles.
+#[inline(always)]
+pub(crate) fn rejections_in_range(v: [(i32, i32); 3], cull: CullMode, front_face: FrontFace) -> Option<Passed> {
+    // Within +-2^22 sub-pixels the differences fit an i32 and the products
     // are 32 x 32 -> 64-bit.
     let d = |k: usize| (v[k].0 - v[0].0, v[k].1 - v[0].1);
     let ((x1, y1), (x2, y2)) = (d(1), d(2));
@@ -839,6 +865,78 @@ mod tests {
 
     fn wv(x: i32, y: i32) -> WindowVertex<0> {
         WindowVertex::new(x, y, Depth::NEAR, [])
+    }
+
+    /// What [`GUARD_BAND_IN_RANGE`] claims: vertices inside the guard band
+    /// (outcode 0), projected by any viewport a pipeline allows (origin
+    /// within `MAX_TARGET_SIZE`, size up to it), land inside the range that
+    /// [`rejections_at`] tests, so [`rejections_in_range`] gives its answer.
+    /// Vertices at the band's edges (`x = +-2 w`), at `W_MIN` and at huge
+    /// `w`, in both clip spaces, on viewports at the limits.
+    #[test]
+    fn guard_band_projections_are_in_range() {
+        use crate::clip::{ClipVolume, Outcode, GUARD_BAND, W_MIN};
+        use crate::math::{DVec4, Fx64};
+        use crate::setup::{ClipSpace, Viewport};
+        use crate::vertex::ClipVertex;
+        let mut rnd = xorshift(0x6A09_E667);
+        let m = crate::MAX_TARGET_SIZE as i32;
+        let limit = (MAX_WINDOW_COORD << SUBPIXEL_BITS) as i64;
+        let w_min = (W_MIN.to_bits() as i64) << 16;
+        let (mut inside, mut worst) = (0, 0i64);
+        for k in 0..60_000u32 {
+            let size = |r: &mut dyn FnMut(u32) -> u32| if k % 5 == 0 { m } else { 1 + r(m as u32) as i32 };
+            let (w, h) = (size(&mut rnd), size(&mut rnd));
+            let origin = |r: &mut dyn FnMut(u32) -> u32| match k % 4 {
+                0 => m,
+                1 => -m,
+                _ => r(2 * m as u32 + 1) as i32 - m,
+            };
+            let (x0, y0) = (origin(&mut rnd), origin(&mut rnd));
+            let space = if k % 2 == 0 { ClipSpace::NegOneToOne } else { ClipSpace::ZeroToOne };
+            let vp = Viewport { rect: PixelRect::new(x0, y0, x0 + w, y0 + h).unwrap(), clip_space: space };
+            let volume = ClipVolume::new(space);
+            let p = [0; 3].map(|_| {
+                let cw = match rnd(4) {
+                    0 => w_min + rnd(4) as i64,
+                    1 => 1 << 32,
+                    2 => (rnd(u32::MAX) as i64) << rnd(29),
+                    _ => w_min + (rnd(u32::MAX) as i64),
+                };
+                let g = GUARD_BAND as i64 * cw;
+                // A random fraction f < 1 of `a`: `floor(f a)`.
+                let part = |r: &mut dyn FnMut(u32) -> u32, a: i64| ((r(u32::MAX) as i128 * a as i128) >> 32) as i64;
+                let c = |r: &mut dyn FnMut(u32) -> u32| match r(4) {
+                    0 => g,
+                    1 => -g,
+                    _ => part(r, 2 * g + 1) - g,
+                };
+                let (x, y) = (c(&mut rnd), c(&mut rnd));
+                let z = match space {
+                    ClipSpace::NegOneToOne => part(&mut rnd, 2 * cw + 1) - cw,
+                    ClipSpace::ZeroToOne => part(&mut rnd, cw + 1),
+                };
+                let b = Fx64::from_bits;
+                DVec4::new(b(x), b(y), b(z), b(cw))
+            });
+            if p.iter().any(|q| volume.outcode(*q) != Outcode::INSIDE) {
+                continue;
+            }
+            inside += 1;
+            let v = p.map(|q| vp.project(&ClipVertex::new(q, [])));
+            for q in &v {
+                worst = worst.max((q.x as i64).abs()).max((q.y as i64).abs());
+            }
+            let pos = v.map(|q| (q.x, q.y));
+            for (cull, ff) in [(CullMode::None, FrontFace::Ccw), (CullMode::Back, FrontFace::Cw)] {
+                assert_eq!(rejections_in_range(pos, cull, ff), rejections_at(pos, cull, ff), "{pos:?} in {vp:?}");
+            }
+        }
+        assert!(inside > 40_000, "{inside} triangles inside the guard band");
+        // The bound of `GUARD_BAND_IN_RANGE`, reached: M + (G + 1) M / 2 pixels.
+        let m = m as i64;
+        let bound = (m + (GUARD_BAND as i64 + 1) * m / 2) << SUBPIXEL_BITS;
+        assert!(worst <= bound + SUBPIXEL_ONE as i64 && worst > bound * 9 / 10 && bound < limit, "{worst} {bound}");
     }
 
     fn clip() -> PixelRect {
