@@ -15,9 +15,9 @@ use crate::vertex::{ClipVertex, VertexShader};
 /// Whether [`TextureShader`] runs its usual layouts through span loops of
 /// their own (`UsualLayout`): always on 64-bit targets; on 32-bit ones only
 /// with the `texture-fast-paths` feature, as the extra loops cost flash
-/// (measured in the Cortex-M4 firmware: about 77 KB more for about 6 % fewer
-/// instructions on the textured scenes; the micro:bit's textured image no
-/// longer fits its 256 KiB).
+/// (measured in the Cortex-M4 firmware: 86 KB more for its textured image,
+/// 54 KB more than the lit layouts alone ([`LIT_LAYOUTS`]); the micro:bit's textured image no longer
+/// fits its 256 KiB).
 const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "texture-fast-paths"));
 
 /// Whether, without [`USUAL_LAYOUTS`], the two lit layouts (`texel(u, v)
@@ -25,7 +25,8 @@ const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "tex
 /// loops of perspective-correct varyings only ([`ShaderRun::COMMON`]): on
 /// 32-bit cores with a long multiply (ARMv7-M and up), not on ARMv6-M,
 /// whose parts have the least flash. Measured in the Cortex-M4 firmware
-/// (one piece): see the README.
+/// in one piece: textured-nearest -6.2 %, bilinear -7.0 % for 32 KB of
+/// flash (on the M0 -1.3 to -1.8 % for 61 KB, so it stays off there).
 const LIT_LAYOUTS: bool = cfg!(not(fixel_no_long_multiply));
 
 /// Where the lit colour a texel is combined with comes from.
