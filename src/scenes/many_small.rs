@@ -48,9 +48,32 @@ const SIN_120: i64 = 3_719_550_787;
 const Z_SCALE: i64 = 7_730_941_133;
 const Z_OFFSET: i64 = 3_865_470_566;
 
-/// `a b` for 32.32 values, rounded to nearest.
-const fn mul(a: i64, b: i64) -> i64 {
-    ((a as i128 * b as i128 + (1 << 31)) >> 32) as i64
+/// `a b` for 32.32 values, rounded to nearest (the low 64 bits of
+/// `(a b + 2^31) >> 32`): on ARMv6-M from 32-bit halves ([`mul_in_halves`],
+/// the same value), elsewhere in `i128`.
+fn mul(a: i64, b: i64) -> i64 {
+    if cfg!(fixel_no_long_multiply) {
+        mul_in_halves(a, b)
+    } else {
+        ((a as i128 * b as i128 + (1 << 31)) >> 32) as i64
+    }
+}
+
+/// [`mul`] from 32-bit halves `a = ah 2^32 + al`, `b = bh 2^32 + bl` (`al`,
+/// `bl` unsigned): `a b = ah bh 2^64 + (ah bl + al bh) 2^32 + al bl`, so
+/// `floor((a b + 2^31) / 2^32) = ah bh 2^32 + ah bl + al bh + floor((al bl +
+/// 2^31) / 2^32)`, whose low 64 bits need only the low word of `ah bh`; each
+/// product fits its type. On the Cortex-M0, without a long multiply, the
+/// `i128` product was most of the generator (in the firmware 2.66 G
+/// instructions a frame, 2.18 G this way); on the Cortex-M4 LLVM's `i128`
+/// product by the generator's constants is shorter (this way +10.7 %).
+fn mul_in_halves(a: i64, b: i64) -> i64 {
+    let (ah, al) = ((a >> 32) as i32, a as u32);
+    let (bh, bl) = ((b >> 32) as i32, b as u32);
+    let low = ((al as u64 * bl as u64 + (1 << 31)) >> 32) as i64;
+    let high = (ah.wrapping_mul(bh) as i64) << 32;
+    let mixed = |h: i32, l: u32| h as i64 * l as i64;
+    high.wrapping_add(mixed(ah, bl)).wrapping_add(mixed(bh, al)).wrapping_add(low)
 }
 
 /// The scene's triangles, in generation order, as clip vertices for a
@@ -159,6 +182,25 @@ impl Iterator for Triangles {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn products_in_halves_equal_i128_products() {
+        let wide = |a: i64, b: i64| ((a as i128 * b as i128 + (1 << 31)) >> 32) as i64;
+        let edges = [0, 1, -1, 1 << 31, -(1 << 31), (1 << 32) - 1, 1 << 32, i64::MAX, i64::MIN, RADIUS, SIN_120];
+        for &a in &edges {
+            for &b in &edges {
+                assert_eq!(mul_in_halves(a, b), wide(a, b), "{a} * {b}");
+            }
+        }
+        let mut rnd = crate::test_rng::xorshift(0x4F6C_DD1D);
+        for k in 0..100_000 {
+            let x = (rnd(u32::MAX) as u64) << 32 | rnd(u32::MAX) as u64;
+            let a = (x as i64) >> (k % 40);
+            let b = (x.rotate_left(29) as i64) >> (k % 37);
+            assert_eq!(mul_in_halves(a, b), wide(a, b), "{a} * {b}");
+            assert_eq!(mul(a, b), wide(a, b));
+        }
+    }
 
     #[test]
     fn small_divisions_equal_i64_floor_division() {
