@@ -16,8 +16,8 @@ use crate::vertex::{ClipVertex, VertexShader};
 /// their own (`UsualLayout`): always on 64-bit targets; on 32-bit ones only
 /// with the `texture-fast-paths` feature, as the extra loops cost flash
 /// (measured in the Cortex-M4 firmware: 86 KB more for its textured image,
-/// 54 KB more than the lit layouts alone ([`LIT_LAYOUTS`]); the micro:bit's textured image no longer
-/// fits its 256 KiB).
+/// 54 KB more than the lit layouts alone, [`LIT_LAYOUTS`]; the micro:bit's
+/// textured image no longer fits its 256 KiB).
 const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "texture-fast-paths"));
 
 /// Whether, without [`USUAL_LAYOUTS`], the two lit layouts (`texel(u, v)
