@@ -18,7 +18,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::triangle::{rejections_in_range, FullSetup, Passed, SetupStage};
+use crate::setup::triangle::{rejections_at, rejections_in_range, FullSetup, Passed, SetupStage};
 use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect, PolygonOffset};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -225,12 +225,26 @@ trait WindowVertices<const N: usize> {
     fn positions(&mut self) -> Option<[(i32, i32); 3]> {
         None
     }
+
+    /// Whether the vertices are the projections of the clip vertices whose
+    /// outcodes the caller tested: then, inside the guard band, their
+    /// positions are in range ([`GUARD_BAND_IN_RANGE`]). `false` where a
+    /// vertex may be shaded again on the way (a shader that breaks its
+    /// purity could then move it anywhere).
+    ///
+    /// [`GUARD_BAND_IN_RANGE`]: crate::setup::triangle::GUARD_BAND_IN_RANGE
+    const TESTED_POSITIONS: bool = true;
 }
 
-/// Vertices projected one at a time by a closure.
-struct Projected<F>(F);
+/// Vertices projected one at a time by a closure; `TESTED` as
+/// [`WindowVertices::TESTED_POSITIONS`].
+struct Projected<F, const TESTED: bool>(F);
 
-impl<const N: usize, F: FnMut(usize, &mut DrawStats) -> WindowVertex<N>> WindowVertices<N> for Projected<F> {
+impl<const N: usize, const TESTED: bool, F: FnMut(usize, &mut DrawStats) -> WindowVertex<N>> WindowVertices<N>
+    for Projected<F, TESTED>
+{
+    const TESTED_POSITIONS: bool = TESTED;
+
     #[inline(always)]
     fn with_triangle<R>(
         &mut self,
@@ -382,6 +396,8 @@ impl<VS, FS> Pipeline<VS, FS> {
     /// [`viewport`](Self::viewport) is `None`).
     pub(crate) fn viewport_in(&self, target: PixelRect) -> Result<Viewport, Error> {
         let rect = self.viewport.unwrap_or(target);
+        // The origin's bound that `GUARD_BAND_IN_RANGE` (which assembly relies
+        // on) is asserted for: change both together.
         let m = MAX_TARGET_SIZE as i32;
         if rect.is_empty() || rect.x0().abs() > m || rect.y0().abs() > m {
             return Err(Error::InvalidRect);
@@ -629,7 +645,9 @@ impl<VS, FS> Pipeline<VS, FS> {
             let slot = cache.fill(idx[k], &vertices[idx[k]], &self.vertex, &self.volume, stats).0;
             *VertexCache::window_of(&cache.slots, &mut cache.windows, slot, |c, w| self.window_vertex_into(vp, c, w)).0
         };
-        self.assemble([&cv[0], &cv[1], &cv[2]], || codes, Projected(window), vp, clip, stage, stats, emit);
+        // Shaded again, an evicted vertex is not the one its outcode is of.
+        let window = Projected::<_, false>(window);
+        self.assemble([&cv[0], &cv[1], &cv[2]], || codes, window, vp, clip, stage, stats, emit);
     }
 
     /// A triangle whose vertices are used once (a non-indexed list): no
@@ -658,7 +676,7 @@ impl<VS, FS> Pipeline<VS, FS> {
         // Through the references: `cv.map` would copy the vertices.
         let codes = || cvr.map(|v| self.volume.outcode(v.position).0);
         let window = |k: usize, _: &mut DrawStats| self.window_vertex(vp, &cv[k % 3]);
-        self.assemble(cvr, codes, Projected(window), vp, clip, stage, stats, emit);
+        self.assemble(cvr, codes, Projected::<_, true>(window), vp, clip, stage, stats, emit);
     }
 
     /// Trivial rejection, clipping when needed, projection and setup of one
@@ -668,11 +686,11 @@ impl<VS, FS> Pipeline<VS, FS> {
     /// decision is the same in either order), `window(k)` projects vertex
     /// `k` (possibly from a cache).
     #[allow(clippy::too_many_arguments)]
-    fn assemble<const N: usize, St: SetupStage<N>>(
+    fn assemble<const N: usize, St: SetupStage<N>, W: WindowVertices<N>>(
         &self,
         cv: [&ClipVertex<N>; 3],
         codes: impl FnOnce() -> [u16; 3],
-        mut window: impl WindowVertices<N>,
+        mut window: W,
         vp: &Viewport,
         clip: &PixelRect,
         stage: St,
@@ -698,8 +716,10 @@ impl<VS, FS> Pipeline<VS, FS> {
             // The signed area the rejections found (never 0 for a passing
             // triangle), or 0 where they have not run yet. Every vertex is
             // inside the guard band, so its window position is in range
-            // (`GUARD_BAND_IN_RANGE`): the rejections need not test it.
+            // (`GUARD_BAND_IN_RANGE`): the rejections need not test it, where
+            // the positions are those vertices' own.
             let (cull, front_face) = (self.state.cull, self.state.front_face);
+            let rejections_in_range = if W::TESTED_POSITIONS { rejections_in_range } else { rejections_at };
             let mut area2 = 0;
             if let Some(p) = window.positions() {
                 let Some(passed) = rejections_in_range(p, cull, front_face) else {

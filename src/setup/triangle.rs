@@ -936,7 +936,10 @@ mod tests {
         // The bound of `GUARD_BAND_IN_RANGE`, reached: M + (G + 1) M / 2 pixels.
         let m = m as i64;
         let bound = (m + (GUARD_BAND as i64 + 1) * m / 2) << SUBPIXEL_BITS;
-        assert!(worst <= bound + SUBPIXEL_ONE as i64 && worst > bound * 9 / 10 && bound < limit, "{worst} {bound}");
+        assert!(
+            worst <= bound + SUBPIXEL_ONE as i64 && worst >= bound - SUBPIXEL_ONE as i64 && bound < limit,
+            "{worst} {bound}"
+        );
     }
 
     fn clip() -> PixelRect {

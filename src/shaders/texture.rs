@@ -23,8 +23,10 @@ const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "tex
 /// Whether, without [`USUAL_LAYOUTS`], the two lit layouts (`texel(u, v)
 /// I`, nearest or bilinear) still run as `UsualLayout` shaders, in the span
 /// loops of perspective-correct varyings only ([`ShaderRun::COMMON`]): on
-/// 32-bit cores with a long multiply (ARMv7-M and up), not on ARMv6-M,
-/// whose parts have the least flash. Measured in the Cortex-M4 firmware
+/// every 32-bit target but ARMv6-M (`fixel_no_long_multiply`, which the
+/// build script sets for `thumbv6m` alone: ARMv7-M and up, and also ARMv8-M
+/// Baseline, which lacks the long multiply too), as ARMv6-M parts have the
+/// least flash. Measured in the Cortex-M4 firmware
 /// in one piece: textured-nearest -6.2 %, bilinear -7.0 % for 32 KB of
 /// flash (on the M0 -1.3 to -1.8 % for 61 KB, so it stays off there).
 const LIT_LAYOUTS: bool = cfg!(not(fixel_no_long_multiply));
