@@ -18,7 +18,7 @@ use crate::fragment::FragmentShader;
 use crate::math::Fx;
 use crate::primitive::{Index, LineTopology, Topology};
 use crate::raster::{self, line, ProvokingVertex, RasterState};
-use crate::setup::triangle::{rejections_at, rejections_in_range, FullSetup, Passed, SetupStage};
+use crate::setup::triangle::{positions, rejections_at, rejections_in_range, FullSetup, Passed, SetupStage};
 use crate::setup::{ClipSpace, SampleExtent, Viewport, WindowVertex};
 use crate::target::{DepthFormat, Framebuffer, PixelRect, PolygonOffset};
 use crate::vertex::{ClipVertex, VertexShader};
@@ -719,10 +719,10 @@ impl<VS, FS> Pipeline<VS, FS> {
             // (`GUARD_BAND_IN_RANGE`): the rejections need not test it, where
             // the positions are those vertices' own.
             let (cull, front_face) = (self.state.cull, self.state.front_face);
-            let rejections_in_range = if W::TESTED_POSITIONS { rejections_in_range } else { rejections_at };
+            let rejections = if W::TESTED_POSITIONS { rejections_in_range } else { rejections_at };
             let mut area2 = 0;
             if let Some(p) = window.positions() {
-                let Some(passed) = rejections_in_range(p, cull, front_face) else {
+                let Some(passed) = rejections(p, cull, front_face) else {
                     stats.triangles_set_up += 1;
                     return;
                 };
@@ -730,7 +730,7 @@ impl<VS, FS> Pipeline<VS, FS> {
             }
             window.with_triangle(stats, |wv, stats| {
                 if area2 == 0 {
-                    let Some(passed) = rejections_in_range(wv.map(|v| (v.x, v.y)), cull, front_face) else {
+                    let Some(passed) = rejections(positions(wv), cull, front_face) else {
                         stats.triangles_set_up += 1;
                         return;
                     };

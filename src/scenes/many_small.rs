@@ -64,9 +64,10 @@ fn mul(a: i64, b: i64) -> i64 {
 /// `floor((a b + 2^31) / 2^32) = ah bh 2^32 + ah bl + al bh + floor((al bl +
 /// 2^31) / 2^32)`, whose low 64 bits need only the low word of `ah bh`; each
 /// product fits its type. On the Cortex-M0, without a long multiply, the
-/// `i128` product was most of the generator (in the firmware 2.66 G
-/// instructions a frame, 2.18 G this way); on the Cortex-M4 LLVM's `i128`
-/// product by the generator's constants is shorter (this way +10.7 %).
+/// `i128` products were about a fifth of the generator (in the firmware
+/// 2.66 G instructions a frame, 2.18 G this way); on the Cortex-M4 LLVM's
+/// `i128` product by the generator's constants is shorter (this way
+/// +10.7 %).
 fn mul_in_halves(a: i64, b: i64) -> i64 {
     let (ah, al) = ((a >> 32) as i32, a as u32);
     let (bh, bl) = ((b >> 32) as i32, b as u32);

@@ -390,7 +390,7 @@ impl Passed {
 
 /// The window positions of `v`.
 #[inline(always)]
-fn positions<const N: usize>(v: [&WindowVertex<N>; 3]) -> [(i32, i32); 3] {
+pub(crate) fn positions<const N: usize>(v: [&WindowVertex<N>; 3]) -> [(i32, i32); 3] {
     [(v[0].x, v[0].y), (v[1].x, v[1].y), (v[2].x, v[2].y)]
 }
 

@@ -26,9 +26,9 @@ const USUAL_LAYOUTS: bool = cfg!(any(target_pointer_width = "64", feature = "tex
 /// every 32-bit target but ARMv6-M (`fixel_no_long_multiply`, which the
 /// build script sets for `thumbv6m` alone: ARMv7-M and up, and also ARMv8-M
 /// Baseline, which lacks the long multiply too), as ARMv6-M parts have the
-/// least flash. Measured in the Cortex-M4 firmware
-/// in one piece: textured-nearest -6.2 %, bilinear -7.0 % for 32 KB of
-/// flash (on the M0 -1.3 to -1.8 % for 61 KB, so it stays off there).
+/// least flash. Measured in the Cortex-M4 firmware in one piece:
+/// textured-nearest -6.2 %, bilinear -7.0 % for 32 KB of flash (on the M0
+/// -1.3 to -1.8 % for 61 KB, so it stays off there).
 const LIT_LAYOUTS: bool = cfg!(not(fixel_no_long_multiply));
 
 /// Where the lit colour a texel is combined with comes from.
@@ -180,8 +180,8 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
     /// targets unless the `texture-fast-paths` feature asks for them (see
     /// `USUAL_LAYOUTS`).
     ///
-    /// Without the feature, 32-bit cores with a long multiply still run
-    /// the two lit layouts so, in the span loops of perspective-correct
+    /// Without the feature, every 32-bit target but ARMv6-M still runs the
+    /// two lit layouts so, in the span loops of perspective-correct
     /// varyings only (see `LIT_LAYOUTS`).
     #[inline(always)]
     fn specialized<R: ShaderRun<N, Rgba8888>>(&self, run: R) -> R::Output {
@@ -195,6 +195,8 @@ impl<F: TexelFormat, const N: usize> FragmentShader<N> for TextureShader<'_, F> 
             Some(masks) if usual => match (self.sampler.mag, lit) {
                 (Filter::Nearest, true) => run.run(&UsualLayout::<F, false, true> { shader: self, masks }),
                 (Filter::Linear, true) => run.run(&UsualLayout::<F, true, true> { shader: self, masks }),
+                // `unlit` implies USUAL_LAYOUTS; the constant guards keep the
+                // unlit loops out of the build without it.
                 (Filter::Nearest, false) if USUAL_LAYOUTS => {
                     run.run(&UsualLayout::<F, false, false> { shader: self, masks })
                 }
