@@ -40,7 +40,7 @@ impl Topology {
                 [first, first.wrapping_add(1), first.wrapping_add(2)]
             }
             Self::TriangleStrip => {
-                if n % 2 == 0 {
+                if n.is_multiple_of(2) {
                     [n, n1, n2]
                 } else {
                     [n1, n, n2]

@@ -109,6 +109,17 @@ pub trait Merge<S>: Copy {
             old
         }
     }
+
+    /// `new` if `keep_new`, else `old`, chosen without a branch where the
+    /// type allows (a conditional move of its bits): how the depth-tested
+    /// span loop of flat shapes writes each pixel on 64-bit targets, where
+    /// the depth test of overlapping small triangles is a branch the
+    /// processor often mispredicts. The default is
+    /// [`core::hint::select_unpredictable`].
+    #[inline(always)]
+    fn select(keep_new: bool, new: Self, old: Self) -> Self {
+        core::hint::select_unpredictable(keep_new, new, old)
+    }
 }
 
 macro_rules! merge_colors {
@@ -129,6 +140,11 @@ macro_rules! merge_colors {
             #[inline(always)]
             fn write_masked(old: Self, merged: Self, mask: ColorMask) -> Self {
                 <$dst as SelectChannels>::select(old, merged, mask)
+            }
+
+            #[inline(always)]
+            fn select(keep_new: bool, new: Self, old: Self) -> Self {
+                <$dst as SelectChannels>::select_whole(keep_new, new, old)
             }
         }
     )*};
@@ -160,6 +176,26 @@ mod tests {
     fn div255_is_the_rounded_quotient() {
         for x in 0..=65535u32 {
             assert_eq!(div255(x), (x + 127) / 255, "{x}");
+        }
+    }
+
+    /// `select` is the plain choice for every colour type (Rgba8888's by
+    /// its bits).
+    #[test]
+    fn select_chooses_new_or_old() {
+        fn check<C: Merge<C> + PartialEq + core::fmt::Debug>(a: C, b: C) {
+            assert_eq!(C::select(true, a, b), a);
+            assert_eq!(C::select(false, a, b), b);
+        }
+        let mut rnd = crate::test_rng::xorshift(0x5E1E_C7ED);
+        for _ in 0..1000 {
+            let [r, g, b, a] = (rnd(1 << 16) << 16 | rnd(1 << 16)).to_le_bytes();
+            let [s, t, u, v] = (rnd(1 << 16) << 16 | rnd(1 << 16)).to_le_bytes();
+            check(Rgba8888::new(r, g, b, a), Rgba8888::new(s, t, u, v));
+            check(Rgb888::new(r, g, b), Rgb888::new(s, t, u));
+            check(Rgb565::new(r >> 3, g >> 2, b >> 3), Rgb565::new(s >> 3, t >> 2, u >> 3));
+            check(Gray8::new(r), Gray8::new(s));
+            check(u32::from_le_bytes([r, g, b, a]), u32::from_le_bytes([s, t, u, v]));
         }
     }
 

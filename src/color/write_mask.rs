@@ -68,6 +68,14 @@ impl ColorMask {
 /// channels `mask` disables taken from `old`.
 pub(crate) trait SelectChannels: Copy {
     fn select(old: Self, new: Self, mask: ColorMask) -> Self;
+
+    /// [`Merge::select`](super::Merge::select): the embedded-graphics
+    /// colours are integers inside, which the default chooses by a
+    /// conditional move.
+    #[inline(always)]
+    fn select_whole(keep_new: bool, new: Self, old: Self) -> Self {
+        core::hint::select_unpredictable(keep_new, new, old)
+    }
 }
 
 impl SelectChannels for Rgb565 {
@@ -96,6 +104,15 @@ impl SelectChannels for Rgba8888 {
             p(m.blue, old.b, new.b),
             p(m.alpha, old.a, new.a),
         )
+    }
+
+    /// Through the colour's bits: chosen as a struct of four bytes the
+    /// choice was a branch.
+    #[inline(always)]
+    fn select_whole(keep_new: bool, new: Self, old: Self) -> Self {
+        let bits = |c: Self| u32::from_ne_bytes([c.r, c.g, c.b, c.a]);
+        let [r, g, b, a] = core::hint::select_unpredictable(keep_new, bits(new), bits(old)).to_ne_bytes();
+        Self { r, g, b, a }
     }
 }
 

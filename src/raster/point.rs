@@ -46,7 +46,7 @@ impl PointPixels {
     pub fn new(x: i32, y: i32, size: u32) -> Self {
         let size = size.clamp(1, MAX_POINT_SIZE);
         // Odd: floor(x) - s/2; even: floor(x + 1/2) - s/2 (OpenGL's x_f).
-        let bias = if size % 2 == 0 { SUBPIXEL_HALF as i64 } else { 0 };
+        let bias = if size.is_multiple_of(2) { SUBPIXEL_HALF as i64 } else { 0 };
         let first = |v: i32| (((v as i64 + bias) >> SUBPIXEL_BITS) - (size / 2) as i64) as i32;
         Self { x0: first(x), y0: first(y), size, k: 0 }
     }

@@ -81,6 +81,9 @@ struct SpanCx<'a, const N: usize, V, FS> {
     shader: &'a FS,
     varyings: &'a V,
     derivatives: &'a dyn Derivatives<N>,
+    /// Whether every pixel of the span has the same depth (a flat shape at
+    /// one depth).
+    constant_depth: bool,
 }
 
 /// A depth test resolved at compile time for the usual cases, so the
@@ -190,10 +193,108 @@ impl Shading for ShadeInBounds {
     }
 }
 
-/// One span with a depth buffer: early depth test, shade, merge, write.
+/// One span with a depth buffer: [`flat_span`] for shapes without
+/// varyings on 64-bit targets, else [`branching_span`].
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn depth_span<const N: usize, V, C, D, FS, T, B, Z, S>(
+    cx: &SpanCx<'_, N, V, FS>,
+    crow: &mut [C],
+    drow: &mut [D],
+    z: Z,
+    dz: Z,
+    acc: V::Acc,
+    state: DepthState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
+    S: Shading,
+{
+    if FLAT_SPANS_SELECT && N == 0 {
+        flat_span::<N, V, C, D, FS, T, B, Z, S>(cx, crow, drow, z, dz, state)
+    } else {
+        branching_span::<N, V, C, D, FS, T, B, Z, S>(cx, crow, drow, z, dz, acc, state)
+    }
+}
+
+/// Whether [`depth_span`] of a shape without varyings takes [`flat_span`]:
+/// on 64-bit targets. Measured on the host (alternating profile loops,
+/// many-small at 320x240, minimum of 6): -16 % (Rgba8888 + u32) and -14 %
+/// (Rgb565 + u16) in time. On the Cortex-M4, whose branches cost a cycle
+/// or two, the selects are more instructions than the branch (many-small
+/// +2.6 %, the M0's +0.9 % besides its generator).
+const FLAT_SPANS_SELECT: bool = cfg!(target_pointer_width = "64");
+
+/// [`depth_span`] for a shape without varyings on 64-bit targets
+/// ([`FLAT_SPANS_SELECT`]): every pixel is shaded, and its colour and depth
+/// chosen by the depth test without a branch ([`Merge::select`]). Small
+/// triangles overlapping at random depths (many-small) fail and pass the
+/// test in no pattern a branch predictor learns. A span at one depth
+/// (`cx.constant_depth`) keeps no depth accumulator.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn flat_span<const N: usize, V, C, D, FS, T, B, Z, S>(
+    cx: &SpanCx<'_, N, V, FS>,
+    crow: &mut [C],
+    drow: &mut [D],
+    mut z: Z,
+    dz: Z,
+    state: DepthState,
+) -> u32
+where
+    V: Varyings<N>,
+    C: Copy + Merge<FS::Color>,
+    D: DepthFormat,
+    FS: FragmentShader<N>,
+    T: DepthTest,
+    B: BlendChoice,
+    Z: DepthAcc,
+    S: Shading,
+{
+    let mut frag = Fragment::with_source(cx.x, cx.y, Depth::FAR, cx.front_facing, [Fx::ZERO; N], cx.derivatives);
+    let mut written = 0;
+    let mut pixel = |c: &mut C, d: &mut D, frag: &Fragment<'_, N>, zs: D| {
+        // Straight-line code: the choices below stay conditional moves.
+        let shaded = S::shade(cx.shader, frag);
+        let mut merged = *c;
+        if let Some(col) = shaded {
+            C::merge(&mut merged, col, B::mode(cx.blend));
+        }
+        let pass = shaded.is_some() & T::pass(zs, *d, &state);
+        *c = C::select(pass, merged, *c);
+        if T::write(&state) {
+            *d = core::hint::select_unpredictable(pass, zs, *d);
+        }
+        written += pass as u32;
+    };
+    if cx.constant_depth {
+        frag.depth = z.depth();
+        let zs = D::from_depth(frag.depth);
+        for (c, d) in crow.iter_mut().zip(drow.iter_mut()) {
+            pixel(c, d, &frag, zs);
+            frag.x += 1;
+        }
+    } else {
+        for (c, d) in crow.iter_mut().zip(drow.iter_mut()) {
+            frag.depth = z.depth();
+            pixel(c, d, &frag, D::from_depth(frag.depth));
+            frag.x += 1;
+            z.step(dz);
+        }
+    }
+    written
+}
+
+/// One span with a depth buffer: early depth test, shade, merge, write.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn branching_span<const N: usize, V, C, D, FS, T, B, Z, S>(
     cx: &SpanCx<'_, N, V, FS>,
     crow: &mut [C],
     drow: &mut [D],
@@ -656,7 +757,16 @@ where
             _ => Z::start(&depth_plane, l),
         };
         let mut acc = varyings.start_span(l, len as u32);
-        let cx = SpanCx { y: span.y, x: span.x0, front_facing, blend, shader, varyings, derivatives: &derivatives };
+        let cx = SpanCx {
+            y: span.y,
+            x: span.x0,
+            front_facing,
+            blend,
+            shader,
+            varyings,
+            derivatives: &derivatives,
+            constant_depth: N == 0 && z_constant.is_some(),
+        };
         match depth.as_mut().and_then(|d| d.run_mut(span.y, a, len)) {
             Some(drow) => {
                 let floors = match &floor_steps {
@@ -711,8 +821,133 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::color::Rgb565;
+    use crate::color::{Rgb565, Rgba8888};
+    use crate::raster::interpolate::LinearVaryings;
+    use crate::setup::{CullMode, FrontFace, WindowVertex};
     use crate::shaders::VertexColor;
+    use crate::target::PixelRect;
+
+    /// A shader without varyings that reads the whole fragment and
+    /// discards some pixels: each colour depends on `x`, `y` and depth.
+    struct Checks;
+
+    impl FragmentShader<0> for Checks {
+        type Color = Rgba8888;
+        fn shade(&self, f: &Fragment<'_, 0>) -> Option<Rgba8888> {
+            let v = (f.x * 7 + f.y * 3) as u32;
+            (!v.is_multiple_of(5)).then(|| Rgba8888::new(v as u8, f.y as u8, (f.depth.0 >> 24) as u8, 0x80 | v as u8))
+        }
+    }
+
+    /// [`flat_span`] (branch-free, 64-bit targets) and [`branching_span`]
+    /// write the same colours and depths and count the same pixels, for
+    /// random spans of a shape without varyings over random rows: every
+    /// depth test and write mask, blend modes, constant and sloped depth,
+    /// both depth accumulators and colour formats, a shader that discards.
+    #[test]
+    fn flat_spans_equal_branching_spans() {
+        trait Random {
+            fn random(v: u32) -> Self;
+        }
+        impl Random for Rgb565 {
+            fn random(v: u32) -> Self {
+                Rgb565::new((v & 31) as u8, (v >> 5 & 63) as u8, (v >> 11 & 31) as u8)
+            }
+        }
+        impl Random for Rgba8888 {
+            fn random(v: u32) -> Self {
+                let [r, g, b, a] = v.to_le_bytes();
+                Rgba8888::new(r, g, b, a)
+            }
+        }
+        fn run<C, D, Z, T, B>(
+            rnd: &mut dyn FnMut(u32) -> u32,
+            z: Z,
+            dz: Z,
+            constant: bool,
+            ds: DepthState,
+            blend: BlendMode,
+        ) where
+            C: Copy + Merge<Rgba8888> + PartialEq + core::fmt::Debug + Random,
+            D: DepthFormat + From<u16>,
+            Z: DepthAcc,
+            T: DepthTest,
+            B: BlendChoice,
+        {
+            let v = |x: i32, y: i32| WindowVertex::<0>::new(x << 8, y << 8, Depth(0), []);
+            let clip = PixelRect::new(0, 0, 64, 64).unwrap();
+            let t = TriangleSetup::new([v(0, 0), v(60, 0), v(0, 60)], [], CullMode::None, FrontFace::Ccw, &clip)
+                .expect("a triangle");
+            let varyings = LinearVaryings::<0>::new(&t);
+            let derivatives = WithBarycentrics { bary: t.plane_barycentrics(), varyings: &varyings };
+            let (x, y) = (rnd(64) as i32, rnd(64) as i32);
+            let cx = SpanCx {
+                y,
+                x,
+                front_facing: rnd(2) == 0,
+                blend,
+                shader: &Checks,
+                varyings: &varyings,
+                derivatives: &derivatives,
+                constant_depth: constant,
+            };
+            let n = rnd(40) as usize;
+            let crow: std::vec::Vec<C> = (0..n).map(|_| C::random(rnd(1 << 16) << 16 | rnd(1 << 16))).collect();
+            let drow: std::vec::Vec<D> = (0..n).map(|_| D::from(rnd(1 << 16) as u16)).collect();
+            let (mut c1, mut d1, mut c2, mut d2) = (crow.clone(), drow.clone(), crow, drow);
+            let flat = flat_span::<0, _, _, _, _, T, B, Z, Shade>(&cx, &mut c1, &mut d1, z, dz, ds);
+            let branching = branching_span::<0, _, _, _, _, T, B, Z, Shade>(&cx, &mut c2, &mut d2, z, dz, [], ds);
+            assert_eq!((flat, &c1, &d1), (branching, &c2, &d2), "{ds:?} {blend:?} constant {constant}");
+        }
+        let mut rnd = crate::test_rng::xorshift(0xF1A7_5E1E);
+        let funcs = [
+            DepthFunc::Never,
+            DepthFunc::Less,
+            DepthFunc::Equal,
+            DepthFunc::LessEqual,
+            DepthFunc::Greater,
+            DepthFunc::NotEqual,
+            DepthFunc::GreaterEqual,
+            DepthFunc::Always,
+        ];
+        let blends = [BlendMode::Replace, BlendMode::Over, BlendMode::Additive, BlendMode::Multiply];
+        for case in 0..3000 {
+            let constant = case % 2 == 0;
+            // 16-bit depth: a u32 accumulator, the stored value its top half.
+            let (z, dz) = (rnd(1 << 16) << 16 | rnd(1 << 16), if constant { 0 } else { rnd(1 << 12) });
+            // 32-bit depth: an i64 accumulator, 30 fractional bits.
+            let (z64, dz64) = ((z as i64) << 30, (dz as i64) << 30);
+            let ds = DepthState { func: funcs[rnd(8) as usize], write: rnd(4) != 0 };
+            let blend = blends[rnd(4) as usize];
+            let r = &mut rnd;
+            run::<Rgb565, u16, u32, LessWrite, ReplaceOnly>(
+                r,
+                z,
+                dz,
+                constant,
+                DepthState::LESS_WRITE,
+                BlendMode::Replace,
+            );
+            run::<Rgb565, u16, u32, LessEqualWrite, ReplaceOnly>(
+                r,
+                z,
+                dz,
+                constant,
+                DepthState::LESS_EQUAL_WRITE,
+                BlendMode::Replace,
+            );
+            run::<Rgba8888, u32, i64, LessEqualWrite, ReplaceOnly>(
+                r,
+                z64,
+                dz64,
+                constant,
+                DepthState::LESS_EQUAL_WRITE,
+                BlendMode::Replace,
+            );
+            run::<Rgb565, u16, u32, AnyTest, StateBlend>(r, z, dz, constant, ds, blend);
+            run::<Rgba8888, u32, i64, AnyTest, StateBlend>(r, z64, dz64, constant, ds, blend);
+        }
+    }
 
     /// [`floor_span`] left to right and right to left: the same colours,
     /// depths and written count, for random spans (lengths 0 to 200, both
