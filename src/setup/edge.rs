@@ -44,8 +44,7 @@ impl EdgeFunction {
         let a = ay - by;
         let b = bx - ax;
         let c = -(a * ax + b * ay);
-        let top_left = a > 0 || (a == 0 && b > 0);
-        Self { a, b, c, bias: if top_left { 0 } else { -1 } }
+        Self { a, b, c, bias: top_left_bias(a, b) }
     }
 
     /// [`new`](Self::new) for coordinates below 2^29 in magnitude (a
@@ -75,8 +74,7 @@ impl EdgeFunction {
         let b = to.0.wrapping_sub(from.0);
         let mul = crate::math::wide_mul::widening_mul;
         let c = -(mul(a, from.0) + mul(b, from.1));
-        let top_left = a > 0 || (a == 0 && b > 0);
-        Self { a: a as i64, b: b as i64, c, bias: if top_left { 0 } else { -1 } }
+        Self { a: a as i64, b: b as i64, c, bias: top_left_bias(a as i64, b as i64) }
     }
 
     /// `E(x, y)` at a sub-pixel position, without the bias: exact while the
@@ -104,6 +102,24 @@ impl EdgeFunction {
     #[must_use]
     pub fn is_top_left(&self) -> bool {
         self.bias == 0
+    }
+}
+
+/// The top-left rule's bias of an edge with coefficients `a`, `b`: 0 for a
+/// left (`A > 0`) or top (`A = 0, B > 0`) edge, else -1. On 64-bit targets
+/// without a branch: a small triangle's edges take either side at random,
+/// which the processor mispredicts (host, alternating profile loops,
+/// many-small at 320x240: -8 % Rgb565 + u16, -9 % Rgba8888 + u32 in time);
+/// on the Cortex-M4 the branch-free form measured +1.1 % instructions there
+/// (gouraud-mesh +0.6 %).
+#[inline(always)]
+fn top_left_bias(a: i64, b: i64) -> i64 {
+    let top_left =
+        if cfg!(target_pointer_width = "64") { (a > 0) | ((a == 0) & (b > 0)) } else { a > 0 || (a == 0 && b > 0) };
+    if top_left {
+        0
+    } else {
+        -1
     }
 }
 
