@@ -13,8 +13,9 @@ pub struct Fragment<'a, const N: usize> {
     pub x: i32,
     /// Pixel row in frame coordinates (0 at the top).
     pub y: i32,
-    /// Window depth at the pixel centre (already tested when a depth buffer
-    /// is attached: early depth test).
+    /// Window depth at the pixel centre. With a depth buffer attached it is
+    /// normally tested before the shader runs (early depth test); see
+    /// [`FragmentShader::shade`] for the one exception.
     pub depth: Depth,
     /// Whether the primitive faces the viewer (see
     /// [`FrontFace`](crate::setup::FrontFace)). Lines and points are front
@@ -114,6 +115,15 @@ pub trait FragmentShader<const N: usize> {
     type Color: Copy;
 
     /// Shades one fragment.
+    ///
+    /// Fragments normally reach the shader only after passing the depth
+    /// test. On 64-bit targets, triangles of shaders without varyings
+    /// (`N = 0`) drawn with a depth buffer and without stencil or colour
+    /// mask are shaded at every covered pixel, and the depth test then
+    /// chooses which results are written (a branch-free span loop, for
+    /// overlapping small shapes whose test a processor cannot predict):
+    /// the pixels written are the same, but the shader also sees fragments
+    /// that fail the test, so it should have no side effects and be cheap.
     fn shade(&self, fragment: &Fragment<'_, N>) -> Option<Self::Color>;
 
     /// Maps one vertex's varyings before they are interpolated (after

@@ -5,6 +5,9 @@
 //!   -> setup (cull, edges) -> rasterize (spans) -> early depth -> fragment shader -> write
 //! ```
 //!
+//! (On 64-bit targets a shader without varyings runs before the depth test,
+//! which then chooses the writes: see [`FragmentShader::shade`].)
+//!
 //! A [`Pipeline`] holds the two shaders and the fixed-function state; its
 //! `draw*` methods push vertex streams through the stages into a
 //! [`Framebuffer`] as triangles, lines or points. Transformed vertices of

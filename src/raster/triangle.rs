@@ -1,5 +1,6 @@
 //! Filling a set-up triangle: spans, early depth test, fragment shader,
-//! colour and depth writes.
+//! colour and depth writes. (On 64-bit targets shapes without varyings are
+//! shaded first and their writes chosen by the test: [`flat_span`].)
 //!
 //! A span's pixels take one of three forms of the same loop, all writing
 //! the same bytes (tests/raster_rules.rs): the general one
@@ -225,8 +226,8 @@ where
 
 /// Whether [`depth_span`] of a shape without varyings takes [`flat_span`]:
 /// on 64-bit targets. Measured on the host (alternating profile loops,
-/// many-small at 320x240, minimum of 6): -16 % (Rgba8888 + u32) and -14 %
-/// (Rgb565 + u16) in time. On the Cortex-M4, whose branches cost a cycle
+/// many-small at 320x240, minimum of 5 or 6, in three sessions of runs):
+/// -15 to -16 % (Rgba8888 + u32) and -13 to -17 % (Rgb565 + u16) in time. On the Cortex-M4, whose branches cost a cycle
 /// or two, the selects are more instructions than the branch (many-small
 /// +2.6 %, the M0's +0.9 % besides its generator).
 const FLAT_SPANS_SELECT: bool = cfg!(target_pointer_width = "64");
@@ -835,7 +836,8 @@ mod tests {
         type Color = Rgba8888;
         fn shade(&self, f: &Fragment<'_, 0>) -> Option<Rgba8888> {
             let v = (f.x * 7 + f.y * 3) as u32;
-            (!v.is_multiple_of(5)).then(|| Rgba8888::new(v as u8, f.y as u8, (f.depth.0 >> 24) as u8, 0x80 | v as u8))
+            let a = if f.front_facing { 0x80 } else { 0x40 } | v as u8;
+            (!v.is_multiple_of(5)).then(|| Rgba8888::new(v as u8, (f.depth.0 >> 8) as u8, (f.depth.0 >> 24) as u8, a))
         }
     }
 
@@ -867,9 +869,10 @@ mod tests {
             constant: bool,
             ds: DepthState,
             blend: BlendMode,
-        ) where
+        ) -> (u32, u32)
+        where
             C: Copy + Merge<Rgba8888> + PartialEq + core::fmt::Debug + Random,
-            D: DepthFormat + From<u16>,
+            D: DepthFormat,
             Z: DepthAcc,
             T: DepthTest,
             B: BlendChoice,
@@ -893,11 +896,28 @@ mod tests {
             };
             let n = rnd(40) as usize;
             let crow: std::vec::Vec<C> = (0..n).map(|_| C::random(rnd(1 << 16) << 16 | rnd(1 << 16))).collect();
-            let drow: std::vec::Vec<D> = (0..n).map(|_| D::from(rnd(1 << 16) as u16)).collect();
+            // Stored depths one unit below, at or above the fragment's (all
+            // three outcomes of every test), or anywhere.
+            let mut zk = z;
+            let drow: std::vec::Vec<D> = (0..n)
+                .map(|_| {
+                    let zw = zk.depth().0;
+                    zk.step(dz);
+                    let unit = 1u32 << (32 - D::BITS);
+                    let stored = match rnd(4) {
+                        0 => zw.wrapping_sub(unit),
+                        1 => zw,
+                        2 => zw.wrapping_add(unit),
+                        _ => rnd(1 << 16) << 16 | rnd(1 << 16),
+                    };
+                    D::from_depth(Depth(stored))
+                })
+                .collect();
             let (mut c1, mut d1, mut c2, mut d2) = (crow.clone(), drow.clone(), crow, drow);
             let flat = flat_span::<0, _, _, _, _, T, B, Z, Shade>(&cx, &mut c1, &mut d1, z, dz, ds);
             let branching = branching_span::<0, _, _, _, _, T, B, Z, Shade>(&cx, &mut c2, &mut d2, z, dz, [], ds);
             assert_eq!((flat, &c1, &d1), (branching, &c2, &d2), "{ds:?} {blend:?} constant {constant}");
+            (flat, n as u32)
         }
         let mut rnd = crate::test_rng::xorshift(0xF1A7_5E1E);
         let funcs = [
@@ -911,6 +931,7 @@ mod tests {
             DepthFunc::Always,
         ];
         let blends = [BlendMode::Replace, BlendMode::Over, BlendMode::Additive, BlendMode::Multiply];
+        let mut totals = [(0u32, 0u32); 4];
         for case in 0..3000 {
             let constant = case % 2 == 0;
             // 16-bit depth: a u32 accumulator, the stored value its top half.
@@ -920,32 +941,24 @@ mod tests {
             let ds = DepthState { func: funcs[rnd(8) as usize], write: rnd(4) != 0 };
             let blend = blends[rnd(4) as usize];
             let r = &mut rnd;
-            run::<Rgb565, u16, u32, LessWrite, ReplaceOnly>(
-                r,
-                z,
-                dz,
-                constant,
-                DepthState::LESS_WRITE,
-                BlendMode::Replace,
-            );
-            run::<Rgb565, u16, u32, LessEqualWrite, ReplaceOnly>(
-                r,
-                z,
-                dz,
-                constant,
-                DepthState::LESS_EQUAL_WRITE,
-                BlendMode::Replace,
-            );
-            run::<Rgba8888, u32, i64, LessEqualWrite, ReplaceOnly>(
-                r,
-                z64,
-                dz64,
-                constant,
-                DepthState::LESS_EQUAL_WRITE,
-                BlendMode::Replace,
-            );
+            let (less, leq) = (DepthState::LESS_WRITE, DepthState::LESS_EQUAL_WRITE);
+            let replace = BlendMode::Replace;
+            let counts = [
+                run::<Rgb565, u16, u32, LessWrite, ReplaceOnly>(r, z, dz, constant, less, replace),
+                run::<Rgb565, u16, u32, LessEqualWrite, ReplaceOnly>(r, z, dz, constant, leq, replace),
+                run::<Rgba8888, u32, i64, LessWrite, ReplaceOnly>(r, z64, dz64, constant, less, replace),
+                run::<Rgba8888, u32, i64, LessEqualWrite, ReplaceOnly>(r, z64, dz64, constant, leq, replace),
+            ];
+            for (t, (w, n)) in totals.iter_mut().zip(counts) {
+                *t = (t.0 + w, t.1 + n);
+            }
             run::<Rgb565, u16, u32, AnyTest, StateBlend>(r, z, dz, constant, ds, blend);
             run::<Rgba8888, u32, i64, AnyTest, StateBlend>(r, z64, dz64, constant, ds, blend);
+        }
+        // Not vacuous: in every fast-path case pixels both pass and fail
+        // (stored depths below, at and above the fragment's; a fifth discarded).
+        for (written, pixels) in totals {
+            assert!(written > pixels / 5 && written < 4 * pixels / 5, "{written} of {pixels}");
         }
     }
 

@@ -40,7 +40,9 @@ pub enum DrawOrder {
     #[default]
     Submission,
     /// Nearest first: with a depth test, hidden pixels of later objects
-    /// fail the early depth test before they are shaded.
+    /// fail the early depth test before they are shaded (on 64-bit targets
+    /// shaders without varyings are shaded first: see
+    /// [`FragmentShader::shade`](crate::fragment::FragmentShader::shade)).
     FrontToBack,
     /// Farthest first (the painter's order: what blending needs).
     BackToFront,
