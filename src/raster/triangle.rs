@@ -227,9 +227,10 @@ where
 /// Whether [`depth_span`] of a shape without varyings takes [`flat_span`]:
 /// on 64-bit targets. Measured on the host (alternating profile loops,
 /// many-small at 320x240, minimum of 5 or 6, in three sessions of runs):
-/// -15 to -16 % (Rgba8888 + u32) and -13 to -17 % (Rgb565 + u16) in time. On the Cortex-M4, whose branches cost a cycle
-/// or two, the selects are more instructions than the branch (many-small
-/// +2.6 %, the M0's +0.9 % besides its generator).
+/// -15 to -16 % (Rgba8888 + u32) and -13 to -17 % (Rgb565 + u16) in time.
+/// On the Cortex-M4, whose branches cost a cycle or two, the selects are
+/// more instructions than the branch (many-small +2.6 %, the M0's +0.9 %
+/// besides its generator).
 const FLAT_SPANS_SELECT: bool = cfg!(target_pointer_width = "64");
 
 /// [`depth_span`] for a shape without varyings on 64-bit targets
@@ -723,6 +724,7 @@ where
     // Known `None` at compile time for shaders with varyings, whose loops
     // keep no branch for it.
     let z_constant = if N == 0 { depth_plane.constant_start::<Z>() } else { None };
+    let constant_depth = N == 0 && z_constant.is_some();
     // `None` for most shaders, known at compile time: their loops hold
     // only `shade`. Beside the floor form on 64-bit targets only: there the
     // wide triangles' short spans (most of a mesh's) take it too (measured:
@@ -766,7 +768,7 @@ where
             shader,
             varyings,
             derivatives: &derivatives,
-            constant_depth: N == 0 && z_constant.is_some(),
+            constant_depth,
         };
         match depth.as_mut().and_then(|d| d.run_mut(span.y, a, len)) {
             Some(drow) => {
